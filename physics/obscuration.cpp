@@ -1,0 +1,54 @@
+#include "physics/obscuration.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace brownout::physics {
+
+double central_optical_depth(const Cluster& cluster) {
+  // eq. 5 at b = 0: Q pi a^2 N / (2 pi sigma^2) = Q a^2 N / (2 sigma^2).
+  const double a = 0.5 * cluster.diameter;
+  return kExtinctionEfficiency * a * a * cluster.count / (2.0 * cluster.sigma * cluster.sigma);
+}
+
+double optical_depth_at_impact(const Cluster& cluster, double impact_parameter) {
+  const double s = cluster.sigma;
+  return central_optical_depth(cluster) *
+         std::exp(-impact_parameter * impact_parameter / (2.0 * s * s));
+}
+
+double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
+
+double cutoff_impact_parameter(const Cluster& cluster, double epsilon) {
+  const double tau0 = central_optical_depth(cluster);
+  if (!(tau0 > epsilon)) return 0.0;
+  return cluster.sigma * std::sqrt(2.0 * std::log(tau0 / epsilon));
+}
+
+double optical_depth_along_segment(const Cluster& cluster, const Eigen::Vector3d& origin,
+                                   const Eigen::Vector3d& direction, double s_begin,
+                                   double s_end) {
+  // Closest approach of the ray to the centroid: s_c along the ray, b across.
+  const Eigen::Vector3d to_centre = cluster.position - origin;
+  const double s_centre = to_centre.dot(direction);
+  const double b2 = std::max(0.0, to_centre.squaredNorm() - s_centre * s_centre);
+  const double sigma = cluster.sigma;
+  const double tau_line = central_optical_depth(cluster) * std::exp(-b2 / (2.0 * sigma * sigma));
+  // The density along the ray is a Gaussian in s: the visible part is the
+  // difference of two normal CDFs (DESIGN.md, Obscuration).
+  const double upper = std::isinf(s_end) ? 1.0 : normal_cdf((s_end - s_centre) / sigma);
+  const double lower = normal_cdf((s_begin - s_centre) / sigma);
+  return tau_line * std::max(0.0, upper - lower);
+}
+
+double transmittance_along_segment(std::span<const Cluster> clusters,
+                                   const Eigen::Vector3d& origin,
+                                   const Eigen::Vector3d& direction, double s_begin,
+                                   double s_end) {
+  double tau = 0.0;
+  for (const Cluster& c : clusters)
+    tau += optical_depth_along_segment(c, origin, direction, s_begin, s_end);
+  return std::exp(-tau);
+}
+
+}  // namespace brownout::physics

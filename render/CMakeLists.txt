@@ -1,0 +1,26 @@
+# The renderer: OSMesa/EGL context, passes, image I/O. Reads physics
+# snapshots; never changes physics state.
+add_library(brownout_render
+  camera.cpp
+  dust_pass.cpp
+  frame_renderer.cpp
+  framebuffer.cpp
+  gl_context.cpp
+  gl_context_egl.cpp
+  gl_context_osmesa.cpp
+  gl_loader.cpp
+  image_compare.cpp
+  png_writer.cpp
+  resolve_pass.cpp
+  shader_program.cpp
+  sky_pass.cpp
+  terrain_mesh.cpp
+  terrain_pass.cpp
+)
+target_include_directories(brownout_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(brownout_render
+  PUBLIC brownout_physics Eigen3::Eigen
+  PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::STB assimp::assimp)
+# Where the program finds shaders/ unless --shaders or BROWNOUT_SHADER_DIR say otherwise.
+target_compile_definitions(brownout_render PUBLIC
+  BROWNOUT_DEFAULT_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -1,0 +1,45 @@
+#include "render/frame_renderer.h"
+
+#include "physics/error.h"
+#include "render/gl_context.h"
+
+namespace brownout::render {
+
+FrameRenderer::FrameRenderer(const GlContext& context, const std::filesystem::path& shader_dir,
+                             int width, int height, const TerrainMesh* terrain)
+    : gl_(context.gl()),
+      width_(width),
+      height_(height),
+      scene_(gl_, width, height, {ColorFormat::kRgba32f, ColorFormat::kR32f}, true),
+      accumulation_(gl_, width, height, {ColorFormat::kRgba32f}, false),
+      output_(gl_, width, height, {ColorFormat::kRgba8}, false),
+      sky_(gl_, shader_dir),
+      terrain_(terrain ? std::make_unique<TerrainPass>(gl_, shader_dir, *terrain) : nullptr),
+      dust_(gl_, shader_dir),
+      resolve_(gl_, shader_dir) {}
+
+Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings,
+                            std::span<const physics::Cluster> clusters) {
+  if (camera.width != width_ || camera.height != height_)
+    throw SystemError("camera size does not match the renderer's");
+
+  // Scene: sky first (it writes infinite distance), then terrain with depth.
+  scene_.bind();
+  gl_.ClearDepth(1.0);
+  gl_.Clear(GL_DEPTH_BUFFER_BIT);
+  sky_.draw(camera, settings);
+  if (terrain_) terrain_->draw(camera, settings);
+
+  // Dust: optical depth and radiance, summed.
+  accumulation_.bind();
+  const float zero[4] = {0, 0, 0, 0};
+  gl_.ClearBufferfv(GL_COLOR, 0, zero);
+  dust_stats_ = dust_.draw(camera, settings, clusters, scene_.color_texture(1));
+
+  // Resolve to 8 bits and read back, flipping GL's bottom-up rows.
+  output_.bind();
+  resolve_.draw(scene_.color_texture(0), accumulation_.color_texture(0), settings.lit);
+  return image_from_gl_rows(width_, height_, output_.read_rgba8(0));
+}
+
+}  // namespace brownout::render

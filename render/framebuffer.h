@@ -1,0 +1,39 @@
+#pragma once
+// An off-screen render target: colour attachments as textures (so later
+// passes can sample them) and an optional depth attachment.
+
+#include <vector>
+
+#include "render/gl_loader.h"
+
+namespace brownout::render {
+
+enum class ColorFormat { kRgba8, kRgba32f, kR32f };
+
+class Framebuffer {
+ public:
+  Framebuffer(const Gl& gl, int width, int height, const std::vector<ColorFormat>& colors,
+              bool with_depth);
+  ~Framebuffer();
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+
+  // Binds for drawing, sets the viewport and enables every colour attachment.
+  void bind() const;
+  GLuint color_texture(int index) const { return colors_[index]; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // Reads colour attachment `index` (RGBA8) bottom row first, as GL stores it.
+  std::vector<unsigned char> read_rgba8(int index) const;
+  // Reads colour attachment `index` as floats (4 per pixel), bottom row first.
+  std::vector<float> read_rgba32f(int index) const;
+
+ private:
+  const Gl& gl_;
+  int width_, height_;
+  GLuint fbo_ = 0;
+  std::vector<GLuint> colors_;
+  GLuint depth_ = 0;
+};
+
+}  // namespace brownout::render

@@ -1,0 +1,30 @@
+#pragma once
+// How a frame is lit and how the dust is drawn. Plain values, built once
+// from the scene file. Colours are linear (0..1); lit frames are written
+// sRGB-encoded, unlit frames linear.
+
+#include <Eigen/Dense>
+
+namespace brownout::render {
+
+struct RenderSettings {
+  // false: unlit mode for tests: no lighting anywhere, flat background, and
+  // pixel = background T + dust colour (1 - T) in linear 8-bit.
+  bool lit = true;
+  Eigen::Vector3f background = Eigen::Vector3f::Zero();               // unlit sky colour
+  Eigen::Vector3f sky_zenith = Eigen::Vector3f(0.16f, 0.32f, 0.66f);  // linear radiance
+  Eigen::Vector3f sky_horizon = Eigen::Vector3f(0.62f, 0.68f, 0.76f);  // linear radiance
+  Eigen::Vector3f sun_direction = Eigen::Vector3f(0.0f, -0.5f, 0.866f);  // unit, towards the sun
+  Eigen::Vector3f sun_color = Eigen::Vector3f(1.0f, 0.95f, 0.88f);  // irradiance scale
+  Eigen::Vector3f ambient = Eigen::Vector3f(0.30f, 0.33f, 0.38f);    // sky light scale
+  bool sun_disc = true;
+  float sun_angular_radius_rad = 0.0047f;  // the real sun: 0.27 deg
+  float haze_visual_range_m = 20000.0f;    // 2% contrast distance of the clear air
+  // Dust.
+  float epsilon = 1e-3f;  // optical depth below which a ray is not drawn; 1e-3 changes T by 0.1%,
+                          // a quarter of one 8-bit level
+  float phase_g = 0.5f;   // Henyey-Greenstein asymmetry; single-scatter g of mineral dust is ~0.7,
+                          // multiple scattering in thick clouds makes it more isotropic
+};
+
+}  // namespace brownout::render

@@ -1,0 +1,28 @@
+#include "render/resolve_pass.h"
+
+namespace brownout::render {
+
+ResolvePass::ResolvePass(const Gl& gl, const std::filesystem::path& shader_dir)
+    : gl_(gl), program_(gl, shader_dir, "fullscreen.vert", "resolve.frag") {
+  gl_.GenVertexArrays(1, &vao_);
+}
+
+ResolvePass::~ResolvePass() { gl_.DeleteVertexArrays(1, &vao_); }
+
+void ResolvePass::draw(GLuint scene_texture, GLuint accumulation_texture, bool encode_srgb) const {
+  program_.use();
+  program_.set("u_scene", 0);
+  program_.set("u_accumulation", 1);
+  program_.set("u_encode_srgb", encode_srgb ? 1 : 0);
+  gl_.ActiveTexture(GL_TEXTURE0);
+  gl_.BindTexture(GL_TEXTURE_2D, scene_texture);
+  gl_.ActiveTexture(GL_TEXTURE1);
+  gl_.BindTexture(GL_TEXTURE_2D, accumulation_texture);
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Disable(GL_BLEND);
+  gl_.BindVertexArray(vao_);
+  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+  gl_.ActiveTexture(GL_TEXTURE0);
+}
+
+}  // namespace brownout::render

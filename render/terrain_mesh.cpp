@@ -1,0 +1,99 @@
+#include "render/terrain_mesh.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <assimp/Importer.hpp>
+#include <cctype>
+#include <cmath>
+#include <string>
+#include <system_error>
+
+#include "physics/error.h"
+
+namespace brownout::render {
+
+UpAxis default_up_axis(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return (ext == ".gltf" || ext == ".glb") ? UpAxis::kY : UpAxis::kZ;
+}
+
+TerrainMesh load_terrain_mesh(const std::filesystem::path& path, const TerrainLoadOptions& options) {
+  const FileLoc loc{path.string(), 0};
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(loc, "", "mesh file does not exist");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(loc, "", "mesh path is not a regular file");
+
+  Assimp::Importer importer;
+  // Read without post-processing first: assimp's steps silently drop
+  // vertices with NaN coordinates, and a user must hear about those.
+  const aiScene* raw = importer.ReadFile(path.string(), 0);
+  if (raw == nullptr || raw->mNumMeshes == 0)
+    throw InputError(loc, "", std::string("cannot read mesh (") +
+                                  (raw ? "the file holds no mesh" : importer.GetErrorString()) +
+                                  ")");
+  for (unsigned m = 0; m < raw->mNumMeshes; ++m)
+    for (unsigned v = 0; v < raw->mMeshes[m]->mNumVertices; ++v) {
+      const aiVector3D p = raw->mMeshes[m]->mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        throw InputError(loc, "vertex " + std::to_string(v + 1),
+                         "coordinate is not finite (" + std::to_string(p.x) + ", " +
+                             std::to_string(p.y) + ", " + std::to_string(p.z) + ")");
+    }
+  // Then bake node transforms (glTF scenes place meshes by node), make
+  // triangles, and compute normals where the file has none.
+  const aiScene* scene = importer.ApplyPostProcessing(
+      aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_GenSmoothNormals |
+      aiProcess_JoinIdenticalVertices);
+  if (scene == nullptr)
+    throw InputError(loc, "", std::string("cannot process mesh (") + importer.GetErrorString() + ")");
+
+  TerrainMesh mesh;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* am = scene->mMeshes[m];
+    if (!(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+    // Colour: vertex colours, else the material's diffuse, else the default.
+    Eigen::Vector3f material_color = options.default_color;
+    if (scene->mMaterials && am->mMaterialIndex < scene->mNumMaterials) {
+      aiColor4D diffuse;
+      if (scene->mMaterials[am->mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) ==
+              AI_SUCCESS &&
+          !(diffuse.r == 0 && diffuse.g == 0 && diffuse.b == 0) &&
+          !(diffuse.r == 1 && diffuse.g == 1 && diffuse.b == 1))  // assimp's "no colour" default
+        material_color = {diffuse.r, diffuse.g, diffuse.b};
+    }
+    const auto base = std::uint32_t(mesh.positions.size());
+    for (unsigned v = 0; v < am->mNumVertices; ++v) {
+      const aiVector3D p = am->mVertices[v];
+      const aiVector3D n = am->mNormals ? am->mNormals[v] : aiVector3D(0, 0, 1);
+      // y-up files (glTF): world = (x, -z, y), a proper rotation.
+      if (options.up_axis == UpAxis::kY) {
+        mesh.positions.emplace_back(p.x, -p.z, p.y);
+        mesh.normals.emplace_back(n.x, -n.z, n.y);
+      } else {
+        mesh.positions.emplace_back(p.x, p.y, p.z);
+        mesh.normals.emplace_back(n.x, n.y, n.z);
+      }
+      if (!mesh.normals.back().allFinite() || mesh.normals.back().squaredNorm() == 0.0f)
+        mesh.normals.back() = Eigen::Vector3f::UnitZ();
+      if (am->mColors[0]) {
+        const aiColor4D c = am->mColors[0][v];
+        mesh.colors.emplace_back(c.r, c.g, c.b);
+      } else {
+        mesh.colors.push_back(material_color);
+      }
+    }
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      const aiFace& face = am->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      for (int k = 0; k < 3; ++k) mesh.indices.push_back(base + face.mIndices[k]);
+    }
+  }
+  if (mesh.triangle_count() == 0) throw InputError(loc, "", "mesh has no triangles");
+  return mesh;
+}
+
+}  // namespace brownout::render

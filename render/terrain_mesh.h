@@ -1,0 +1,39 @@
+#pragma once
+// A terrain mesh in the world frame (x east, y north, z up), read with
+// assimp from any format it knows (OBJ, glTF/GLB, PLY, ...).
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace brownout::render {
+
+enum class UpAxis { kZ, kY };
+
+struct TerrainMesh {
+  std::vector<Eigen::Vector3f> positions;  // world frame, m
+  std::vector<Eigen::Vector3f> normals;    // unit
+  std::vector<Eigen::Vector3f> colors;     // linear albedo 0..1
+  std::vector<std::uint32_t> indices;      // triangles
+
+  size_t triangle_count() const { return indices.size() / 3; }
+};
+
+struct TerrainLoadOptions {
+  // glTF's axes are y up by its specification; most terrain tools write z up.
+  UpAxis up_axis = UpAxis::kZ;
+  // Albedo where the file gives neither vertex colours nor a material colour.
+  Eigen::Vector3f default_color = Eigen::Vector3f(0.55f, 0.45f, 0.33f);
+};
+
+// The up axis a file of this extension has unless the scene says otherwise:
+// y for .gltf/.glb, z for the rest.
+UpAxis default_up_axis(const std::filesystem::path& path);
+
+// Reads and validates a mesh. Throws InputError naming the file when it is
+// missing, unreadable, not a mesh, has no triangles, or has a non-finite vertex.
+TerrainMesh load_terrain_mesh(const std::filesystem::path& path, const TerrainLoadOptions& options);
+
+}  // namespace brownout::render

@@ -1,0 +1,28 @@
+#pragma once
+// Terrain: the mesh, lit by sun and ambient light, with depth. Also writes
+// each pixel's distance along its view ray, which the dust pass clips to.
+
+#include <filesystem>
+
+#include "render/camera.h"
+#include "render/render_settings.h"
+#include "render/shader_program.h"
+#include "render/terrain_mesh.h"
+
+namespace brownout::render {
+
+class TerrainPass {
+ public:
+  TerrainPass(const Gl& gl, const std::filesystem::path& shader_dir, const TerrainMesh& mesh);
+  ~TerrainPass();
+  void draw(const Camera& camera, const RenderSettings& settings) const;
+
+ private:
+  const Gl& gl_;
+  ShaderProgram program_;
+  GLuint vao_ = 0;
+  GLuint buffers_[2] = {0, 0};
+  GLsizei index_count_ = 0;
+};
+
+}  // namespace brownout::render

@@ -1,0 +1,36 @@
+# Tests mirror the source tree: physics/, render/, tools/. All run through ctest.
+include(GoogleTest)
+
+add_library(brownout_test_support INTERFACE)
+target_include_directories(brownout_test_support INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(brownout_test_support INTERFACE
+  BROWNOUT_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BROWNOUT_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  BROWNOUT_PROGRAM="$<TARGET_FILE:brownout>")
+
+function(brownout_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE brownout_io brownout_test_support GTest::gtest_main)
+  # Each binary is one ctest test per gtest case; llvmpipe gets both cores.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
+endfunction()
+
+brownout_test(physics_tests
+  physics/obscuration_test.cpp
+  physics/attitude_test.cpp)
+brownout_test(render_tests
+  render/dust_pass_test.cpp
+  render/image_compare_test.cpp
+  render/shader_program_test.cpp
+  render/terrain_mesh_test.cpp)
+# Goldens have their own main: it takes --update-goldens.
+add_executable(golden_tests golden/golden_test.cpp)
+target_link_libraries(golden_tests PRIVATE brownout_io brownout_test_support GTest::gtest)
+gtest_discover_tests(golden_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
+brownout_test(tools_tests
+  tools/scene_file_test.cpp
+  tools/cluster_csv_test.cpp
+  tools/bad_input_test.cpp
+  tools/cli_test.cpp)
+add_dependencies(tools_tests brownout)

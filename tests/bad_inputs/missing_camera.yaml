@@ -1,0 +1,2 @@
+image: {width: 64, height: 36}
+lighting: lit

@@ -1,0 +1,9 @@
+# Golden: the default terrain, no dust; lit, sun low in the south-east.
+image: {width: 320, height: 180}
+camera:
+  position: [-150, -300, 40]
+  look_at: [0, 0, 0]
+  vertical_fov_deg: 50
+sun: {azimuth_deg: 135, elevation_deg: 25}
+terrain:
+  mesh: ../../assets/terrain/landing_zone.ply

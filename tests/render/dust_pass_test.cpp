@@ -1,0 +1,244 @@
+// The dust pass against the closed-form optical depth (DESIGN.md eqs. 3-5):
+// in unlit mode over black, a white cluster's pixel is 255 (1 - T), so the
+// transmittance can be read back from every pixel and compared with
+// physics/obscuration.h evaluated on the pixel's exact ray.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "physics/obscuration.h"
+#include "render_test_support.h"
+
+namespace brownout::render {
+namespace {
+
+using physics::Cluster;
+using testing::shared_context;
+using testing::shader_dir;
+
+// Tolerance of the tests: 2/255, as the issue sets. The float shader's error
+// is far smaller (A&S 7.1.26 is good to 1.5e-7; float b^2 and exp to ~1e-6),
+// so what remains is the 8-bit rounding of the output (<= 0.5 level).
+constexpr double kTolerance = 2.0;
+
+Cluster white_cluster(Eigen::Vector3d position, double sigma, double tau0) {
+  Cluster c;
+  c.position = position;
+  c.sigma = sigma;
+  c.diameter = 10e-6;
+  const double a = 0.5 * c.diameter;
+  c.count = tau0 * 2.0 * sigma * sigma / (physics::kExtinctionEfficiency * a * a);
+  c.color = Eigen::Vector3f::Ones();
+  return c;
+}
+
+// Expected 8-bit value of a white dust pixel over black for one pixel ray.
+double expected_level(const std::vector<Cluster>& clusters, const Eigen::Vector3d& eye,
+                      const Eigen::Vector3d& ray, double s_end) {
+  return 255.0 * (1.0 - physics::transmittance_along_segment(clusters, eye, ray, 0.0, s_end));
+}
+
+struct Comparison {  // NOLINT
+  double max_error = 0;     // over pixels that must be covered
+  int checked = 0;
+  int uncovered_beyond = 0;  // pixels past the cutoff that were not drawn
+};
+
+// Compares every pixel with the closed form. Pixels whose line optical depth
+// is below `epsilon` x 1.05 (the cutoff, with margin for float rounding) may
+// be left undrawn; all others must match.
+Comparison compare_all_pixels(const Image& image, const Camera& cam,
+                              const std::vector<Cluster>& clusters, double epsilon,
+                              double ground_z = -std::numeric_limits<double>::infinity()) {
+  Comparison cmp;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const Eigen::Vector3d d = cam.pixel_ray(x, y);
+      double s_end = std::numeric_limits<double>::infinity();
+      if (std::isfinite(ground_z) && d.z() < 0) s_end = (ground_z - cam.position.z()) / d.z();
+      double line_tau = 0;
+      for (const Cluster& c : clusters) {
+        const Eigen::Vector3d co = c.position - cam.position;
+        line_tau += physics::optical_depth_at_impact(c, co.cross(d).norm());
+      }
+      const double expected = expected_level(clusters, cam.position, d, s_end);
+      const double actual = image.pixel(x, y)[0];
+      if (line_tau < epsilon * 1.05) {
+        if (actual == 0) ++cmp.uncovered_beyond;
+        continue;
+      }
+      cmp.max_error = std::max(cmp.max_error, std::abs(actual - expected));
+      ++cmp.checked;
+    }
+  return cmp;
+}
+
+Image render(const Camera& cam, const std::vector<Cluster>& clusters, const RenderSettings& s,
+             const TerrainMesh* terrain = nullptr) {
+  FrameRenderer renderer(shared_context(), shader_dir(), cam.width, cam.height, terrain);
+  return renderer.render(cam, s, clusters);
+}
+
+// The pixel whose ray passes closest to impact parameter b of the cluster.
+std::pair<int, int> pixel_at_impact(const Camera& cam, const Cluster& c, double b) {
+  double best = 1e30;
+  std::pair<int, int> at{0, 0};
+  for (int y = 0; y < cam.height; ++y)
+    for (int x = 0; x < cam.width; ++x) {
+      const double bb = (c.position - cam.position).cross(cam.pixel_ray(x, y)).norm();
+      if (std::abs(bb - b) < best) {
+        best = std::abs(bb - b);
+        at = {x, y};
+      }
+    }
+  return at;
+}
+
+TEST(DustPass, DistantClusterMatchesClosedFormAtZeroOneTwoSigma) {
+  const Cluster c = white_cluster({0, 0, 10}, 5.0, 4.0);
+  Camera cam = look_at({0, -200, 10}, c.position);
+  cam.width = 160;
+  cam.height = 120;
+  cam.vertical_fov_rad = 0.2;
+  const std::vector<Cluster> clusters = {c};
+  const Image image = render(cam, clusters, testing::unlit_settings());
+  for (double b : {0.0, 5.0, 10.0}) {
+    const auto [x, y] = pixel_at_impact(cam, c, b);
+    const double expected =
+        expected_level(clusters, cam.position, cam.pixel_ray(x, y), std::numeric_limits<double>::infinity());
+    EXPECT_NEAR(image.pixel(x, y)[0], expected, kTolerance) << "b = " << b;
+  }
+  const Comparison cmp = compare_all_pixels(image, cam, clusters, 1e-3);
+  EXPECT_GT(cmp.checked, 1000);
+  EXPECT_LE(cmp.max_error, kTolerance);
+}
+
+TEST(DustPass, ObliqueRaysNearTheBillboardEdgeAreCovered) {
+  // Seen from 1.5 b_max, rays near the cone's edge meet the centroid plane
+  // well outside b_max: a quad of half-size b_max would miss them. A coarse
+  // epsilon makes the missed optical depth visible (tau ~ 0.1 at the edge).
+  const double epsilon = 0.05;
+  const Cluster c = white_cluster({3, 2, 8}, 2.0, 4.0);
+  const double b_max = physics::cutoff_impact_parameter(c, epsilon);
+  const Eigen::Vector3d view_dir = Eigen::Vector3d(0.3, 1, 0.2).normalized();
+  Camera cam = look_at(c.position - 1.5 * b_max * view_dir, c.position);
+  cam.width = 200;
+  cam.height = 200;
+  cam.vertical_fov_rad = 2.0;  // 115 deg: the whole cone (half-angle 41.8 deg) in view
+  const std::vector<Cluster> clusters = {c};
+  const Image image = render(cam, clusters, testing::unlit_settings(float(epsilon)));
+  const Comparison cmp = compare_all_pixels(image, cam, clusters, epsilon);
+  EXPECT_GT(cmp.checked, 10000);
+  EXPECT_LE(cmp.max_error, kTolerance);
+}
+
+TEST(DustPass, EyeAtCentreSeesHalfTheLineDepthEverywhere) {
+  const Cluster c = white_cluster({0, 0, 20}, 6.0, 3.0);
+  Camera cam = look_at(c.position, c.position + Eigen::Vector3d(1, 1, -0.2));
+  cam.width = 96;
+  cam.height = 64;
+  const std::vector<Cluster> clusters = {c};
+  const Image image = render(cam, clusters, testing::unlit_settings());
+  // Half space: tau = tau0 [Phi(inf) - Phi(0)] = tau0 / 2 on every ray.
+  const double expected = 255.0 * (1.0 - std::exp(-1.5));
+  for (int y = 0; y < cam.height; y += 7)
+    for (int x = 0; x < cam.width; x += 5)
+      EXPECT_NEAR(image.pixel(x, y)[0], expected, kTolerance) << x << "," << y;
+}
+
+TEST(DustPass, EyeInsideOffCentreMatchesPhiFactor) {
+  const Cluster c = white_cluster({0, 0, 20}, 6.0, 3.0);
+  Camera cam = look_at(c.position + Eigen::Vector3d(4, -3, 2), c.position + Eigen::Vector3d(0, 10, 0));
+  cam.width = 128;
+  cam.height = 96;
+  cam.vertical_fov_rad = 1.6;
+  const std::vector<Cluster> clusters = {c};
+  const Image image = render(cam, clusters, testing::unlit_settings());
+  const Comparison cmp = compare_all_pixels(image, cam, clusters, 1e-3);
+  EXPECT_EQ(cmp.checked, cam.width * cam.height);
+  EXPECT_LE(cmp.max_error, kTolerance);
+}
+
+TEST(DustPass, ClusterOnTheGroundIsHalfHidden) {
+  const Cluster c = white_cluster({0, 0, 0}, 4.0, 3.0);
+  const TerrainMesh ground = testing::flat_ground(500, 0.0, Eigen::Vector3f::Zero());
+  Camera cam = look_at({0, -60, 25}, c.position);
+  cam.width = 160;
+  cam.height = 120;
+  cam.vertical_fov_rad = 0.5;
+  const std::vector<Cluster> clusters = {c};
+  const Image image = render(cam, clusters, testing::unlit_settings(), &ground);
+  // The ray through the centroid ends on the ground right there: it sees
+  // Phi(0) - Phi(-s/sigma) ~ 1/2 of its line optical depth. A pixel's ray
+  // misses the centroid by up to half a pixel (0.14 m across, 0.3 m along
+  // the ground here), so the visible share lies within 0.5 +- 0.05.
+  const auto [x, y] = pixel_at_impact(cam, c, 0.0);
+  const double visible_tau = -std::log(1.0 - image.pixel(x, y)[0] / 255.0);
+  EXPECT_NEAR(visible_tau / 3.0, 0.5, 0.05);
+  const Comparison cmp = compare_all_pixels(image, cam, clusters, 1e-3, 0.0);
+  EXPECT_GT(cmp.checked, 5000);
+  EXPECT_LE(cmp.max_error, kTolerance);
+}
+
+TEST(DustPass, OverlappingClustersMultiplyInEitherOrder) {
+  const Cluster a = white_cluster({0, 0, 10}, 5.0, 1.5);
+  Cluster b = white_cluster({3, 4, 11}, 3.0, 2.0);
+  Camera cam = look_at({0, -80, 10}, {1.5, 2, 10.5});
+  cam.width = 160;
+  cam.height = 120;
+  cam.vertical_fov_rad = 0.5;
+  const RenderSettings s = testing::unlit_settings();
+  const Image ab = render(cam, {a, b}, s), ba = render(cam, {b, a}, s);
+  const Image only_a = render(cam, {a}, s), only_b = render(cam, {b}, s);
+  double worst = 0;
+  for (int y = 0; y < cam.height; ++y)
+    for (int x = 0; x < cam.width; ++x) {
+      const double t_a = 1.0 - only_a.pixel(x, y)[0] / 255.0;
+      const double t_b = 1.0 - only_b.pixel(x, y)[0] / 255.0;
+      const double product = 255.0 * (1.0 - t_a * t_b);
+      worst = std::max(worst, std::abs(ab.pixel(x, y)[0] - product));
+      EXPECT_EQ(ab.pixel(x, y)[0], ba.pixel(x, y)[0]);
+    }
+  // Each single-cluster read-back carries up to half a level of rounding.
+  EXPECT_LE(worst, kTolerance);
+  EXPECT_LE(compare_all_pixels(ab, cam, {a, b}, 1e-3).max_error, kTolerance);
+}
+
+TEST(DustPass, ColouredDustOverBackgroundIsLinearMix) {
+  // pixel = background T + dust colour (1 - T), exactly, in linear 8-bit.
+  Cluster c = white_cluster({0, 0, 0}, 5.0, 1.0);
+  c.color = {1.0f, 0.5f, 0.0f};
+  Camera cam = look_at({0, -100, 0}, c.position);
+  cam.width = 64;
+  cam.height = 64;
+  cam.vertical_fov_rad = 0.05;
+  RenderSettings s = testing::unlit_settings();
+  s.background = {0.0f, 0.2f, 1.0f};
+  const Image image = render(cam, {c}, s);
+  const double t = physics::transmittance_along_segment(std::vector<Cluster>{c}, cam.position,
+                                                        cam.pixel_ray(32, 32), 0.0,
+                                                        std::numeric_limits<double>::infinity());
+  const std::uint8_t* p = image.pixel(32, 32);
+  EXPECT_NEAR(p[0], 255 * (0.0 * t + 1.0 * (1 - t)), kTolerance);
+  EXPECT_NEAR(p[1], 255 * (0.2 * t + 0.5 * (1 - t)), kTolerance);
+  EXPECT_NEAR(p[2], 255 * (1.0 * t + 0.0 * (1 - t)), kTolerance);
+}
+
+TEST(DustPass, FaintClustersAreSkippedAndBehindTheEyeInvisible) {
+  const Cluster faint = white_cluster({0, 0, 10}, 5.0, 1e-4);
+  const Cluster behind = white_cluster({0, -300, 10}, 5.0, 4.0);
+  Camera cam = look_at({0, -100, 10}, {0, 0, 10});
+  cam.width = 64;
+  cam.height = 48;
+  FrameRenderer renderer(shared_context(), shader_dir(), cam.width, cam.height, nullptr);
+  const Image image = renderer.render(cam, testing::unlit_settings(), std::vector<Cluster>{faint, behind});
+  EXPECT_EQ(renderer.last_dust_stats().skipped, 1u);
+  EXPECT_EQ(renderer.last_dust_stats().drawn, 1u);
+  for (int y = 0; y < cam.height; ++y)
+    for (int x = 0; x < cam.width; ++x) ASSERT_EQ(image.pixel(x, y)[0], 0);
+}
+
+}  // namespace
+}  // namespace brownout::render

@@ -1,0 +1,95 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "render/png_writer.h"
+#include "run_program.h"
+
+namespace brownout {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_brownout;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path p = fs::path(BROWNOUT_TEST_BINARY_DIR) / "cli-out" / name;
+  fs::remove_all(p);
+  return p;
+}
+
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Cli, HelpListsCommands) {
+  const auto r = run_brownout("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("render SCENE"), std::string::npos);
+  EXPECT_NE(r.output.find("diff A.png B.png"), std::string::npos);
+  EXPECT_EQ(run_brownout("render --help").exit_code, 0);
+  EXPECT_EQ(run_brownout("diff --help").exit_code, 0);
+  EXPECT_EQ(run_brownout("fly").exit_code, 2);
+}
+
+TEST(Cli, RenderWritesEveryFrameAndNoTemporaries) {
+  const fs::path out = fresh_dir("all");
+  const auto r = run_brownout("render tests/data/valid_scene.yaml --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"frame_000000.png", "frame_000001.png",
+                                             "frame_000002.png"}));
+  const render::Image image = render::read_png(out / "frame_000001.png");
+  EXPECT_EQ(image.width, 64);
+  EXPECT_EQ(image.height, 36);
+}
+
+TEST(Cli, FramesRangeAndSizeOverride) {
+  const fs::path out = fresh_dir("range");
+  const auto r = run_brownout("render tests/data/valid_scene.yaml --frames 1:2 --width 40 --height 30 --out " +
+                              out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(out / "frame_000000.png"));
+  ASSERT_TRUE(fs::exists(out / "frame_000001.png"));
+  EXPECT_FALSE(fs::exists(out / "frame_000002.png"));
+  EXPECT_EQ(render::read_png(out / "frame_000001.png").width, 40);
+}
+
+TEST(Cli, TwoRunsGiveBitIdenticalPngs) {
+  const fs::path a = fresh_dir("det_a"), b = fresh_dir("det_b");
+  ASSERT_EQ(run_brownout("render tests/golden/terrain_cloud.yaml --quiet --out " + a.string()).exit_code, 0);
+  ASSERT_EQ(run_brownout("render tests/golden/terrain_cloud.yaml --quiet --out " + b.string()).exit_code, 0);
+  EXPECT_EQ(bytes(a / "frame_000000.png"), bytes(b / "frame_000000.png"));
+}
+
+TEST(Cli, EglBackendRenders) {
+  const fs::path out = fresh_dir("egl");
+  const auto r = run_brownout("render tests/data/valid_scene.yaml --gl egl --frames 0:1 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "frame_000000.png"));
+}
+
+TEST(Cli, DiffExitCodes) {
+  const fs::path out = fresh_dir("diff");
+  ASSERT_EQ(run_brownout("render tests/data/valid_scene.yaml --frames 0:1 --out " + out.string()).exit_code, 0);
+  const fs::path frame = out / "frame_000000.png";
+  EXPECT_EQ(run_brownout("diff " + frame.string() + " " + frame.string()).exit_code, 0);
+  // A frame of another scene differs far beyond tolerance: exit 1, diff image written.
+  render::Image other = render::read_png(frame);
+  for (size_t i = 0; i < other.rgba.size(); i += 4) other.rgba[i] = 255 - other.rgba[i];
+  render::write_png_atomic(out / "other.png", other);
+  const auto r = run_brownout("diff " + frame.string() + " " + (out / "other.png").string() +
+                              " --diff-out " + (out / "d.png").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("FAIL"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "d.png"));
+}
+
+}  // namespace
+}  // namespace brownout

@@ -1,0 +1,28 @@
+# Input layer (scene files, CSV tables) shared by the program, tests and fuzzers.
+add_library(brownout_io
+  cli_args.cpp
+  cluster_csv.cpp
+  csv_table.cpp
+  output_folder.cpp
+  render_job.cpp
+  scene_file.cpp
+  yaml_reader.cpp
+)
+target_include_directories(brownout_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(brownout_io PUBLIC brownout_render brownout_physics yaml-cpp)
+
+# The command-line program, at build/brownout.
+add_executable(brownout
+  main.cpp
+  command_diff.cpp
+  command_render.cpp
+)
+target_link_libraries(brownout PRIVATE brownout_io)
+set_target_properties(brownout PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Generator of the default landing-zone terrain (assets/terrain/).
+add_executable(make_terrain make_terrain.cpp)
+target_link_libraries(make_terrain PRIVATE Eigen3::Eigen)
+
+# Generator of the stand-in cloud the demo and test scenes draw.
+add_executable(make_demo_cloud make_demo_cloud.cpp)

@@ -1,0 +1,99 @@
+// brownout render SCENE --out DIR [--frames A:B] [--width W] [--height H]
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+
+#include "physics/error.h"
+#include "render/png_writer.h"
+#include "tools/cli_args.h"
+#include "tools/commands.h"
+#include "tools/output_folder.h"
+#include "tools/render_job.h"
+
+namespace brownout::tools {
+namespace {
+
+const char* kHelp = R"(usage: brownout render SCENE --out DIR [options]
+
+Renders the frames of SCENE to DIR/frame_NNNNNN.png.
+
+options:
+  --out DIR          output folder (created if missing)
+  --frames A:B       render frames A to B-1 only (default: all the scene's frames)
+  --width W          override the scene's image width (pixels)
+  --height H         override the scene's image height (pixels)
+  --gl osmesa|egl    OpenGL backend (default osmesa; egl for Mesa >= 25.1)
+  --shaders DIR      folder of the GLSL sources (default: the source tree's shaders/)
+  --quiet            print nothing but errors
+)";
+
+struct FrameRange {
+  int first, last;  // [first, last)
+};
+
+FrameRange parse_frames(const std::string& text, int count) {
+  const auto colon = text.find(':');
+  auto number = [&](const std::string& s, int* out) {
+    const char* end = s.data() + s.size();
+    auto [p, e] = std::from_chars(s.data(), end, *out);
+    return !s.empty() && e == std::errc() && p == end;
+  };
+  FrameRange r{0, count};
+  if (colon == std::string::npos || !number(text.substr(0, colon), &r.first) ||
+      !number(text.substr(colon + 1), &r.last))
+    throw InputError("command line: --frames: must be A:B with whole numbers (got '" + text + "')");
+  if (r.first < 0 || r.first >= r.last || r.last > count)
+    throw InputError("command line: --frames: " + text + " is not within the scene's " +
+                     std::to_string(count) + " frames (0 <= A < B <= " + std::to_string(count) +
+                     ")");
+  return r;
+}
+
+}  // namespace
+
+int command_render(int argc, char** argv) {
+  const CliArgs args =
+      parse_cli(argc, argv, 2, {"--out", "--frames", "--width", "--height", "--gl", "--shaders"},
+                {"--help", "--quiet"}, "render");
+  if (args.flag("--help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  if (args.positional.size() != 1)
+    throw InputError("command line: render takes one SCENE file (see brownout render --help)");
+  const auto out = args.option("--out");
+  if (!out) throw InputError("command line: --out: required (see brownout render --help)");
+  render::GlBackend backend = render::GlBackend::kOsmesa;
+  if (const auto gl = args.option("--gl"); gl && !render::parse_gl_backend(*gl, &backend))
+    throw InputError("command line: --gl: must be osmesa or egl (got '" + *gl + "')");
+
+  // Validate everything before the first pixel: scene, sizes, frames, folder.
+  Scene scene = load_scene(args.positional[0]);
+  const long width = args.integer_option("--width", 1, kMaxImageSide).value_or(scene.camera.width);
+  const long height =
+      args.integer_option("--height", 1, kMaxImageSide).value_or(scene.camera.height);
+  validate_image_size(width, height, {"command line", 0}, "--width/--height");
+  scene.camera.width = int(width);
+  scene.camera.height = int(height);
+  const FrameRange frames = args.option("--frames")
+                                ? parse_frames(*args.option("--frames"), scene.frame_count)
+                                : FrameRange{0, scene.frame_count};
+  const std::filesystem::path shader_dir = resolve_shader_dir(args.option("--shaders").value_or(""));
+  // The mesh is read (and the context made) before the folder is created,
+  // so a bad mesh leaves nothing behind.
+  RenderJob job(scene, backend, shader_dir);
+  prepare_output_folder(*out, "--out");
+  const bool quiet = args.flag("--quiet");
+  for (int k = frames.first; k < frames.last; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.png", k);
+    render::write_png_atomic(std::filesystem::path(*out) / name, job.render_frame(k));
+  }
+  if (!quiet)
+    std::cout << "rendered " << (frames.last - frames.first) << " frame(s) of "
+              << scene.file.string() << " to " << *out << " (" << width << "x" << height << ", "
+              << job.context().renderer() << ")\n";
+  return 0;
+}
+
+}  // namespace brownout::tools

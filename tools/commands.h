@@ -1,0 +1,10 @@
+#pragma once
+// The subcommands of the brownout program. Each returns the exit code
+// (docs/errors.md) and throws InputError / SystemError for main to map.
+
+namespace brownout::tools {
+
+int command_render(int argc, char** argv);
+int command_diff(int argc, char** argv);
+
+}  // namespace brownout::tools

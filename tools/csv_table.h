@@ -1,0 +1,43 @@
+#pragma once
+// A numeric CSV table with a header row. Every cell is a finite number;
+// errors name the file, the line, the row and the column.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "physics/error.h"
+
+namespace brownout::tools {
+
+class CsvTable {
+ public:
+  // Reads `path`. `required` columns must all be present; `optional` ones
+  // may be; any other column is an error. Blank lines are skipped.
+  static CsvTable read(const std::filesystem::path& path, const std::vector<std::string>& required,
+                       const std::vector<std::string>& optional = {});
+  // The same from text already in memory (fuzzing, tests); `file` labels errors.
+  static CsvTable parse(const std::string& text, const std::string& file,
+                        const std::vector<std::string>& required,
+                        const std::vector<std::string>& optional = {});
+
+  size_t rows() const { return values_.size(); }
+  const std::string& file() const { return file_; }
+  int header_line() const { return header_line_; }
+  bool has_column(const std::string& name) const { return column_index(name) >= 0; }
+  // Value at data row `row` (0-based) of column `name` (must exist).
+  double at(size_t row, const std::string& name) const;
+  // Location of a data row, and an error there naming the column.
+  FileLoc loc(size_t row) const { return {file_, lines_[row]}; }
+  [[noreturn]] void fail(size_t row, const std::string& column, const std::string& what) const;
+
+ private:
+  int column_index(const std::string& name) const;
+  std::string file_;
+  std::vector<std::string> columns_;
+  std::vector<std::vector<double>> values_;
+  std::vector<int> lines_;  // 1-based line of each data row
+  int header_line_ = 0;
+};
+
+}  // namespace brownout::tools

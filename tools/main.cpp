@@ -1,0 +1,47 @@
+// The brownout command-line program. Errors are caught once here and mapped
+// to exit codes (docs/errors.md): 0 ok, 1 comparison failed, 2 bad input,
+// 3 internal or system error.
+#include <cstring>
+#include <iostream>
+
+#include "physics/error.h"
+#include "tools/commands.h"
+
+namespace {
+
+const char* kHelp = R"(brownout: a physics-based helicopter brownout simulator and renderer
+
+usage: brownout COMMAND [options]     (brownout COMMAND --help for each)
+
+commands:
+  render SCENE --out DIR   render a scene's frames to PNG
+  diff A.png B.png         compare two images with the golden-image metric
+
+exit codes: 0 ok, 1 comparison failed, 2 bad input, 3 internal error
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace brownout;
+  try {
+    if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
+      std::cout << kHelp;
+      return argc < 2 ? 2 : 0;
+    }
+    const std::string command = argv[1];
+    if (command == "render") return tools::command_render(argc, argv);
+    if (command == "diff") return tools::command_diff(argc, argv);
+    std::cerr << "brownout: unknown command '" << command << "' (see brownout --help)\n";
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << "brownout: error: " << e.what() << "\n";
+    return 2;
+  } catch (const SystemError& e) {
+    std::cerr << "brownout: system error: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "brownout: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,136 @@
+// Generates the default landing-zone terrain: 2 km x 2 km around the
+// origin, a flat landing pad of 60 m radius at the centre, low dunes
+// elsewhere. Deterministic (own hash noise, no <random> distributions, whose
+// output differs between standard libraries). Writes binary PLY with linear
+// vertex albedo, z up, x east, y north, metres.
+//
+// usage: make_terrain OUT.ply [--seed N] [--size M] [--spacing M]
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace {
+
+// Integer hash (a variant of Wang's) to [0, 1): lattice values for noise.
+double lattice(int ix, int iy, std::uint32_t seed) {
+  std::uint32_t h = std::uint32_t(ix) * 0x8da6b343u ^ std::uint32_t(iy) * 0xd8163841u ^ seed * 0xcb1ab31fu;
+  h = (h ^ (h >> 16)) * 0x7feb352du;
+  h = (h ^ (h >> 15)) * 0x846ca68bu;
+  h ^= h >> 16;
+  return double(h) / 4294967296.0;
+}
+
+// Smooth value noise in [-1, 1] with cell size `cell` metres.
+double value_noise(double x, double y, double cell, std::uint32_t seed) {
+  const double fx = x / cell, fy = y / cell;
+  const int ix = int(std::floor(fx)), iy = int(std::floor(fy));
+  const double tx = fx - ix, ty = fy - iy;
+  auto fade = [](double t) { return t * t * (3.0 - 2.0 * t); };
+  const double a = lattice(ix, iy, seed), b = lattice(ix + 1, iy, seed);
+  const double c = lattice(ix, iy + 1, seed), d = lattice(ix + 1, iy + 1, seed);
+  const double u = fade(tx), v = fade(ty);
+  return 2.0 * ((a * (1 - u) + b * u) * (1 - v) + (c * (1 - u) + d * u) * v) - 1.0;
+}
+
+// Transverse dunes: crests across a wind from the west-south-west, a gentle
+// windward slope and a steeper lee (an asymmetric profile), meandering crest
+// lines, heights of a few metres. Typical of the low dune fields around
+// desert landing zones.
+double dune_height(double x, double y, std::uint32_t seed) {
+  const double wind = 0.35;  // rad: wind direction off east
+  const double along = x * std::cos(wind) + y * std::sin(wind);
+  const double across = -x * std::sin(wind) + y * std::cos(wind);
+  const double wavelength = 160.0;
+  const double meander = 40.0 * value_noise(across, along, 300.0, seed);
+  double phase = (along + meander) / wavelength;
+  phase -= std::floor(phase);
+  // Asymmetric profile: a long windward rise over 78% of the wavelength and
+  // a short lee face (about 3:1 in slope, as in transverse dunes).
+  const double profile = phase < 0.78 ? phase / 0.78 : (1.0 - phase) / 0.22;
+  const double shaped = profile * profile * (3.0 - 2.0 * profile);
+  const double amplitude = 6.0 + 3.0 * value_noise(x, y, 500.0, seed + 1);
+  const double ripples = 0.8 * value_noise(x, y, 45.0, seed + 2) + 0.3 * value_noise(x, y, 15.0, seed + 3);
+  return amplitude * shaped + ripples;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: make_terrain OUT.ply [--seed N] [--size M] [--spacing M]\n");
+    return 2;
+  }
+  std::uint32_t seed = 20261213;
+  double size = 2000.0, spacing = 10.0;
+  for (int i = 2; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--seed")) seed = std::uint32_t(std::stoul(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--size")) size = std::stod(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--spacing")) spacing = std::stod(argv[i + 1]);
+    else {
+      std::fprintf(stderr, "make_terrain: unknown option %s\n", argv[i]);
+      return 2;
+    }
+  }
+  const int n = int(std::lround(size / spacing)) + 1;
+  const double half = 0.5 * size;
+  const double pad_radius = 60.0, blend = 80.0;  // flat pad, then a blend into the dunes
+
+  struct Vertex {
+    float x, y, z;
+    std::uint8_t r, g, b;
+  };
+  std::vector<Vertex> vertices;
+  vertices.reserve(size_t(n) * n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = -half + i * spacing, y = -half + j * spacing;
+      const double r = std::hypot(x, y);
+      const double w = std::clamp((r - pad_radius) / blend, 0.0, 1.0);
+      const double z = w * w * (3.0 - 2.0 * w) * dune_height(x, y, seed);
+      // Linear albedo: sand (sRGB 194,178,128 ~ linear 0.54,0.45,0.22),
+      // varied a little; the compacted pad darker and greyer.
+      const double tint = 0.06 * value_noise(x, y, 60.0, seed + 4);
+      double cr = 0.52 + tint, cg = 0.43 + tint * 0.9, cb = 0.24 + tint * 0.6;
+      if (r < pad_radius) {
+        cr = 0.40;
+        cg = 0.35;
+        cb = 0.28;
+      }
+      auto byte = [](double v) { return std::uint8_t(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
+      vertices.push_back({float(x), float(y), float(z), byte(cr), byte(cg), byte(cb)});
+    }
+
+  FILE* out = std::fopen(argv[1], "wb");
+  if (!out) {
+    std::fprintf(stderr, "make_terrain: cannot write %s\n", argv[1]);
+    return 2;
+  }
+  const long faces = 2L * (n - 1) * (n - 1);
+  std::fprintf(out,
+               "ply\nformat binary_little_endian 1.0\ncomment brownout landing zone, seed %u\n"
+               "element vertex %zu\nproperty float x\nproperty float y\nproperty float z\n"
+               "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+               "element face %ld\nproperty list uchar int vertex_indices\nend_header\n",
+               seed, vertices.size(), faces);
+  for (const Vertex& v : vertices) {
+    std::fwrite(&v.x, 4, 3, out);
+    std::fwrite(&v.r, 1, 3, out);
+  }
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const std::int32_t a = j * n + i, b = a + 1, c = a + n, d = c + 1;
+      const std::uint8_t three = 3;
+      const std::int32_t t1[3] = {a, b, d}, t2[3] = {a, d, c};  // counter-clockwise from above
+      std::fwrite(&three, 1, 1, out);
+      std::fwrite(t1, 4, 3, out);
+      std::fwrite(&three, 1, 1, out);
+      std::fwrite(t2, 4, 3, out);
+    }
+  std::fclose(out);
+  std::printf("wrote %s: %d x %d vertices, %ld triangles\n", argv[1], n, n, faces);
+  return 0;
+}

@@ -1,0 +1,51 @@
+#pragma once
+// A scene as the program runs it: validated, immutable values built once
+// from the scene file (docs/scene-format.md).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "physics/cluster.h"
+#include "physics/error.h"
+#include "render/camera.h"
+#include "render/render_settings.h"
+#include "render/terrain_mesh.h"
+
+namespace brownout::tools {
+
+struct TerrainSpec {
+  std::filesystem::path mesh;  // resolved against the scene file's folder
+  FileLoc mesh_loc;            // where the scene names it, for errors in the mesh
+  render::TerrainLoadOptions options;
+};
+
+struct Scene {
+  std::filesystem::path file;          // the scene file itself
+  int frame_count = 1;                 // frames in the scene
+  double fps = 30.0;                   // frames per second, 1/s
+  render::Camera camera;               // includes the image size
+  render::RenderSettings settings;     // lighting and dust drawing
+  std::optional<TerrainSpec> terrain;  // none: sky and dust only
+  std::vector<physics::Cluster> clusters;  // from dust.clusters, if given
+};
+
+// Largest image side and pixel count the renderer accepts; beyond this the
+// render targets alone would need gigabytes (about 44 bytes a pixel).
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr long long kMaxImagePixels = 8192LL * 8192LL;
+inline constexpr long long kBytesPerPixel = 44;
+
+// Parses and validates a scene file, reads its cluster CSV. Throws
+// InputError naming the file, line and key.
+Scene load_scene(const std::filesystem::path& file);
+// The same from text in memory (fuzzing); relative paths resolve against `dir`.
+Scene parse_scene(const std::string& text, const std::string& file_label,
+                  const std::filesystem::path& dir);
+
+// Checks an image size (from the scene or the command line) against the
+// limits above; `where` labels the error.
+void validate_image_size(long width, long height, const FileLoc& where, const std::string& key);
+
+}  // namespace brownout::tools

@@ -1,0 +1,205 @@
+#include "tools/yaml_reader.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace brownout::tools {
+namespace {
+
+int line_of(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+
+}  // namespace
+
+std::string format_number(double value) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", value);
+  return buf;
+}
+
+YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+  if (!node_.IsMap())
+    throw InputError({file_, line_of(node_)}, path_.empty() ? "document" : path_,
+                     "must be a mapping of keys to values");
+}
+
+YAML::Node YamlMap::load_file(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw InputError({file.string(), 0}, "",
+                     std::filesystem::exists(file, ec) ? "not a regular file" : "file not found");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError({file.string(), 0}, "", "cannot open for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_text(text.str(), file.string());
+}
+
+YAML::Node YamlMap::parse_text(const std::string& text, const std::string& label) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError({label, e.mark.line >= 0 ? e.mark.line + 1 : 0}, "",
+                     "YAML syntax error: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw InputError({label, 0}, "", "the file is empty");
+  return root;
+}
+
+std::string YamlMap::name(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+FileLoc YamlMap::loc(const std::string& key) const {
+  const YAML::Node value = node_[key];
+  return {file_, value ? line_of(value) : line_of(node_)};
+}
+
+void YamlMap::fail(const std::string& key, const std::string& what) const {
+  throw InputError(loc(key), name(key), what);
+}
+
+bool YamlMap::has(const std::string& key) const { return bool(node_[key]); }
+
+std::optional<YAML::Node> YamlMap::find(const std::string& key) {
+  used_.insert(key);
+  YAML::Node found = node_[key];
+  if (!found || found.IsNull()) return std::nullopt;
+  return found;
+}
+
+double YamlMap::number(const std::string& key, std::optional<double> fallback) {
+  const std::optional<YAML::Node> n = find(key);
+  if (!n) {
+    if (fallback) return *fallback;
+    fail(key, "required key is missing");
+  }
+  double v = 0.0;
+  if (!n->IsScalar() || !YAML::convert<double>::decode(*n, v))
+    fail(key, "must be a number (got " + (n->IsScalar() ? "'" + n->Scalar() + "'" : "a list or mapping") + ")");
+  if (!std::isfinite(v)) fail(key, "must be finite (got " + n->Scalar() + ")");
+  return v;
+}
+
+double YamlMap::length_m(const std::string& key, std::optional<double> fallback) {
+  const std::optional<YAML::Node> n = find(key);
+  if (!n) {
+    if (fallback) return *fallback;
+    fail(key, "required key is missing");
+  }
+  if (!n->IsScalar()) fail(key, "must be a length such as 12 or \"40 ft\"");
+  const std::string text = n->Scalar();
+  double value = 0.0;
+  char unit[8] = {0};
+  int consumed = 0;
+  if (std::sscanf(text.c_str(), "%lf%n", &value, &consumed) != 1)
+    fail(key, "must be a length such as 12 or \"40 ft\" (got '" + text + "')");
+  const std::string rest = text.substr(size_t(consumed));
+  double scale = 1.0;
+  if (std::sscanf(rest.c_str(), " %7s", unit) == 1) {
+    const std::string u = unit;
+    if (u == "m") scale = 1.0;
+    else if (u == "ft") scale = 0.3048;  // international foot, exact
+    else if (u == "km") scale = 1000.0;
+    else fail(key, "unknown length unit '" + u + "' (use m, km or ft)");
+    char extra[2];
+    if (std::sscanf(rest.c_str(), " %*s %1s", extra) == 1)
+      fail(key, "must be a length such as 12 or \"40 ft\" (got '" + text + "')");
+  }
+  if (!std::isfinite(value)) fail(key, "must be finite (got " + text + ")");
+  return value * scale;
+}
+
+long YamlMap::integer(const std::string& key, std::optional<long> fallback) {
+  const std::optional<YAML::Node> n = find(key);
+  if (!n) {
+    if (fallback) return *fallback;
+    fail(key, "required key is missing");
+  }
+  long v = 0;
+  if (!n->IsScalar() || !YAML::convert<long>::decode(*n, v))
+    fail(key, "must be a whole number (got " + (n->IsScalar() ? "'" + n->Scalar() + "'" : "a list or mapping") + ")");
+  return v;
+}
+
+bool YamlMap::boolean(const std::string& key, std::optional<bool> fallback) {
+  const std::optional<YAML::Node> n = find(key);
+  if (!n) {
+    if (fallback) return *fallback;
+    fail(key, "required key is missing");
+  }
+  bool v = false;
+  if (!n->IsScalar() || !YAML::convert<bool>::decode(*n, v))
+    fail(key, "must be true or false");
+  return v;
+}
+
+std::string YamlMap::string(const std::string& key, std::optional<std::string> fallback) {
+  const std::optional<YAML::Node> n = find(key);
+  if (!n) {
+    if (fallback) return *fallback;
+    fail(key, "required key is missing");
+  }
+  if (!n->IsScalar()) fail(key, "must be a string");
+  return n->Scalar();
+}
+
+Eigen::Vector3d YamlMap::vector3(const std::string& key, std::optional<Eigen::Vector3d> fallback) {
+  const std::optional<YAML::Node> n = find(key);
+  if (!n) {
+    if (fallback) return *fallback;
+    fail(key, "required key is missing");
+  }
+  if (!n->IsSequence() || n->size() != 3) fail(key, "must be a list of three numbers [x, y, z]");
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    const YAML::Node e = (*n)[i];
+    if (!e.IsScalar() || !YAML::convert<double>::decode(e, v[i]))
+      fail(key, "element " + std::to_string(i + 1) + " must be a number");
+    if (!std::isfinite(v[i])) fail(key, "element " + std::to_string(i + 1) + " must be finite");
+  }
+  return v;
+}
+
+Eigen::Vector3f YamlMap::color(const std::string& key, std::optional<Eigen::Vector3f> fallback) {
+  if (!has(key) && fallback) {
+    used_.insert(key);
+    return *fallback;
+  }
+  const Eigen::Vector3d v = vector3(key);
+  for (int i = 0; i < 3; ++i)
+    if (v[i] < 0.0 || v[i] > 1.0)
+      fail(key, "colour components must be in [0, 1] (got " + format_number(v[i]) + ")");
+  return v.cast<float>();
+}
+
+YamlMap YamlMap::map(const std::string& key) {
+  used_.insert(key);
+  const YAML::Node n = node_[key];
+  if (!n) fail(key, "required section is missing");
+  if (!n.IsMap()) fail(key, "must be a mapping of keys to values");
+  return YamlMap(n, file_, name(key));
+}
+
+void YamlMap::finish() const {
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (!used_.count(key))
+      throw InputError({file_, line_of(kv.first)}, name(key), "unknown key");
+  }
+}
+
+void YamlMap::require_positive(const std::string& key, double value) const {
+  if (!(value > 0.0)) fail(key, "must be > 0 (got " + format_number(value) + ")");
+}
+
+void YamlMap::require_range(const std::string& key, double value, double lo, double hi) const {
+  if (!(value >= lo && value <= hi))
+    fail(key, "must be in [" + format_number(lo) + ", " + format_number(hi) + "] (got " +
+                  format_number(value) + ")");
+}
+
+}  // namespace brownout::tools

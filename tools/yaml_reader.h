@@ -1,0 +1,71 @@
+#pragma once
+// Typed, located access to a YAML mapping. Every value read carries its
+// file and line into error messages ("scene.yaml:12: camera.near: must be
+// > 0 (got -1)"), and keys nobody asked for are reported as unknown.
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "physics/error.h"
+
+namespace brownout::tools {
+
+class YamlMap {
+ public:
+  // `path` is the dotted key of this mapping ("" for the document root).
+  YamlMap(const YAML::Node& node, std::string file, std::string path);
+
+  // Loads a document; throws InputError on syntax errors, an empty file or
+  // a document that is not a mapping.
+  static YAML::Node load_file(const std::filesystem::path& file);
+  // The same for text in memory; `label` names it in errors.
+  static YAML::Node parse_text(const std::string& text, const std::string& label);
+
+  bool has(const std::string& key) const;
+  // Each getter throws InputError when the key is missing (no default given),
+  // of the wrong type, or not finite.
+  double number(const std::string& key, std::optional<double> fallback = std::nullopt);
+  // A number with an optional unit suffix: "12", 12, "12 m" or "40 ft".
+  double length_m(const std::string& key, std::optional<double> fallback = std::nullopt);
+  long integer(const std::string& key, std::optional<long> fallback = std::nullopt);
+  bool boolean(const std::string& key, std::optional<bool> fallback = std::nullopt);
+  std::string string(const std::string& key, std::optional<std::string> fallback = std::nullopt);
+  Eigen::Vector3d vector3(const std::string& key,
+                          std::optional<Eigen::Vector3d> fallback = std::nullopt);
+  // Three numbers in [0, 1].
+  Eigen::Vector3f color(const std::string& key,
+                        std::optional<Eigen::Vector3f> fallback = std::nullopt);
+  // A nested mapping (must be a mapping).
+  YamlMap map(const std::string& key);
+
+  // Throws for the first key of this mapping that no getter asked for.
+  void finish() const;
+
+  // Location and dotted name of a key, for checks done by the caller.
+  FileLoc loc(const std::string& key) const;
+  std::string name(const std::string& key) const;
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  // Range checks that name the key and the value.
+  void require_positive(const std::string& key, double value) const;
+  void require_range(const std::string& key, double value, double lo, double hi) const;
+
+  const std::string& file() const { return file_; }
+
+ private:
+  std::optional<YAML::Node> find(const std::string& key);
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+  std::set<std::string> used_;
+};
+
+// "%g" without trailing noise, for messages.
+std::string format_number(double value);
+
+}  // namespace brownout::tools

@@ -37,6 +37,10 @@ add_subdirectory(physics)
 add_subdirectory(render)
 add_subdirectory(tools)
 
+if(BROWNOUT_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
 if(BROWNOUT_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

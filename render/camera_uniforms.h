@@ -19,6 +19,7 @@ inline void set_camera_uniforms(const ShaderProgram& program, const Camera& came
   program.set("u_ray_right", Eigen::Vector3f((right * (t * camera.aspect())).cast<float>()));
   program.set("u_ray_up", Eigen::Vector3f((up * t).cast<float>()));
   program.set("u_view_projection", camera.view_projection());
+
 }
 
 }  // namespace brownout::render

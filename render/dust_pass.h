@@ -16,7 +16,7 @@ namespace brownout::render {
 
 struct DustDrawStats {
   size_t drawn = 0;                     // clusters with tau(0) > epsilon
-  size_t skipped = 0;                   // clusters too faint to matter
+  size_t skipped = 0;                   // clusters too faint to matter or behind the eye
   unsigned long long fragments = 0;     // fragments that reached the target (when counted)
 };
 
@@ -24,7 +24,8 @@ class DustPass {
  public:
   // `fragment_file` is dust.frag; benchmarks swap in their own shaders.
   DustPass(const Gl& gl, const std::filesystem::path& shader_dir,
-           const std::string& fragment_file = "dust.frag");
+           const std::string& fragment_file = "dust.frag",
+           const std::string& vertex_file = "dust.vert");
   ~DustPass();
 
   // Uploads the clusters that matter and draws them. `distance_texture`
@@ -34,12 +35,21 @@ class DustPass {
                      bool count_fragments = false);
 
  private:
+  // Draws instances [first, first + count) of the uploaded buffer.
+  unsigned long long draw_instances(const ShaderProgram& program, const Camera& camera,
+                                    const RenderSettings& settings, size_t first, size_t count,
+                                    bool count_fragments);
+
   const Gl& gl_;
-  ShaderProgram program_;
+  // Two builds of one shader: clusters well ahead of the eye need only the
+  // terrain end of their visible segment; the rest need both ends.
+  ShaderProgram eye_outside_;
+  ShaderProgram eye_near_;
   GLuint vao_ = 0;
   GLuint instance_buffer_ = 0;
   GLuint query_ = 0;
-  std::vector<float> instances_;  // scratch: 8 floats a cluster
+  std::vector<float> instances_;  // scratch: 8 floats a cluster, eye-outside ones first
+  std::vector<float> near_;       // scratch: the eye-near ones
 };
 
 }  // namespace brownout::render

@@ -21,7 +21,8 @@ std::string read_text_file(const std::filesystem::path& path) {
 
 }  // namespace
 
-ShaderSource load_shader_source(const std::filesystem::path& path) {
+ShaderSource load_shader_source(const std::filesystem::path& path,
+                                const std::vector<std::string>& defines) {
   static const std::regex kInclude(R"re(^\s*#include\s+"([^"]+)"\s*$)re");
   ShaderSource out;
   out.files.push_back(path.string());
@@ -30,6 +31,12 @@ ShaderSource load_shader_source(const std::filesystem::path& path) {
   int line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
+    if (line_number == 1 && !defines.empty() && line.rfind("#version", 0) == 0) {
+      out.text += line + "\n";
+      for (const std::string& d : defines) out.text += "#define " + d + "\n";
+      out.text += "#line 2 0\n";
+      continue;
+    }
     std::smatch m;
     if (!std::regex_match(line, m, kInclude)) {
       out.text += line + "\n";
@@ -67,10 +74,11 @@ std::string label_shader_log(const std::vector<std::string>& files, const std::s
 }
 
 ShaderProgram::ShaderProgram(const Gl& gl, const std::filesystem::path& shader_dir,
-                             const std::string& vertex_file, const std::string& fragment_file)
+                             const std::string& vertex_file, const std::string& fragment_file,
+                             const std::vector<std::string>& fragment_defines)
     : gl_(gl) {
   build(load_shader_source(shader_dir / vertex_file),
-        load_shader_source(shader_dir / fragment_file));
+        load_shader_source(shader_dir / fragment_file, fragment_defines));
 }
 
 ShaderProgram::ShaderProgram(const Gl& gl, const ShaderSource& vertex,

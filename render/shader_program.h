@@ -21,7 +21,9 @@ struct ShaderSource {
   std::string text;
   std::vector<std::string> files;  // source-string number -> file name
 };
-ShaderSource load_shader_source(const std::filesystem::path& path);
+// `defines` become "#define NAME" lines after the #version line.
+ShaderSource load_shader_source(const std::filesystem::path& path,
+                                const std::vector<std::string>& defines = {});
 
 // Rewrites a Mesa/llvmpipe info log ("1:12(5): error: ...") so that each
 // message starts with "file:12: ", file chosen by the source-string number.
@@ -31,7 +33,8 @@ class ShaderProgram {
   // Compiles shader_dir/vertex_file and shader_dir/fragment_file and links
   // them. Throws SystemError (file:line: driver log) on failure.
   ShaderProgram(const Gl& gl, const std::filesystem::path& shader_dir,
-                const std::string& vertex_file, const std::string& fragment_file);
+                const std::string& vertex_file, const std::string& fragment_file,
+                const std::vector<std::string>& fragment_defines = {});
   // Builds from already loaded sources (tests use this for broken shaders).
   ShaderProgram(const Gl& gl, const ShaderSource& vertex, const ShaderSource& fragment);
   ~ShaderProgram();

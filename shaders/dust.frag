@@ -1,13 +1,11 @@
 #version 330 core
 // Dust: adds (tau L, tau) of one cluster into an RGBA32F target with
 // additive blending (DESIGN.md, Rendering, steps 2-3). Order independent.
-flat in vec4 v_center_sigma;
-flat in vec4 v_radiance_tau;
 out vec4 o_accumulation;
 
 #include "optical_depth.glsl"
 
 void main() {
-  float tau = visible_optical_depth(v_center_sigma, v_radiance_tau.w);
+  float tau = visible_optical_depth();
   o_accumulation = vec4(v_radiance_tau.rgb * tau, tau);
 }

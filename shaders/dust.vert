@@ -1,27 +1,40 @@
 #version 330 core
 // One instance per cluster: an octagon facing the eye that covers every view
 // ray whose impact parameter is below b_max (DESIGN.md, Rendering, step 1).
+// It also hands the fragment shader the cluster's cross and dot products
+// with the unnormalised pixel ray D(ndc) = forward + ndc.x ray_right +
+// ndc.y ray_up. Both are linear in NDC, so screen-linear (noperspective)
+// interpolation gives every fragment their exact values; that saves the
+// fragment a normalize and a cross product (see optical_depth.glsl).
 layout(location = 0) in vec4 a_center_sigma;  // centroid (m, world), sigma (m)
 layout(location = 1) in vec4 a_color_tau;     // albedo or dust colour, tau(0)
 
 uniform mat4 u_view_projection;
 uniform vec3 u_eye;
+uniform vec3 u_forward;    // the unnormalised pixel ray is
+uniform vec3 u_ray_right;  //   D(ndc) = forward + ndc.x ray_right + ndc.y ray_up
+uniform vec3 u_ray_up;
 uniform vec3 u_camera_up;
 uniform vec3 u_camera_right;
-uniform float u_epsilon;            // smallest optical depth drawn
-uniform float u_fullscreen_distance;  // closer than this: cover the screen
+uniform float u_epsilon;              // smallest optical depth drawn
+uniform float u_near;  // near plane distance, m
+uniform float u_far;   // far plane distance, m
 uniform int u_lit;
 uniform vec3 u_sun_direction;
 uniform vec3 u_sun_color;
 uniform vec3 u_ambient;
 uniform float u_phase_g;  // Henyey-Greenstein asymmetry
 
-flat out vec4 v_center_sigma;
-flat out vec4 v_radiance_tau;
+noperspective out vec3 v_across;  // (c - eye) x D
+noperspective out vec3 v_ray;     // D
+noperspective out float v_along;  // (c - eye) . D
+flat out vec4 v_radiance_tau;    // radiance L, tau(0)
+flat out vec2 v_sigma_terms;     // -log2(e) / (2 sigma^2), 1 / sigma
 
 const float PI = 3.14159265358979;
 // cos(pi/8): an octagon of apothem h has its corners at h / cos(pi/8).
 const float OCTAGON_CORNER = 1.0 / 0.92387953251;
+const float LOG2E = 1.44269504089;
 
 // Triangle-strip order of the octagon's corners 0..7 going round.
 int strip_corner(int i) {
@@ -33,11 +46,12 @@ void main() {
   vec3 c = a_center_sigma.xyz;
   float sigma = a_center_sigma.w;
   float tau0 = a_color_tau.w;
-  v_center_sigma = a_center_sigma;
 
   vec3 to_centre = c - u_eye;
   float L = length(to_centre);
   vec3 w = to_centre / max(L, 1e-20);
+
+  v_sigma_terms = vec2(-0.5 * LOG2E / (sigma * sigma), 1.0 / sigma);
 
   // Radiance: albedo x (ambient + sun x 4 pi p_HG), 4 pi p = 1 when isotropic.
   vec3 radiance = a_color_tau.rgb;
@@ -54,18 +68,37 @@ void main() {
   float angle = (float(corner) + 0.5) * (PI / 4.0);
   vec2 unit = vec2(cos(angle), sin(angle)) * OCTAGON_CORNER;
 
-  if (L <= b_max * 1.0001 || L < u_fullscreen_distance) {
-    // The eye is inside (or at) the cutoff sphere: every ray may see it.
-    gl_Position = vec4(unit * 1.5, 0.0, 1.0);
-    return;
-  }
   // The tangent cone from the eye to the b_max sphere meets the plane through
   // the centroid facing the eye in a circle of radius b_max L / sqrt(L^2 - b_max^2).
-  float h = b_max * L / sqrt(L * L - b_max * b_max);
+  float h = b_max * L / sqrt(max(L * L - b_max * b_max, 1e-30));
   vec3 u = cross(w, u_camera_up);
   if (dot(u, u) < 1e-8) u = cross(w, u_camera_right);
   u = normalize(u);
   vec3 v = cross(u, w);
-  vec3 p = c + h * (unit.x * u + unit.y * v);
-  gl_Position = u_view_projection * vec4(p, 1.0);
+  // Every vertex of the instance makes the same choice from the same
+  // inputs: a billboard only if no corner needs clipping (each corner in
+  // front of the near plane, before the far plane, and within a few screen
+  // widths); otherwise the full-screen cover, exact, only dearer. Unclipped,
+  // the billboard can be emitted already divided by w (w = 1), which keeps
+  // screen-linear interpolation exact: llvmpipe (Mesa 22.3) returns NaN for
+  // noperspective outputs of some large triangles with w != 1.
+  bool billboard = L > b_max * 1.0001;
+  for (int k = 0; k < 8; ++k) {
+    float a = (float(k) + 0.5) * (PI / 4.0);
+    vec4 q = u_view_projection * vec4(c + h * OCTAGON_CORNER * (cos(a) * u + sin(a) * v), 1.0);
+    billboard = billboard && q.w > u_near && q.w < u_far &&
+                all(lessThan(abs(q.xy), vec2(4.0 * q.w)));
+  }
+  vec2 ndc;
+  if (!billboard) {
+    ndc = unit * 1.5;
+    gl_Position = vec4(ndc, 0.0, 1.0);
+  } else {
+    vec4 q = u_view_projection * vec4(c + h * (unit.x * u + unit.y * v), 1.0);
+    ndc = q.xy / q.w;
+    gl_Position = vec4(ndc, 0.0, 1.0);
+  }
+  v_ray = u_forward + ndc.x * u_ray_right + ndc.y * u_ray_up;
+  v_across = cross(to_centre, v_ray);
+  v_along = dot(to_centre, v_ray);
 }

@@ -1,13 +1,20 @@
 // Shared by the dust fragment shaders: the closed-form optical depth of one
 // Gaussian cluster along the pixel's view ray, clipped to [eye, terrain].
 // Mirrors physics/obscuration.cpp.
+//
+// Cost matters here (llvmpipe is fill bound): the vertex shader hands over
+// the cluster's cross and dot products with the unnormalised pixel ray D,
+// linear in screen space, so a fragment needs no normalize and no cross
+// product: b^2 = |(c - eye) x D|^2 / |D|^2 and s_c = (c - eye) . D / |D|,
+// exact for every pixel.
+
+noperspective in vec3 v_across;
+noperspective in vec3 v_ray;
+noperspective in float v_along;
+flat in vec4 v_radiance_tau;
+flat in vec2 v_sigma_terms;
 
 uniform sampler2D u_distance;  // ray parameter of the terrain (1e30: sky)
-uniform vec2 u_viewport;
-uniform vec3 u_eye;
-uniform vec3 u_forward;
-uniform vec3 u_ray_right;  // right * tan(fov/2) * aspect
-uniform vec3 u_ray_up;     // up * tan(fov/2)
 
 // Upper tail Q(x) = 1 - Phi(x) for x >= 0, from Abramowitz & Stegun 7.1.26
 // (erfc(z) = t P(t) exp(-z^2), |error| <= 1.5e-7): accurate in relative
@@ -27,27 +34,34 @@ float normal_interval(float lo, float hi) {
   return 1.0 - upper_tail(-lo) - upper_tail(hi);
 }
 
-vec3 pixel_ray() {
-  vec2 ndc = gl_FragCoord.xy / u_viewport * 2.0 - 1.0;
-  return normalize(u_forward + ndc.x * u_ray_right + ndc.y * u_ray_up);
+struct RayGeometry {
+  float line_tau;  // tau(b) over the infinite line
+  float s_centre;  // ray parameter of the closest approach, m
+};
+
+RayGeometry ray_geometry() {
+  float inv_ray = inversesqrt(dot(v_ray, v_ray));
+  RayGeometry g;
+  // tau(b) = tau0 exp(-b^2 / 2 sigma^2), as exp2 of a premultiplied exponent.
+  g.line_tau = v_radiance_tau.w *
+               exp2(dot(v_across, v_across) * (inv_ray * inv_ray) * v_sigma_terms.x);
+  g.s_centre = v_along * inv_ray;
+  return g;
 }
 
-// tau(b) over an infinite line, b from the cross product (no cancellation
-// when b << |c - eye|).
-float line_optical_depth(vec4 center_sigma, float tau0, vec3 d, out float s_centre) {
-  vec3 to_centre = center_sigma.xyz - u_eye;
-  s_centre = dot(to_centre, d);
-  vec3 across = cross(to_centre, d);
-  float sigma = center_sigma.w;
-  return tau0 * exp(-dot(across, across) / (2.0 * sigma * sigma));
-}
-
-float visible_optical_depth(vec4 center_sigma, float tau0) {
-  vec3 d = pixel_ray();
-  float s_centre;
-  float tau_line = line_optical_depth(center_sigma, tau0, d, s_centre);
+float visible_optical_depth() {
+  RayGeometry g = ray_geometry();
   float s_end = texelFetch(u_distance, ivec2(gl_FragCoord.xy), 0).r;
-  float sigma = center_sigma.w;
+  float inv_sigma = v_sigma_terms.y;
+  float hi = (s_end - g.s_centre) * inv_sigma;
+#ifdef EYE_OUTSIDE
+  // The cluster is more than 5.5 sigma ahead of the eye on every ray it is
+  // drawn for (dust_pass.cpp), so Phi(-s_c / sigma) < 2e-8: only the
+  // terrain end of the segment matters. One tail instead of two.
+  float q = upper_tail(abs(hi));
+  return g.line_tau * (hi >= 0.0 ? 1.0 - q : q);
+#else
   // The visible segment runs from the eye (s = 0) to the terrain.
-  return tau_line * max(normal_interval(-s_centre / sigma, (s_end - s_centre) / sigma), 0.0);
+  return g.line_tau * max(normal_interval(-g.s_centre * inv_sigma, hi), 0.0);
+#endif
 }

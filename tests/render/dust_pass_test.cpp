@@ -134,6 +134,23 @@ TEST(DustPass, ObliqueRaysNearTheBillboardEdgeAreCovered) {
   EXPECT_LE(cmp.max_error, kTolerance);
 }
 
+TEST(DustPass, LargeBillboardCloseToTheEyeMatchesClosedForm) {
+  // A faint, wide cluster 1.3 b_max from the eye, off the view axis: its
+  // billboard spans most of the screen with corners at very different
+  // depths (this geometry once gave NaN through llvmpipe's noperspective
+  // interpolation; see dust.vert).
+  const Cluster c = white_cluster({22.362, 6.807, 1.182}, 2.514, 0.225);
+  Camera cam = from_attitude({14, 0, 3}, 60.0 * M_PI / 180.0, -5.0 * M_PI / 180.0, 0.0);
+  cam.width = 320;
+  cam.height = 180;
+  cam.vertical_fov_rad = 60.0 * M_PI / 180.0;
+  const std::vector<Cluster> clusters = {c};
+  const Image image = render(cam, clusters, testing::unlit_settings());
+  const Comparison cmp = compare_all_pixels(image, cam, clusters, 1e-3);
+  EXPECT_GT(cmp.checked, 5000);
+  EXPECT_LE(cmp.max_error, kTolerance);
+}
+
 TEST(DustPass, EyeAtCentreSeesHalfTheLineDepthEverywhere) {
   const Cluster c = white_cluster({0, 0, 20}, 6.0, 3.0);
   Camera cam = look_at(c.position, c.position + Eigen::Vector3d(1, 1, -0.2));
@@ -226,6 +243,22 @@ TEST(DustPass, ColouredDustOverBackgroundIsLinearMix) {
   EXPECT_NEAR(p[2], 255 * (1.0 * t + 0.0 * (1 - t)), kTolerance);
 }
 
+TEST(DustPass, ClusterJustBehindTheEyeShowsOnlyItsForwardTail) {
+  // Centroid 2 sigma behind the eye, on the view axis: not culled, drawn
+  // over the whole screen, and every forward ray sees tau(b) Phi(-s_c/sigma)
+  // of it, the part of its density in front of the eye.
+  const Cluster c = white_cluster({0, -102, 10}, 2.0, 3.0);
+  Camera cam = look_at({0, -100, 10}, {0, 0, 10});
+  cam.width = 64;
+  cam.height = 48;
+  const std::vector<Cluster> clusters = {c};
+  const Image image = render(cam, clusters, testing::unlit_settings());
+  const Comparison cmp = compare_all_pixels(image, cam, clusters, 1e-3);
+  EXPECT_GT(cmp.checked, 1000);
+  EXPECT_LE(cmp.max_error, kTolerance);
+  EXPECT_GT(image.pixel(32, 24)[0], 5);  // the forward tail is visible
+}
+
 TEST(DustPass, FaintClustersAreSkippedAndBehindTheEyeInvisible) {
   const Cluster faint = white_cluster({0, 0, 10}, 5.0, 1e-4);
   const Cluster behind = white_cluster({0, -300, 10}, 5.0, 4.0);
@@ -234,8 +267,8 @@ TEST(DustPass, FaintClustersAreSkippedAndBehindTheEyeInvisible) {
   cam.height = 48;
   FrameRenderer renderer(shared_context(), shader_dir(), cam.width, cam.height, nullptr);
   const Image image = renderer.render(cam, testing::unlit_settings(), std::vector<Cluster>{faint, behind});
-  EXPECT_EQ(renderer.last_dust_stats().skipped, 1u);
-  EXPECT_EQ(renderer.last_dust_stats().drawn, 1u);
+  EXPECT_EQ(renderer.last_dust_stats().skipped, 2u);
+  EXPECT_EQ(renderer.last_dust_stats().drawn, 0u);
   for (int y = 0; y < cam.height; ++y)
     for (int x = 0; x < cam.width; ++x) ASSERT_EQ(image.pixel(x, y)[0], 0);
 }

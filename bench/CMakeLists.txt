@@ -1,0 +1,6 @@
+# Benchmarks (Google Benchmark). Not tests: run them by hand, see README.
+find_package(benchmark REQUIRED)
+add_executable(bench_render render_bench.cpp)
+target_link_libraries(bench_render PRIVATE brownout_io benchmark::benchmark)
+target_compile_definitions(bench_render PRIVATE BROWNOUT_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -13,6 +13,26 @@ uniform vec3 u_horizon;
 uniform float u_haze_extinction;  // 1/m; 3.912 / visual range (2% contrast)
 
 layout(location = 0) out vec4 o_color;
+
+// Ground detail for lit frames: the mesh's vertices are metres apart, but a
+// pilot reads height and drift from texture at the metre scale. Value noise
+// in world coordinates, faded out where a pixel covers more than a cell so
+// it never aliases.
+float hash(vec2 p) { return fract(sin(dot(p, vec2(127.1, 311.7))) * 43758.5453); }
+float value_noise(vec2 p) {
+  vec2 i = floor(p), f = fract(p);
+  vec2 u = f * f * (3.0 - 2.0 * f);
+  return mix(mix(hash(i), hash(i + vec2(1, 0)), u.x), mix(hash(i + vec2(0, 1)), hash(i + vec2(1, 1)), u.x), u.y);
+}
+float detail(vec2 xy, float footprint) {
+  float d = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    float cell = 0.5 * pow(4.0, float(k));  // 0.5 m, 2 m, 8 m
+    float fade = clamp(2.0 - 2.0 * footprint / cell, 0.0, 1.0);
+    d += fade * (value_noise(xy / cell) - 0.5);
+  }
+  return d;
+}
 layout(location = 1) out float o_distance;
 
 void main() {
@@ -26,7 +46,9 @@ void main() {
   }
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
-  vec3 lit = v_color * (u_ambient + u_sun_color * max(dot(n, u_sun_direction), 0.0));
+  float footprint = length(fwidth(v_world.xy));
+  vec3 albedo = v_color * (1.0 + 0.22 * detail(v_world.xy, footprint));
+  vec3 lit = albedo * (u_ambient + u_sun_color * max(dot(n, u_sun_direction), 0.0));
   float haze = exp(-u_haze_extinction * distance_m);
   o_color = vec4(mix(u_horizon, lit, haze), 1.0);
 }

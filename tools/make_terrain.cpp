@@ -92,13 +92,13 @@ int main(int argc, char** argv) {
       const double w = std::clamp((r - pad_radius) / blend, 0.0, 1.0);
       const double z = w * w * (3.0 - 2.0 * w) * dune_height(x, y, seed);
       // Linear albedo: sand (sRGB 194,178,128 ~ linear 0.54,0.45,0.22),
-      // varied a little; the compacted pad darker and greyer.
+      // varied a little; the compacted pad darker.
       const double tint = 0.06 * value_noise(x, y, 60.0, seed + 4);
       double cr = 0.52 + tint, cg = 0.43 + tint * 0.9, cb = 0.24 + tint * 0.6;
       if (r < pad_radius) {
-        cr = 0.40;
-        cg = 0.35;
-        cb = 0.28;
+        cr = 0.42;
+        cg = 0.34;
+        cb = 0.22;
       }
       auto byte = [](double v) { return std::uint8_t(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
       vertices.push_back({float(x), float(y), float(z), byte(cr), byte(cg), byte(cb)});

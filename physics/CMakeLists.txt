@@ -1,6 +1,17 @@
 # The physics library: pure C++ and Eigen, no OpenGL and no file formats.
 add_library(brownout_physics
+  biot_savart.cpp
   obscuration.cpp
+  free_wake.cpp
+  rotor.cpp
+  wake_probes.cpp
+  wind.cpp
 )
+# OpenMP's simd pragmas only (no runtime) so the Biot-Savart kernel's
+# reductions vectorise without -ffast-math; no errno from sqrt, which would
+# keep it scalar; no fused multiply-adds, which would round a segment's
+# ground-normal term and its image's differently (they must cancel exactly).
+set_source_files_properties(biot_savart.cpp PROPERTIES
+  COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-ffp-contract=off")
 target_include_directories(brownout_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(brownout_physics PUBLIC Eigen3::Eigen)

@@ -2,7 +2,6 @@
 
 #include <stb_image.h>
 #include <stb_image_write.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -10,6 +9,7 @@
 #include <system_error>
 
 #include "physics/error.h"
+#include "render/atomic_file.h"
 
 namespace brownout::render {
 
@@ -36,9 +36,7 @@ Image read_png(const std::filesystem::path& path) {
 }
 
 void write_png_atomic(const std::filesystem::path& path, const Image& image) {
-  // Same folder, unique per process: rename() is atomic within a file system.
-  const std::filesystem::path temp =
-      path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(getpid()));
+  const std::filesystem::path temp = temporary_sibling(path);
   const int ok = stbi_write_png(temp.c_str(), image.width, image.height, 4, image.rgba.data(),
                                 image.width * 4);
   if (!ok) {

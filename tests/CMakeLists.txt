@@ -17,8 +17,10 @@ function(brownout_test name)
 endfunction()
 
 brownout_test(physics_tests
-  physics/obscuration_test.cpp
-  physics/attitude_test.cpp)
+  physics/attitude_test.cpp
+  physics/biot_savart_test.cpp
+  physics/free_wake_test.cpp
+  physics/obscuration_test.cpp)
 brownout_test(render_tests
   render/dust_pass_test.cpp
   render/image_compare_test.cpp

@@ -1,5 +1,6 @@
 # Input layer (scene files, CSV tables) shared by the program, tests and fuzzers.
 add_library(brownout_io
+  aircraft_file.cpp
   cli_args.cpp
   cluster_csv.cpp
   csv_table.cpp
@@ -10,6 +11,7 @@ add_library(brownout_io
 )
 target_include_directories(brownout_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(brownout_io PUBLIC brownout_render brownout_physics yaml-cpp)
+target_compile_definitions(brownout_io PUBLIC BROWNOUT_DEFAULT_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 # The command-line program, at build/brownout.
 add_executable(brownout

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "physics/error.h"
+#include "render/atomic_file.h"
 
 namespace brownout::tools {
 
@@ -29,8 +30,7 @@ void prepare_output_folder(const std::filesystem::path& folder, const char* opti
 }
 
 void write_text_atomic(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temp =
-      path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(getpid()));
+  const std::filesystem::path temp = render::temporary_sibling(path);
   {
     std::ofstream out(temp, std::ios::binary);
     if (!out || !(out << text) || !out.flush()) {

@@ -84,33 +84,82 @@ double YamlMap::number(const std::string& key, std::optional<double> fallback) {
   return v;
 }
 
+namespace {
+const std::vector<std::pair<std::string, double>> kLengthUnits = {
+    {"m", 1.0}, {"km", 1000.0}, {"ft", 0.3048}};  // international foot, exact
+const std::vector<std::pair<std::string, double>> kMassUnits = {
+    {"kg", 1.0}, {"lb", 0.45359237}};  // avoirdupois pound, exact
+const std::vector<std::pair<std::string, double>> kSpeedUnits = {
+    {"m/s", 1.0}, {"kt", 1852.0 / 3600.0}, {"km/h", 1.0 / 3.6}};  // knot: 1852 m/h, exact
+}  // namespace
+
+double YamlMap::quantity(const std::string& key, const YAML::Node& node,
+                         const std::vector<std::pair<std::string, double>>& units,
+                         const char* example) {
+  if (!node.IsScalar()) fail(key, std::string("must be a number such as ") + example);
+  const std::string text = node.Scalar();
+  double value = 0.0;
+  int consumed = 0;
+  if (std::sscanf(text.c_str(), "%lf%n", &value, &consumed) != 1)
+    fail(key, std::string("must be a number such as ") + example + " (got '" + text + "')");
+  std::string rest = text.substr(size_t(consumed));
+  rest.erase(0, rest.find_first_not_of(" \t"));
+  rest.erase(rest.find_last_not_of(" \t") + 1);
+  double scale = 1.0;
+  if (!rest.empty()) {
+    bool known = false;
+    std::string names;
+    for (const auto& [unit, factor] : units) {
+      names += (names.empty() ? "" : ", ") + unit;
+      if (rest == unit) {
+        scale = factor;
+        known = true;
+      }
+    }
+    if (!known) fail(key, "unknown unit '" + rest + "' (use " + names + ")");
+  }
+  if (!std::isfinite(value)) fail(key, "must be finite (got " + text + ")");
+  return value * scale;
+}
+
 double YamlMap::length_m(const std::string& key, std::optional<double> fallback) {
   const std::optional<YAML::Node> n = find(key);
   if (!n) {
     if (fallback) return *fallback;
     fail(key, "required key is missing");
   }
-  if (!n->IsScalar()) fail(key, "must be a length such as 12 or \"40 ft\"");
-  const std::string text = n->Scalar();
-  double value = 0.0;
-  char unit[8] = {0};
-  int consumed = 0;
-  if (std::sscanf(text.c_str(), "%lf%n", &value, &consumed) != 1)
-    fail(key, "must be a length such as 12 or \"40 ft\" (got '" + text + "')");
-  const std::string rest = text.substr(size_t(consumed));
-  double scale = 1.0;
-  if (std::sscanf(rest.c_str(), " %7s", unit) == 1) {
-    const std::string u = unit;
-    if (u == "m") scale = 1.0;
-    else if (u == "ft") scale = 0.3048;  // international foot, exact
-    else if (u == "km") scale = 1000.0;
-    else fail(key, "unknown length unit '" + u + "' (use m, km or ft)");
-    char extra[2];
-    if (std::sscanf(rest.c_str(), " %*s %1s", extra) == 1)
-      fail(key, "must be a length such as 12 or \"40 ft\" (got '" + text + "')");
+  return quantity(key, *n, kLengthUnits, "12 or \"40 ft\"");
+}
+
+double YamlMap::mass_kg(const std::string& key, std::optional<double> fallback) {
+  const std::optional<YAML::Node> n = find(key);
+  if (!n) {
+    if (fallback) return *fallback;
+    fail(key, "required key is missing");
   }
-  if (!std::isfinite(value)) fail(key, "must be finite (got " + text + ")");
-  return value * scale;
+  return quantity(key, *n, kMassUnits, "9979 or \"22000 lb\"");
+}
+
+double YamlMap::speed_mps(const std::string& key, std::optional<double> fallback) {
+  const std::optional<YAML::Node> n = find(key);
+  if (!n) {
+    if (fallback) return *fallback;
+    fail(key, "required key is missing");
+  }
+  return quantity(key, *n, kSpeedUnits, "5 or \"10 kt\"");
+}
+
+Eigen::Vector3d YamlMap::length_vector3(const std::string& key,
+                                        std::optional<Eigen::Vector3d> fallback) {
+  const std::optional<YAML::Node> n = find(key);
+  if (!n) {
+    if (fallback) return *fallback;
+    fail(key, "required key is missing");
+  }
+  if (!n->IsSequence() || n->size() != 3) fail(key, "must be a list of three lengths [x, y, z]");
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) v[i] = quantity(key, (*n)[i], kLengthUnits, "12 or \"40 ft\"");
+  return v;
 }
 
 long YamlMap::integer(const std::string& key, std::optional<long> fallback) {
@@ -182,6 +231,21 @@ YamlMap YamlMap::map(const std::string& key) {
   if (!n) fail(key, "required section is missing");
   if (!n.IsMap()) fail(key, "must be a mapping of keys to values");
   return YamlMap(n, file_, name(key));
+}
+
+std::vector<YamlMap> YamlMap::list_of_maps(const std::string& key) {
+  used_.insert(key);
+  const YAML::Node n = node_[key];
+  if (!n) fail(key, "required key is missing");
+  if (!n.IsSequence()) fail(key, "must be a list");
+  std::vector<YamlMap> out;
+  for (size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsMap())
+      throw InputError({file_, line_of(n[i])}, name(key) + "[" + std::to_string(i) + "]",
+                       "must be a mapping of keys to values");
+    out.emplace_back(n[i], file_, name(key) + "[" + std::to_string(i) + "]");
+  }
+  return out;
 }
 
 void YamlMap::finish() const {

@@ -9,6 +9,8 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -33,6 +35,13 @@ class YamlMap {
   double number(const std::string& key, std::optional<double> fallback = std::nullopt);
   // A number with an optional unit suffix: "12", 12, "12 m" or "40 ft".
   double length_m(const std::string& key, std::optional<double> fallback = std::nullopt);
+  // A mass: 9979, "9979 kg" or "22000 lb".
+  double mass_kg(const std::string& key, std::optional<double> fallback = std::nullopt);
+  // A speed: 5, "5 m/s" or "10 kt".
+  double speed_mps(const std::string& key, std::optional<double> fallback = std::nullopt);
+  // Three lengths, each a number or a string with a unit.
+  Eigen::Vector3d length_vector3(const std::string& key,
+                                 std::optional<Eigen::Vector3d> fallback = std::nullopt);
   long integer(const std::string& key, std::optional<long> fallback = std::nullopt);
   bool boolean(const std::string& key, std::optional<bool> fallback = std::nullopt);
   std::string string(const std::string& key, std::optional<std::string> fallback = std::nullopt);
@@ -43,6 +52,8 @@ class YamlMap {
                         std::optional<Eigen::Vector3f> fallback = std::nullopt);
   // A nested mapping (must be a mapping).
   YamlMap map(const std::string& key);
+  // A list of mappings, each labelled key[i] in messages.
+  std::vector<YamlMap> list_of_maps(const std::string& key);
 
   // Throws for the first key of this mapping that no getter asked for.
   void finish() const;
@@ -59,6 +70,9 @@ class YamlMap {
 
  private:
   std::optional<YAML::Node> find(const std::string& key);
+  // A scalar with an optional unit suffix from `units` (name -> factor to SI).
+  double quantity(const std::string& key, const YAML::Node& node,
+                  const std::vector<std::pair<std::string, double>>& units, const char* example);
   YAML::Node node_;
   std::string file_;
   std::string path_;

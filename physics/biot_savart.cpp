@@ -1,0 +1,130 @@
+#include "physics/biot_savart.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace brownout::physics {
+
+void SegmentSet::clear() {
+  for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &strength, &core}) v->clear();
+}
+
+void SegmentSet::add(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double gamma,
+                     double core_radius) {
+  ax.push_back(float(a.x()));
+  ay.push_back(float(a.y()));
+  az.push_back(float(a.z()));
+  bx.push_back(float(b.x()));
+  by.push_back(float(b.y()));
+  bz.push_back(float(b.z()));
+  strength.push_back(float(gamma / (4.0 * std::numbers::pi)));
+  const double l2 = (b - a).squaredNorm();
+  const double rc2 = core_radius * core_radius;
+  core.push_back(float(rc2 * rc2 * l2 * l2));
+}
+
+namespace {
+
+// Velocity at (x, y, z) of the segment A -> B of strength Gamma/(4 pi),
+// added to v. With r1 = P - A, r2 = P - B, r0 = B - A and c = r1 x r2
+// (|c| = h |r0|, h the distance from the segment's line):
+//   v = Gamma/(4 pi) c [r0 . (r1/|r1| - r2/|r2|)] / sqrt(|r0|^4 r_c^4 + |c|^4),
+// which is Biot-Savart times the Vatistas n = 2 factor h^2/sqrt(r_c^4 + h^4),
+// finite everywhere (on the segment, c = 0). `core` is r_c^4 |r0|^4.
+[[gnu::always_inline]] inline void add_segment(float x, float y, float z, float ax, float ay,
+                                               float az, float bx, float by, float bz,
+                                               float strength, float core, float& vx, float& vy,
+                                               float& vz) {
+  const float r1x = x - ax, r1y = y - ay, r1z = z - az;
+  const float r2x = x - bx, r2y = y - by, r2z = z - bz;
+  const float cx = r1y * r2z - r1z * r2y;
+  const float cy = r1z * r2x - r1x * r2z;
+  const float cz = r1x * r2y - r1y * r2x;
+  const float c2 = cx * cx + cy * cy + cz * cz;
+  // The tiny term keeps 0/0 out when P sits on an end point (then c = 0).
+  const float inv1 = 1.0f / std::sqrt(r1x * r1x + r1y * r1y + r1z * r1z + 1e-20f);
+  const float inv2 = 1.0f / std::sqrt(r2x * r2x + r2y * r2y + r2z * r2z + 1e-20f);
+  const float f = (bx - ax) * (r1x * inv1 - r2x * inv2) + (by - ay) * (r1y * inv1 - r2y * inv2) +
+                  (bz - az) * (r1z * inv1 - r2z * inv2);
+  const float k = strength * f / (std::sqrt(core + c2 * c2) + 1e-30f);
+  vx += k * cx;
+  vy += k * cy;
+  vz += k * cz;
+}
+
+// One kernel, compiled for three instruction sets; the loader picks the
+// best the CPU has (GCC function multi-versioning). Results differ between
+// them only by float rounding.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void kernel(
+    const float* __restrict ax, const float* __restrict ay, const float* __restrict az,
+    const float* __restrict bx, const float* __restrict by, const float* __restrict bz,
+    const float* __restrict strength, const float* __restrict core, size_t n_segments,
+    bool with_images, const float* __restrict px, const float* __restrict py,
+    const float* __restrict pz, size_t first, size_t last, float* __restrict ux,
+    float* __restrict uy, float* __restrict uz) {
+  for (size_t p = first; p < last; ++p) {
+    const float x = px[p], y = py[p], z = pz[p];
+    float vx = 0.0f, vy = 0.0f, vz = 0.0f;
+    if (with_images) {
+      // Segment and image (mirrored through z = 0, circulation reversed) in
+      // one iteration: on z = 0 their normal components are equal and
+      // opposite to the bit and cancel before they reach the sum.
+#pragma omp simd reduction(+ : vx, vy, vz)
+      for (size_t i = 0; i < n_segments; ++i) {
+        float sx = 0.0f, sy = 0.0f, sz = 0.0f;
+        add_segment(x, y, z, ax[i], ay[i], az[i], bx[i], by[i], bz[i], strength[i], core[i], sx,
+                    sy, sz);
+        add_segment(x, y, z, ax[i], ay[i], -az[i], bx[i], by[i], -bz[i], -strength[i], core[i],
+                    sx, sy, sz);
+        vx += sx;
+        vy += sy;
+        vz += sz;
+      }
+    } else {
+#pragma omp simd reduction(+ : vx, vy, vz)
+      for (size_t i = 0; i < n_segments; ++i)
+        add_segment(x, y, z, ax[i], ay[i], az[i], bx[i], by[i], bz[i], strength[i], core[i], vx,
+                    vy, vz);
+    }
+    ux[p] += vx;
+    uy[p] += vy;
+    uz[p] += vz;
+  }
+}
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) const char* isa_name() {
+#if defined(__AVX512F__)
+  return "avx512f";
+#elif defined(__AVX2__)
+  return "avx2";
+#else
+  return "default (SSE2)";
+#endif
+}
+
+}  // namespace
+
+void add_induced_velocity(const SegmentSet& s, bool with_images, const PointSet& points,
+                          size_t first, size_t last, PointSet& u) {
+  kernel(s.ax.data(), s.ay.data(), s.az.data(), s.bx.data(), s.by.data(), s.bz.data(),
+         s.strength.data(), s.core.data(), s.size(), with_images, points.x.data(), points.y.data(),
+         points.z.data(), first, last, u.x.data(), u.y.data(), u.z.data());
+}
+
+Eigen::Vector3d segment_velocity(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double gamma,
+                                 double core_radius, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d r1 = p - a, r2 = p - b, r0 = b - a;
+  const Eigen::Vector3d c = r1.cross(r2);
+  const double n1 = r1.norm(), n2 = r2.norm();
+  if (n1 == 0.0 || n2 == 0.0) return Eigen::Vector3d::Zero();
+  const double f = r0.dot(r1 / n1 - r2 / n2);
+  const double l2 = r0.squaredNorm(), c2 = c.squaredNorm();
+  const double rc2 = core_radius * core_radius;
+  const double denom = std::sqrt(rc2 * rc2 * l2 * l2 + c2 * c2);
+  if (denom == 0.0) return Eigen::Vector3d::Zero();
+  return gamma / (4.0 * std::numbers::pi) * f / denom * c;
+}
+
+const char* induced_velocity_isa() { return isa_name(); }
+
+}  // namespace brownout::physics

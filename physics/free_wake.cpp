@@ -1,0 +1,265 @@
+#include "physics/free_wake.h"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "physics/parallel.h"
+
+namespace brownout::physics {
+
+FreeWake::FreeWake(AircraftSpec aircraft, double mass_kg, Atmosphere air, WakeOptions options,
+                   Wind wind, const ExternalFlow* external)
+    : aircraft_(std::move(aircraft)),
+      mass_kg_(mass_kg),
+      air_(air),
+      options_(options),
+      wind_(wind),
+      external_(external) {
+  if (options_.threads == 0) options_.threads = default_thread_count();
+  // One time step releases one marker per blade: delta-psi of the fastest rotor.
+  double omega_max = 0;
+  for (const RotorSpec& r : aircraft_.rotors) omega_max = std::max(omega_max, r.omega());
+  dt_ = options_.dpsi_rad / omega_max;
+  rotors_.resize(aircraft_.rotors.size());
+  for (size_t i = 0; i < rotors_.size(); ++i) {
+    const RotorSpec& r = aircraft_.rotors[i];
+    rotors_[i].markers.assign(r.blades, {});
+    rotors_[i].ages.assign(r.blades, {});
+    rotors_[i].core0 = options_.core_radius_chords * r.chord;
+    rotors_[i].max_age = options_.age_revolutions * 2.0 * std::numbers::pi / r.omega();
+  }
+}
+
+Eigen::Vector3d FreeWake::hub(size_t i) const {
+  return state_.position + state_.world_from_body() * aircraft_.rotors[i].hub_body;
+}
+
+namespace {
+
+Eigen::Vector3d shaft_axis_body(const RotorSpec& r) {
+  // Up through the disk: body -z, leaning forward (+x) and right (+y).
+  return Eigen::Vector3d(std::sin(r.shaft_tilt_forward) * std::cos(r.shaft_tilt_right),
+                         std::sin(r.shaft_tilt_right),
+                         -std::cos(r.shaft_tilt_forward) * std::cos(r.shaft_tilt_right));
+}
+
+}  // namespace
+
+Eigen::Vector3d FreeWake::shaft_axis(size_t i) const {
+  return state_.world_from_body() * shaft_axis_body(aircraft_.rotors[i]);
+}
+
+Eigen::Vector3d FreeWake::tip(size_t i, int blade, const AircraftState& s, double t) const {
+  const RotorSpec& r = aircraft_.rotors[i];
+  const Eigen::Matrix3d w = s.world_from_body();
+  const Eigen::Vector3d axis = w * shaft_axis_body(r);
+  // Azimuth zero along the body's forward axis projected on the disk;
+  // positive azimuth turns counter-clockwise seen from above the disk.
+  const Eigen::Vector3d fwd = w.col(0);
+  const Eigen::Vector3d e1 = (fwd - fwd.dot(axis) * axis).normalized();
+  const Eigen::Vector3d e2 = axis.cross(e1);
+  const double psi = r.direction * r.omega() * t + 2.0 * std::numbers::pi * blade / r.blades;
+  return s.position + w * r.hub_body + r.radius * (std::cos(psi) * e1 + std::sin(psi) * e2);
+}
+
+void FreeWake::set_thrust(const AircraftState& s) {
+  const std::vector<double> thrusts = rotor_thrusts(aircraft_, mass_kg_, s.acceleration.z());
+  for (size_t i = 0; i < rotors_.size(); ++i) {
+    RotorWake& w = rotors_[i];
+    w.thrust = thrusts[i];
+    w.gamma = bound_circulation(aircraft_.rotors[i], w.thrust, air_);
+    w.delta = options_.delta > 0 ? options_.delta
+                                 : 1.0 + kSquireA1 * w.gamma / air_.kinematic_viscosity();
+  }
+}
+
+void FreeWake::reset(const AircraftState& state, double height_above_terrain, double t) {
+  state_ = state;
+  time_ = t;
+  ground_z_ = state.position.z() - height_above_terrain;
+  set_thrust(state);
+  for (size_t i = 0; i < rotors_.size(); ++i)
+    for (int b = 0; b < aircraft_.rotors[i].blades; ++b) {
+      rotors_[i].markers[b] = {tip(i, b, state, t)};
+      rotors_[i].ages[b] = {0.0};
+    }
+  for (size_t i = 0; i < rotors_.size(); ++i)
+    if (hub(i).z() <= ground_z_) {
+      std::ostringstream m;
+      m << "rotor " << aircraft_.rotors[i].name << " hub is " << ground_z_ - hub(i).z()
+        << " m below the ground";
+      throw std::invalid_argument(m.str());
+    }
+}
+
+size_t FreeWake::marker_count() const {
+  size_t n = 0;
+  for (const RotorWake& w : rotors_)
+    for (const auto& f : w.markers) n += f.size();
+  return n;
+}
+
+void FreeWake::build_segments(const AircraftState& s, double t) const {
+  segments_.clear();
+  const Eigen::Vector3d ground(0, 0, ground_z_);
+  const double nu = air_.kinematic_viscosity();
+  for (size_t i = 0; i < rotors_.size(); ++i) {
+    const RotorWake& w = rotors_[i];
+    const int dir = aircraft_.rotors[i].direction;
+    // Newest to oldest runs clockwise for a counter-clockwise rotor: with
+    // +Gamma that induces downwash inside the wake; a clockwise rotor is
+    // its mirror image, with -Gamma.
+    const double gamma = dir * w.gamma;
+    // The oldest part of the wake fades its circulation out: the
+    // controlled far-wake end that keeps a truncated wake from rolling up
+    // on its own free end.
+    const double taper_start = (1.0 - options_.taper_fraction) * w.max_age;
+    // The vortex line of each blade: up the shaft (the root vortex, one
+    // line for all blades, down to the ground at most), out along the blade
+    // (the bound vortex, lifting line), then off the tip into the wake. The
+    // bound vortex's downwash behind the blade is what first pushes a young
+    // tip vortex down.
+    const RotorSpec& spec = aircraft_.rotors[i];
+    const Eigen::Matrix3d wb = s.world_from_body();
+    const Eigen::Vector3d hub = s.position + wb * spec.hub_body;
+    const Eigen::Vector3d axis = wb * shaft_axis_body(spec);
+    const double root_length =
+        std::min(20.0 * spec.radius, (hub.z() - ground_z_) / std::max(axis.z(), 0.05));
+    segments_.add(hub - root_length * axis - ground, hub - ground, gamma * spec.blades, w.core0);
+    for (int b = 0; b < aircraft_.rotors[i].blades; ++b) {
+      const auto& m = w.markers[b];
+      const auto& age = w.ages[b];
+      segments_.add(hub - ground, tip(i, b, s, t) - ground, gamma, w.core0);
+      // The segment from the blade tip (now) to the newest marker, then
+      // marker to marker.
+      Eigen::Vector3d prev = tip(i, b, s, t);
+      double prev_age = 0.0;
+      for (size_t k = 0; k < m.size(); ++k) {
+        const double seg_age = 0.5 * (prev_age + age[k]);
+        const double fade =
+            seg_age <= taper_start ? 1.0
+                                   : std::max(0.0, (w.max_age - seg_age) / (w.max_age - taper_start));
+        if ((m[k] - prev).squaredNorm() > 1e-12 && fade > 0.0) {
+          const double rc = std::sqrt(w.core0 * w.core0 + 4.0 * kLambOseenAlpha * w.delta * nu * seg_age);
+          segments_.add(prev - ground, m[k] - ground, gamma * fade, rc);
+        }
+        prev = m[k];
+        prev_age = age[k];
+      }
+    }
+  }
+}
+
+void FreeWake::induced_velocity(std::span<const Eigen::Vector3d> p,
+                                std::span<Eigen::Vector3d> out) const {
+  const size_t n = p.size();
+  points_.resize(n);
+  result_.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    points_.x[k] = float(p[k].x());
+    points_.y[k] = float(p[k].y());
+    points_.z[k] = float(p[k].z() - ground_z_);  // ground-relative: images mirror exactly
+    result_.x[k] = result_.y[k] = result_.z[k] = 0.0f;
+  }
+  parallel_for(n, options_.threads, [&](size_t begin, size_t end) {
+    add_induced_velocity(segments_, true, points_, begin, end, result_);
+  });
+  for (size_t k = 0; k < n; ++k) out[k] = Eigen::Vector3d(result_.x[k], result_.y[k], result_.z[k]);
+}
+
+void FreeWake::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const {
+  induced_velocity(p, out);
+  // Wind and external sources: the forcing term of marker convection.
+  for (size_t k = 0; k < p.size(); ++k) {
+    out[k] += wind_.velocity(p[k].z() - ground_z_);
+    if (external_) out[k] += external_->velocity(p[k], time_);
+  }
+}
+
+Eigen::Vector3d FreeWake::velocity(const Eigen::Vector3d& point) const {
+  Eigen::Vector3d out;
+  velocity(std::span<const Eigen::Vector3d>(&point, 1), std::span<Eigen::Vector3d>(&out, 1));
+  return out;
+}
+
+void FreeWake::marker_velocities(std::vector<Eigen::Vector3d>& out) const {
+  flat_markers_.clear();
+  for (const RotorWake& w : rotors_)
+    for (const auto& f : w.markers) flat_markers_.insert(flat_markers_.end(), f.begin(), f.end());
+  out.resize(flat_markers_.size());
+  velocity(flat_markers_, out);
+}
+
+void FreeWake::step(const AircraftState& next, double height_above_terrain) {
+  // Heun's method: u_n at x_n, predictor x* = x_n + dt u_n, then
+  // x_{n+1} = x_n + dt/2 (u_n + u(x*)), tips moved to t_{n+1} for u(x*).
+  build_segments(state_, time_);
+  std::vector<Eigen::Vector3d> u0, u1;
+  marker_velocities(u0);
+  std::vector<std::vector<std::vector<Eigen::Vector3d>>> start(rotors_.size());
+  size_t k = 0;
+  for (size_t i = 0; i < rotors_.size(); ++i) {
+    start[i] = rotors_[i].markers;
+    for (auto& f : rotors_[i].markers)
+      for (auto& m : f) m += dt_ * u0[k++];
+  }
+  const double t1 = time_ + dt_;
+  ground_z_ = next.position.z() - height_above_terrain;
+  build_segments(next, t1);
+  marker_velocities(u1);
+  k = 0;
+  for (size_t i = 0; i < rotors_.size(); ++i)
+    for (size_t b = 0; b < rotors_[i].markers.size(); ++b)
+      for (size_t j = 0; j < rotors_[i].markers[b].size(); ++j, ++k) {
+        Eigen::Vector3d m = start[i][b][j] + 0.5 * dt_ * (u0[k] + u1[k]);
+        // The ground holds markers: never below it, free to slide along it.
+        m.z() = std::max(m.z(), ground_z_);
+        rotors_[i].markers[b][j] = m;
+        rotors_[i].ages[b][j] += dt_;
+      }
+  // Release the new markers at the tips.
+  state_ = next;
+  time_ = t1;
+  set_thrust(next);
+  for (size_t i = 0; i < rotors_.size(); ++i)
+    for (int b = 0; b < aircraft_.rotors[i].blades; ++b) {
+      rotors_[i].markers[b].insert(rotors_[i].markers[b].begin(), tip(i, b, next, t1));
+      rotors_[i].ages[b].insert(rotors_[i].ages[b].begin(), 0.0);
+    }
+  cut_and_check(next);
+  build_segments(state_, time_);
+}
+
+void FreeWake::cut_and_check(const AircraftState& s) {
+  for (size_t i = 0; i < rotors_.size(); ++i) {
+    RotorWake& w = rotors_[i];
+    const RotorSpec& r = aircraft_.rotors[i];
+    const Eigen::Vector3d h = s.position + s.world_from_body() * r.hub_body;
+    for (size_t b = 0; b < w.markers.size(); ++b) {
+      auto& m = w.markers[b];
+      auto& age = w.ages[b];
+      size_t keep = m.size();
+      for (size_t j = 0; j < m.size(); ++j) {
+        if (!m[j].allFinite()) {
+          std::ostringstream msg;
+          msg << "the wake diverged at t = " << time_ << " s: rotor " << r.name << ", blade "
+              << b + 1 << ", marker " << j << " is not finite";
+          throw WakeDivergence(msg.str());
+        }
+        // Older than the wake age, or out of the box around the hub: this
+        // marker and every older one go.
+        const Eigen::Vector3d d = m[j] - h;
+        if (age[j] > w.max_age || d.head<2>().norm() > options_.box_radius * r.radius ||
+            d.z() > options_.box_above * r.radius) {
+          keep = j;
+          break;
+        }
+      }
+      m.resize(std::max<size_t>(keep, 1));
+      age.resize(m.size());
+    }
+  }
+}
+
+}  // namespace brownout::physics

@@ -1,0 +1,121 @@
+#pragma once
+// Free-vortex rotor wake near the ground (DESIGN.md, Rotor and wake).
+//
+// Each blade trails a tip vortex of Lagrangian markers, one released every
+// delta-psi of rotation. Markers convect with wind + induced + external
+// velocity in the inertial frame (the aircraft moves through its own wake),
+// second order in time (Heun's predictor-corrector). Induced velocity is
+// Biot-Savart over straight segments with a Vatistas n = 2 core that grows
+// with age (Squire). The ground is a plane at the aircraft's height above
+// terrain, represented by image vortices; no marker ever goes below it: a
+// marker that would is held on it and slides along it.
+
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "physics/aircraft_state.h"
+#include "physics/atmosphere.h"
+#include "physics/biot_savart.h"
+#include "physics/rotor.h"
+#include "physics/wind.h"
+
+namespace brownout::physics {
+
+struct WakeOptions {
+  double dpsi_rad = 10.0 * 3.14159265358979 / 180.0;  // marker release step, rad (2.5-15 deg)
+  double age_revolutions = 4.0;   // wake kept for this many revolutions of its rotor
+  double core_radius_chords = 0.5;  // initial core radius r_0 in blade chords
+  double delta = 0.0;             // Squire's turbulent viscosity factor; 0: 1 + a1 Gamma / nu
+  double box_radius = 6.0;        // markers beyond this many R horizontally from the hub are cut
+  double box_above = 2.0;         // ... or this many R above the hub
+  double taper_fraction = 0.25;   // the oldest part of the wake fades its circulation to zero
+  unsigned threads = 0;           // 0: all cores
+};
+
+// Squire core growth: r_c(t) = sqrt(r_0^2 + 4 alpha delta nu t), alpha = 1.25643.
+inline constexpr double kLambOseenAlpha = 1.25643;
+// Bhagwat & Leishman (2002): delta = 1 + a1 Gamma / nu with a1 = 6.5e-5.
+inline constexpr double kSquireA1 = 6.5e-5;
+
+// Thrown when a marker becomes non-finite; names the time and the rotor.
+class WakeDivergence : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class FreeWake {
+ public:
+  // `external` may be null. `mass_kg` sets the thrust (with the vertical
+  // acceleration of each state).
+  FreeWake(AircraftSpec aircraft, double mass_kg, Atmosphere air, WakeOptions options, Wind wind,
+           const ExternalFlow* external = nullptr);
+
+  // Starts an empty wake at time t with the aircraft at `state`, the ground
+  // `height_above_terrain` below the body origin.
+  void reset(const AircraftState& state, double height_above_terrain, double t);
+  // Advances one wake time step to the state at time() + time_step().
+  void step(const AircraftState& next, double height_above_terrain);
+
+  double time() const { return time_; }
+  double time_step() const { return dt_; }  // delta-psi / Omega of the fastest rotor, s
+  double ground_height() const { return ground_z_; }
+  const AircraftSpec& aircraft() const { return aircraft_; }
+  const AircraftState& state() const { return state_; }
+
+  // Total air velocity (wake + images + wind + external) at world points.
+  void velocity(std::span<const Eigen::Vector3d> points, std::span<Eigen::Vector3d> out) const;
+  Eigen::Vector3d velocity(const Eigen::Vector3d& point) const;
+  // Only what the vortices (and their images) induce.
+  void induced_velocity(std::span<const Eigen::Vector3d> points,
+                        std::span<Eigen::Vector3d> out) const;
+
+  // Per rotor: thrust (N), tip-vortex circulation (m^2/s), hub and shaft
+  // axis (unit, pointing up through the disk) in the world frame.
+  double thrust(size_t rotor) const { return rotors_[rotor].thrust; }
+  double circulation(size_t rotor) const { return rotors_[rotor].gamma; }
+  Eigen::Vector3d hub(size_t rotor) const;
+  Eigen::Vector3d shaft_axis(size_t rotor) const;
+  // Markers of each blade's tip filament, newest (at the tip) first.
+  const std::vector<std::vector<Eigen::Vector3d>>& filaments(size_t rotor) const {
+    return rotors_[rotor].markers;
+  }
+  size_t marker_count() const;
+  size_t segment_count() const { return segments_.size(); }
+
+
+ private:
+  struct RotorWake {
+    double thrust = 0, gamma = 0, delta = 1, core0 = 0, max_age = 0;
+
+    std::vector<std::vector<Eigen::Vector3d>> markers;  // per blade, newest first
+    std::vector<std::vector<double>> ages;              // s, same layout
+  };
+  Eigen::Vector3d tip(size_t rotor, int blade, const AircraftState& s, double t) const;
+  void set_thrust(const AircraftState& s);
+  // Rebuilds segments_ from the markers (tips at time t for state s).
+  void build_segments(const AircraftState& s, double t) const;
+
+  // Velocity at every marker into `out` (flattened in rotor/blade/marker order).
+  void marker_velocities(std::vector<Eigen::Vector3d>& out) const;
+  void cut_and_check(const AircraftState& s);
+
+  AircraftSpec aircraft_;
+  double mass_kg_;
+  Atmosphere air_;
+  WakeOptions options_;
+  Wind wind_;
+  const ExternalFlow* external_;
+  double dt_ = 0, time_ = 0, ground_z_ = 0;
+  AircraftState state_;
+  std::vector<RotorWake> rotors_;
+  // Scratch (mutable: evaluation builds them, state is unchanged).
+  mutable SegmentSet segments_;
+  mutable PointSet points_, result_;
+  mutable std::vector<Eigen::Vector3d> flat_markers_;
+};
+
+}  // namespace brownout::physics

@@ -1,0 +1,35 @@
+#pragma once
+// Splits [0, n) into contiguous chunks, one per thread. Each index is
+// handled by exactly one thread in a fixed order, so results do not depend
+// on the number of threads.
+
+#include <algorithm>
+#include <cstddef>
+#include <thread>
+#include <vector>
+
+namespace brownout::physics {
+
+// Threads to use when the caller does not say: the machine's cores.
+inline unsigned default_thread_count() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+template <class Fn>
+void parallel_for(size_t n, unsigned threads, Fn&& fn) {
+  // Below a few hundred items a thread costs more than it saves.
+  const size_t min_chunk = 256;
+  threads = unsigned(std::min<size_t>(threads, std::max<size_t>(1, n / min_chunk)));
+  if (threads <= 1) {
+    fn(size_t(0), n);
+    return;
+  }
+  std::vector<std::thread> pool;
+  const size_t chunk = (n + threads - 1) / threads;
+  for (unsigned t = 1; t < threads; ++t) {
+    const size_t begin = std::min(n, t * chunk), end = std::min(n, begin + chunk);
+    pool.emplace_back([&fn, begin, end] { fn(begin, end); });
+  }
+  fn(size_t(0), std::min(n, chunk));
+  for (auto& th : pool) th.join();
+}
+
+}  // namespace brownout::physics

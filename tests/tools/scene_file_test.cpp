@@ -48,7 +48,7 @@ TEST(SceneFile, ErrorsNameFileLineAndKey) {
   EXPECT_NE(error_of("image: {width: 8}\ncamera: {position: [0,0,1]}\n").find("image.height"),
             std::string::npos);
   EXPECT_NE(error_of("image: {width: 8, height: 8}\ncamera: {position: [0,0,1], near: \"3 furlongs\"}\n")
-                .find("unknown length unit"),
+                .find("unknown unit 'furlongs' (use m, km, ft)"),
             std::string::npos);
 }
 

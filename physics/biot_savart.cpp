@@ -92,16 +92,6 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void kernel(
   }
 }
 
-__attribute__((target_clones("avx512f", "avx2", "default"))) const char* isa_name() {
-#if defined(__AVX512F__)
-  return "avx512f";
-#elif defined(__AVX2__)
-  return "avx2";
-#else
-  return "default (SSE2)";
-#endif
-}
-
 }  // namespace
 
 void add_induced_velocity(const SegmentSet& s, bool with_images, const PointSet& points,
@@ -125,6 +115,12 @@ Eigen::Vector3d segment_velocity(const Eigen::Vector3d& a, const Eigen::Vector3d
   return gamma / (4.0 * std::numbers::pi) * f / denom * c;
 }
 
-const char* induced_velocity_isa() { return isa_name(); }
+const char* induced_velocity_isa() {
+  // The same order of preference as the target_clones resolver.
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f")) return "avx512f";
+  if (__builtin_cpu_supports("avx2")) return "avx2";
+  return "default (SSE2)";
+}
 
 }  // namespace brownout::physics

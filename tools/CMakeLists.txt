@@ -7,6 +7,7 @@ add_library(brownout_io
   output_folder.cpp
   render_job.cpp
   scene_file.cpp
+  wind_table.cpp
   yaml_reader.cpp
 )
 target_include_directories(brownout_io PUBLIC ${PROJECT_SOURCE_DIR})
@@ -17,6 +18,7 @@ target_compile_definitions(brownout_io PUBLIC BROWNOUT_DEFAULT_ASSET_DIR="${PROJ
 add_executable(brownout
   main.cpp
   command_diff.cpp
+  command_probe.cpp
   command_render.cpp
 )
 target_link_libraries(brownout PRIVATE brownout_io)

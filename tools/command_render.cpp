@@ -69,6 +69,9 @@ int command_render(int argc, char** argv) {
 
   // Validate everything before the first pixel: scene, sizes, frames, folder.
   Scene scene = load_scene(args.positional[0]);
+  if (!scene.has_view)
+    throw InputError(FileLoc{scene.file.string(), 0}, "camera",
+                     "brownout render needs image and camera sections");
   const long width = args.integer_option("--width", 1, kMaxImageSide).value_or(scene.camera.width);
   const long height =
       args.integer_option("--height", 1, kMaxImageSide).value_or(scene.camera.height);

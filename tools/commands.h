@@ -6,5 +6,6 @@ namespace brownout::tools {
 
 int command_render(int argc, char** argv);
 int command_diff(int argc, char** argv);
+int command_probe(int argc, char** argv);
 
 }  // namespace brownout::tools

@@ -16,6 +16,8 @@ usage: brownout COMMAND [options]     (brownout COMMAND --help for each)
 commands:
   render SCENE --out DIR   render a scene's frames to PNG
   diff A.png B.png         compare two images with the golden-image metric
+  probe SCENE --points P.csv --from T0 --to T1
+                           time-averaged air velocity of a hovering rotor's wake
 
 exit codes: 0 ok, 1 comparison failed, 2 bad input, 3 internal error
 )";
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
     const std::string command = argv[1];
     if (command == "render") return tools::command_render(argc, argv);
     if (command == "diff") return tools::command_diff(argc, argv);
+    if (command == "probe") return tools::command_probe(argc, argv);
     std::cerr << "brownout: unknown command '" << command << "' (see brownout --help)\n";
     return 2;
   } catch (const InputError& e) {

@@ -3,11 +3,17 @@
 // from the scene file (docs/scene-format.md).
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "physics/aircraft_state.h"
+#include "physics/atmosphere.h"
 #include "physics/cluster.h"
+#include "physics/free_wake.h"
+#include "physics/rotor.h"
+#include "physics/wind.h"
 #include "physics/error.h"
 #include "render/camera.h"
 #include "render/render_settings.h"
@@ -21,6 +27,20 @@ struct TerrainSpec {
   render::TerrainLoadOptions options;
 };
 
+// The flow part of a scene: aircraft, where it hovers, the ground, the air.
+struct FlowScene {
+  physics::AircraftSpec aircraft;
+  double mass_kg = 0;                   // operating mass, kg
+  physics::AircraftState state;         // hover pose (fixed position)
+  double ground_height = 0;             // flat ground z, m
+  physics::Atmosphere air;
+  physics::Wind wind;
+  physics::WakeOptions wake;
+  std::shared_ptr<physics::GriddedFlow> external;  // external_flow.table, if any
+
+  double height_above_terrain() const { return state.position.z() - ground_height; }
+};
+
 struct Scene {
   std::filesystem::path file;          // the scene file itself
   int frame_count = 1;                 // frames in the scene
@@ -29,6 +49,8 @@ struct Scene {
   render::RenderSettings settings;     // lighting and dust drawing
   std::optional<TerrainSpec> terrain;  // none: sky and dust only
   std::vector<physics::Cluster> clusters;  // from dust.clusters, if given
+  bool has_view = false;               // image and camera given (render needs them)
+  std::optional<FlowScene> flow;       // aircraft given (probe needs it)
 };
 
 // Largest image side and pixel count the renderer accepts; beyond this the

@@ -2,7 +2,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "tools/aircraft_file.h"
 #include "tools/cluster_csv.h"
+#include "tools/wind_table.h"
 #include "tools/scene.h"
 #include "tools/yaml_reader.h"
 
@@ -12,6 +14,7 @@ namespace {
 constexpr double kDegree = std::numbers::pi / 180.0;
 
 void read_image(YamlMap& root, Scene& scene) {
+  if (!root.has("image")) return;
   YamlMap image = root.map("image");
   const long width = image.integer("width");
   const long height = image.integer("height");
@@ -22,6 +25,9 @@ void read_image(YamlMap& root, Scene& scene) {
 }
 
 void read_camera(YamlMap& root, Scene& scene) {
+  if (!root.has("camera")) return;
+  if (!root.has("image")) root.fail("camera", "a camera needs an image section (width, height)");
+  scene.has_view = true;
   YamlMap cam = root.map("camera");
   render::Camera& c = scene.camera;
   const Eigen::Vector3d position = cam.vector3("position");
@@ -124,9 +130,104 @@ void read_dust(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
     const std::filesystem::path csv = dir / d.string("clusters");
     std::error_code ec;
     if (!std::filesystem::exists(csv, ec)) d.fail("clusters", "file not found: " + csv.string());
-    scene.clusters = read_cluster_csv(csv, color);
+    try {
+      scene.clusters = read_cluster_csv(csv, color);
+    } catch (const InputError& err) {
+      throw InputError(d.loc("clusters"), d.name("clusters"), err.what());
+    }
   }
   d.finish();
+}
+
+void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
+  if (!root.has("aircraft")) {
+    for (const char* key : {"wind", "wake", "external_flow", "ground"})
+      if (root.has(key)) root.fail(key, "needs an aircraft section");
+    return;
+  }
+  FlowScene flow;
+  YamlMap a = root.map("aircraft");
+  if (a.has("preset") == a.has("definition"))
+    a.fail("preset", "give either preset (a name) or definition (inline), not both or neither");
+  if (a.has("preset")) {
+    flow.aircraft = load_aircraft_preset(a.string("preset"), default_assets_dir(), a.loc("preset"),
+                                         a.name("preset"));
+  } else {
+    YamlMap d = a.map("definition");
+    flow.aircraft = read_aircraft(d);
+  }
+  flow.mass_kg = a.mass_kg("weight", flow.aircraft.max_gross_weight_kg);
+  a.require_positive("weight", flow.mass_kg);
+  flow.state.position = a.length_vector3("position");
+  flow.state.heading = a.number("heading_deg", 0.0) * kDegree;
+  // Hover trim: by default the nose comes up by the shaft's forward tilt so
+  // the disk is level.
+  double tilt = 0;
+  for (const auto& r : flow.aircraft.rotors) tilt += r.shaft_tilt_forward / flow.aircraft.rotors.size();
+  flow.state.pitch = a.number("pitch_deg", tilt / kDegree) * kDegree;
+  flow.state.roll = a.number("roll_deg", 0.0) * kDegree;
+  a.require_range("pitch_deg", flow.state.pitch / kDegree, -60, 60);
+  a.require_range("roll_deg", flow.state.roll / kDegree, -60, 60);
+  a.finish();
+
+  if (root.has("ground")) {
+    YamlMap g = root.map("ground");
+    flow.ground_height = g.length_m("height", 0.0);
+    g.finish();
+  }
+  // No rotor may start at or below the ground.
+  const Eigen::Matrix3d w = flow.state.world_from_body();
+  for (const auto& r : flow.aircraft.rotors) {
+    const double hub_z = (flow.state.position + w * r.hub_body).z();
+    if (hub_z <= flow.ground_height)
+      a.fail("position", "rotor '" + r.name + "' hub is " + format_number(flow.ground_height - hub_z) +
+                             " m below the ground (ground at " + format_number(flow.ground_height) + " m)");
+  }
+
+  if (root.has("wind")) {
+    YamlMap wnd = root.map("wind");
+    flow.wind.speed = wnd.speed_mps("speed");
+    if (flow.wind.speed < 0) wnd.fail("speed", "must be >= 0 (got " + format_number(flow.wind.speed) + ")");
+    flow.wind.from_rad = wnd.number("from_deg", 270.0) * kDegree;
+    flow.wind.reference_height = wnd.length_m("reference_height", 10.0);
+    wnd.require_positive("reference_height", flow.wind.reference_height);
+    flow.wind.roughness = wnd.length_m("roughness", 0.03);
+    wnd.require_positive("roughness", flow.wind.roughness);
+    wnd.finish();
+  }
+  if (root.has("wake")) {
+    YamlMap wk = root.map("wake");
+    const double dpsi = wk.number("dpsi_deg", 10.0);
+    wk.require_range("dpsi_deg", dpsi, 2.5, 15.0);
+    flow.wake.dpsi_rad = dpsi * kDegree;
+    flow.wake.age_revolutions = wk.number("age_revolutions", flow.wake.age_revolutions);
+    wk.require_range("age_revolutions", flow.wake.age_revolutions, 0.5, 40.0);
+    flow.wake.core_radius_chords = wk.number("core_radius_chords", flow.wake.core_radius_chords);
+    wk.require_range("core_radius_chords", flow.wake.core_radius_chords, 0.05, 5.0);
+    flow.wake.delta = wk.number("delta", 0.0);
+    if (flow.wake.delta != 0.0) wk.require_range("delta", flow.wake.delta, 1.0, 1e4);
+    flow.wake.taper_fraction = wk.number("taper_fraction", flow.wake.taper_fraction);
+    wk.require_range("taper_fraction", flow.wake.taper_fraction, 0.0, 0.9);
+    const long threads = wk.integer("threads", 0);
+    if (threads < 0 || threads > 256) wk.fail("threads", "must be 0 (all cores) to 256");
+    flow.wake.threads = unsigned(threads);
+    wk.finish();
+  }
+  if (root.has("external_flow")) {
+    YamlMap e = root.map("external_flow");
+    const std::filesystem::path table = dir / e.string("table");
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(table, ec))
+      e.fail("table", (std::filesystem::exists(table, ec) ? "not a regular file: " : "file not found: ") +
+                          table.string());
+    try {
+      flow.external = read_wind_table(table);
+    } catch (const InputError& err) {
+      throw InputError(e.loc("table"), e.name("table"), err.what());
+    }
+    e.finish();
+  }
+  scene.flow = std::move(flow);
 }
 
 Scene build_scene(const YAML::Node& root_node, const std::string& label,
@@ -149,6 +250,7 @@ Scene build_scene(const YAML::Node& root_node, const std::string& label,
   read_lighting(root, scene);
   read_terrain(root, scene, dir);
   read_dust(root, scene, dir);
+  read_flow(root, scene, dir);
   root.finish();
   return scene;
 }

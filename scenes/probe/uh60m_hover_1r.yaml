@@ -1,0 +1,11 @@
+# UH-60M at 22,000 lb hovering with the hub one rotor radius (8.18 m) above
+# flat ground: the flow for `brownout probe`.
+aircraft:
+  preset: UH-60M
+  weight: "22000 lb"
+  position: [0, 0, 4.37]   # wheels 4.37 m up: hub (12.5 ft above the wheels) at 8.18 m
+ground:
+  height: 0
+wake:
+  dpsi_deg: 10
+  age_revolutions: 8      # long enough for the wall jet to pass 3 R (the default 4 ends near 1.5 R)

@@ -1,0 +1,1 @@
+image: {width: 8, height: 8}

@@ -1,0 +1,4 @@
+aircraft:
+  preset: UH-60M
+  weight: "22000 lb"
+  position: [0, 0, -10]

@@ -1,0 +1,11 @@
+aircraft:
+  definition:
+    name: test
+    max_gross_weight: 9000
+    rotors:
+      - radius: 8
+        blades: 4
+        rpm: 258
+        hub: [0, 0, -3]
+        thrust_share: 0.7
+  position: [0, 0, 5]

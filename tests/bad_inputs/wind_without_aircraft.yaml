@@ -1,0 +1,1 @@
+wind: {speed: 3}

@@ -1,0 +1,119 @@
+// brownout probe SCENE --points P.csv --from T0 --to T1 [--out F.csv]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "physics/error.h"
+#include "physics/free_wake.h"
+#include "physics/wake_probes.h"
+#include "tools/cli_args.h"
+#include "tools/commands.h"
+#include "tools/csv_table.h"
+#include "tools/output_folder.h"
+#include "tools/scene.h"
+#include "tools/yaml_reader.h"
+
+namespace brownout::tools {
+namespace {
+
+const char* kHelp = R"(usage: brownout probe SCENE --points P.csv --from T0 --to T1 [--out F.csv]
+
+Simulates the scene's rotor wake from t = 0 with the aircraft hovering where
+the scene puts it, and writes the air velocity (wake + ground images + wind
++ external flow) at each point of P.csv averaged over simulated time
+[T0, T1], as CSV x,y,z,u,v,w (m, m/s, world frame).
+
+options:
+  --points P.csv   points to probe, header x,y,z (world frame, m)
+  --from T0        start of the average, s (>= 0)
+  --to T1          end of the average and of the simulation, s (> T0, <= 3600)
+  --out F.csv      output file (default: standard output)
+  --quiet          no summary on standard error
+)";
+
+}  // namespace
+
+int command_probe(int argc, char** argv) {
+  const CliArgs args = parse_cli(argc, argv, 2, {"--points", "--from", "--to", "--out"},
+                                 {"--help", "--quiet"}, "probe");
+  if (args.flag("--help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  if (args.positional.size() != 1)
+    throw InputError("command line: probe takes one SCENE file (see brownout probe --help)");
+  for (const char* required : {"--points", "--from", "--to"})
+    if (!args.option(required))
+      throw InputError(std::string("command line: ") + required + ": required (see brownout probe --help)");
+  const double t0 = *args.number_option("--from"), t1 = *args.number_option("--to");
+  if (t0 < 0) throw InputError("command line: --from: must be >= 0 s (got " + format_number(t0) + ")");
+  if (!(t1 > t0)) throw InputError("command line: --to: must be greater than --from");
+  if (t1 > 3600) throw InputError("command line: --to: at most 3600 s of simulated time");
+
+  // Everything is read and checked before the first step.
+  const Scene scene = load_scene(args.positional[0]);
+  if (!scene.flow)
+    throw InputError(FileLoc{scene.file.string(), 0}, "aircraft",
+                     "brownout probe needs an aircraft section");
+  const CsvTable table = CsvTable::read(*args.option("--points"), {"x", "y", "z"});
+  std::vector<Eigen::Vector3d> points;
+  for (size_t i = 0; i < table.rows(); ++i)
+    points.emplace_back(table.at(i, "x"), table.at(i, "y"), table.at(i, "z"));
+  if (points.size() > 10'000'000)
+    throw InputError(FileLoc{table.file(), 0}, "", "more than 10 million points");
+  const auto out = args.option("--out");
+  if (out) {
+    const std::filesystem::path folder = std::filesystem::path(*out).parent_path();
+    prepare_output_folder(folder.empty() ? "." : folder, "--out");
+  }
+
+  const FlowScene& f = *scene.flow;
+  physics::FreeWake wake(f.aircraft, f.mass_kg, f.air, f.wake, f.wind, f.external.get());
+  const auto start = std::chrono::steady_clock::now();
+  wake.reset(f.state, f.height_above_terrain(), 0.0);
+  std::vector<Eigen::Vector3d> sum(points.size(), Eigen::Vector3d::Zero()), u(points.size());
+  int samples = 0;
+  auto sample = [&] {
+    wake.velocity(points, u);
+    for (size_t k = 0; k < points.size(); ++k) sum[k] += u[k];
+    ++samples;
+  };
+  if (t0 == 0.0) sample();
+  while (wake.time() + 0.5 * wake.time_step() < t1) {
+    try {
+      wake.step(f.state, f.height_above_terrain());
+    } catch (const physics::WakeDivergence& e) {
+      throw SystemError(scene.file.string() + ": " + e.what());
+    }
+    if (wake.time() >= t0 - 1e-12) sample();
+  }
+  if (samples == 0) sample();
+
+  std::ostringstream csv;
+  csv << "x,y,z,u,v,w\n";
+  char line[256];
+  for (size_t k = 0; k < points.size(); ++k) {
+    const Eigen::Vector3d v = sum[k] / samples;
+    std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", points[k].x(), points[k].y(),
+                  points[k].z(), v.x(), v.y(), v.z());
+    csv << line;
+  }
+  if (out)
+    write_text_atomic(*out, csv.str());
+  else
+    std::cout << csv.str();
+  if (!args.flag("--quiet")) {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "probe: %s, %zu points, %d samples over [%g, %g] s, %zu markers; disk-mean inflow",
+                 f.aircraft.name.c_str(), points.size(), samples, t0, t1, wake.marker_count());
+    for (size_t r = 0; r < f.aircraft.rotors.size(); ++r)
+      std::fprintf(stderr, " %s %.2f m/s", f.aircraft.rotors[r].name.c_str(),
+                   physics::disk_mean_inflow(wake, r));
+    std::fprintf(stderr, "; %.2f s wall for %.2f s simulated\n", wall, wake.time());
+  }
+  return 0;
+}
+
+}  // namespace brownout::tools

@@ -1,0 +1,77 @@
+#include "tools/wind_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include "tools/csv_table.h"
+#include "tools/yaml_reader.h"
+
+namespace brownout::tools {
+namespace {
+
+// Sorted distinct values of one coordinate; they must be evenly spaced.
+std::vector<double> grid_axis(const CsvTable& t, const char* column) {
+  std::vector<double> v;
+  for (size_t i = 0; i < t.rows(); ++i) v.push_back(t.at(i, column));
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  for (size_t k = 2; k < v.size(); ++k) {
+    const double step = v[1] - v[0], here = v[k] - v[k - 1];
+    if (std::abs(here - step) > 1e-6 * std::max(1.0, std::abs(step)))
+      throw InputError(FileLoc{t.file(), t.header_line()}, column,
+                       "grid spacing is not regular (" + format_number(step) + " then " +
+                           format_number(here) + " m)");
+  }
+  return v;
+}
+
+std::unique_ptr<physics::GriddedFlow> build(const CsvTable& t) {
+  if (t.rows() == 0) throw InputError(FileLoc{t.file(), t.header_line()}, "", "the table has no rows");
+  const std::vector<double> xs = grid_axis(t, "x"), ys = grid_axis(t, "y"), zs = grid_axis(t, "z");
+  const size_t n = xs.size() * ys.size() * zs.size();
+  if (n > 50'000'000)
+    throw InputError(FileLoc{t.file(), 0}, "", "grid of " + std::to_string(n) + " points is too large");
+  std::vector<Eigen::Vector3d> u(n, Eigen::Vector3d::Zero());
+  std::vector<char> seen(n, 0);
+  auto index = [](const std::vector<double>& axis, double v) {
+    return size_t(std::lower_bound(axis.begin(), axis.end(), v) - axis.begin());
+  };
+  for (size_t r = 0; r < t.rows(); ++r) {
+    const size_t i = index(xs, t.at(r, "x")), j = index(ys, t.at(r, "y")), k = index(zs, t.at(r, "z"));
+    const size_t at = (k * ys.size() + j) * xs.size() + i;
+    if (seen[at]) t.fail(r, "x,y,z", "grid point given twice");
+    seen[at] = 1;
+    u[at] = {t.at(r, "u"), t.at(r, "v"), t.at(r, "w")};
+  }
+  if (t.rows() != n) {
+    for (size_t at = 0; at < n; ++at)
+      if (!seen[at]) {
+        const size_t i = at % xs.size(), j = (at / xs.size()) % ys.size(), k = at / (xs.size() * ys.size());
+        throw InputError(FileLoc{t.file(), 0}, "",
+                         "missing grid point (" + format_number(xs[i]) + ", " + format_number(ys[j]) +
+                             ", " + format_number(zs[k]) + "): " + std::to_string(n - t.rows()) +
+                             " of " + std::to_string(n) + " points have no row");
+      }
+  }
+  auto step = [](const std::vector<double>& a) { return a.size() > 1 ? a[1] - a[0] : 1.0; };
+  return std::make_unique<physics::GriddedFlow>(
+      Eigen::Vector3d(xs[0], ys[0], zs[0]), Eigen::Vector3d(step(xs), step(ys), step(zs)),
+      int(xs.size()), int(ys.size()), int(zs.size()), std::move(u));
+}
+
+const std::vector<std::string> kColumns = {"x", "y", "z", "u", "v", "w"};
+
+}  // namespace
+
+std::unique_ptr<physics::GriddedFlow> read_wind_table(const std::filesystem::path& path) {
+  return build(CsvTable::read(path, kColumns));
+}
+
+std::unique_ptr<physics::GriddedFlow> parse_wind_table(const std::string& text,
+                                                       const std::string& file) {
+  return build(CsvTable::parse(text, file, kColumns));
+}
+
+}  // namespace brownout::tools

@@ -9,3 +9,8 @@ add_executable(bench_wake wake_bench.cpp)
 target_link_libraries(bench_wake PRIVATE brownout_io benchmark::benchmark)
 target_compile_definitions(bench_wake PRIVATE BROWNOUT_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(bench_wake PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+add_executable(bench_dust dust_bench.cpp)
+target_link_libraries(bench_dust PRIVATE brownout_io)
+target_compile_definitions(bench_dust PRIVATE BROWNOUT_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(bench_dust PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

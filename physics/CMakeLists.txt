@@ -3,6 +3,13 @@ add_library(brownout_physics
   biot_savart.cpp
   obscuration.cpp
   free_wake.cpp
+  ground_cover.cpp
+  cluster_transport.cpp
+  entrainment.cpp
+  simulation.cpp
+  trajectory.cpp
+  velocity_grid.cpp
+  visibility.cpp
   rotor.cpp
   wake_probes.cpp
   wind.cpp

@@ -33,6 +33,8 @@ double optical_depth_along_segment(const Cluster& cluster, const Eigen::Vector3d
   const double s_centre = to_centre.dot(direction);
   const double b2 = std::max(0.0, to_centre.squaredNorm() - s_centre * s_centre);
   const double sigma = cluster.sigma;
+  // Beyond 7 sigma the line sees exp(-24.5) ~ 2e-11 of tau0: nothing.
+  if (b2 > 49.0 * sigma * sigma) return 0.0;
   const double tau_line = central_optical_depth(cluster) * std::exp(-b2 / (2.0 * sigma * sigma));
   // The density along the ray is a Gaussian in s: the visible part is the
   // difference of two normal CDFs (DESIGN.md, Obscuration).

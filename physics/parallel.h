@@ -13,10 +13,10 @@ namespace brownout::physics {
 // Threads to use when the caller does not say: the machine's cores.
 inline unsigned default_thread_count() { return std::max(1u, std::thread::hardware_concurrency()); }
 
+// `min_chunk`: items per thread below which a thread costs more than it
+// saves (a few hundred cheap items; one for expensive ones).
 template <class Fn>
-void parallel_for(size_t n, unsigned threads, Fn&& fn) {
-  // Below a few hundred items a thread costs more than it saves.
-  const size_t min_chunk = 256;
+void parallel_for(size_t n, unsigned threads, Fn&& fn, size_t min_chunk = 256) {
   threads = unsigned(std::min<size_t>(threads, std::max<size_t>(1, n / min_chunk)));
   if (threads <= 1) {
     fn(size_t(0), n);

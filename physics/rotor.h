@@ -34,6 +34,7 @@ struct AircraftSpec {
   std::string name = "UH-60M";
   double max_gross_weight_kg = 9979.0;  // kg
   std::vector<RotorSpec> rotors;
+  Eigen::Vector3d pilot_eye_body = Eigen::Vector3d(3.5, 0.6, -2.3);  // pilot's eye, body frame, m
 };
 
 // C_T = T / (rho pi R^2 (Omega R)^2).

@@ -19,6 +19,7 @@ endfunction()
 brownout_test(physics_tests
   physics/attitude_test.cpp
   physics/biot_savart_test.cpp
+  physics/dust_test.cpp
   physics/free_wake_test.cpp
   physics/obscuration_test.cpp)
 brownout_test(render_tests

@@ -4,6 +4,7 @@ add_library(brownout_io
   cli_args.cpp
   cluster_csv.cpp
   csv_table.cpp
+  flight_job.cpp
   output_folder.cpp
   render_job.cpp
   scene_file.cpp
@@ -18,8 +19,11 @@ target_compile_definitions(brownout_io PUBLIC BROWNOUT_DEFAULT_ASSET_DIR="${PROJ
 add_executable(brownout
   main.cpp
   command_diff.cpp
+  command_metrics.cpp
   command_probe.cpp
   command_render.cpp
+  command_snapshot.cpp
+  metrics_plot.cpp
 )
 target_link_libraries(brownout PRIVATE brownout_io)
 set_target_properties(brownout PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
@@ -30,3 +34,7 @@ target_link_libraries(make_terrain PRIVATE Eigen3::Eigen)
 
 # Generator of the stand-in cloud the demo and test scenes draw.
 add_executable(make_demo_cloud make_demo_cloud.cpp)
+
+# Example host program for the host-simulation API (physics/simulation.h).
+add_executable(host_example host_example.cpp)
+target_link_libraries(host_example PRIVATE brownout_io)

@@ -48,6 +48,7 @@ physics::AircraftSpec read_aircraft(YamlMap& m) {
   a.name = m.string("name", "aircraft");
   a.max_gross_weight_kg = m.mass_kg("max_gross_weight");
   m.require_positive("max_gross_weight", a.max_gross_weight_kg);
+  a.pilot_eye_body = m.length_vector3("pilot_eye", a.pilot_eye_body);
   // Rotors: a list of mappings.
   std::vector<YamlMap> maps = m.list_of_maps("rotors");
   if (maps.empty()) m.fail("rotors", "must list at least one rotor");

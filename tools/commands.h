@@ -7,5 +7,7 @@ namespace brownout::tools {
 int command_render(int argc, char** argv);
 int command_diff(int argc, char** argv);
 int command_probe(int argc, char** argv);
+int command_snapshot(int argc, char** argv);
+int command_metrics(int argc, char** argv);
 
 }  // namespace brownout::tools

@@ -18,6 +18,10 @@ commands:
   diff A.png B.png         compare two images with the golden-image metric
   probe SCENE --points P.csv --from T0 --to T1
                            time-averaged air velocity of a hovering rotor's wake
+  snapshot SCENE --at T --out clusters.csv
+                           the dust clusters of a flight at time T
+  metrics SCENE --out metrics.csv [--plot metrics.png]
+                           visibility metrics per frame of a flight
 
 exit codes: 0 ok, 1 comparison failed, 2 bad input, 3 internal error
 )";
@@ -35,6 +39,8 @@ int main(int argc, char** argv) {
     if (command == "render") return tools::command_render(argc, argv);
     if (command == "diff") return tools::command_diff(argc, argv);
     if (command == "probe") return tools::command_probe(argc, argv);
+    if (command == "snapshot") return tools::command_snapshot(argc, argv);
+    if (command == "metrics") return tools::command_metrics(argc, argv);
     std::cerr << "brownout: unknown command '" << command << "' (see brownout --help)\n";
     return 2;
   } catch (const InputError& e) {

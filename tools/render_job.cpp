@@ -38,10 +38,32 @@ RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
 
 RenderJob::~RenderJob() = default;
 
-render::Image RenderJob::render_frame(int /*k*/) {
-  // The scene is static until flights arrive: every frame shows the same
-  // camera and clusters.
-  return renderer_->render(scene_.camera, scene_.settings, scene_.clusters);
+render::Camera RenderJob::camera_at(int k) const {
+  render::Camera cam = scene_.camera;
+  if (scene_.cockpit_camera && scene_.flow) {
+    // At the pilot's eye, looking along the nose, pitched by the camera's pitch.
+    const physics::AircraftState s = scene_.flow->state_at(k / scene_.fps);
+    const Eigen::Vector3d eye = s.position + s.world_from_body() * scene_.flow->aircraft.pilot_eye_body;
+    render::Camera c = render::from_attitude(eye, s.heading, s.pitch + scene_.camera_pitch, s.roll);
+    c.width = cam.width;
+    c.height = cam.height;
+    c.vertical_fov_rad = cam.vertical_fov_rad;
+    c.near_m = cam.near_m;
+    c.far_m = cam.far_m;
+    cam = c;
+  }
+  return cam;
+}
+
+render::Image RenderJob::render_frame(int k) {
+  if (!scene_.dust || !scene_.flow)
+    return renderer_->render(camera_at(k), scene_.settings, scene_.clusters);
+  // Physics-driven: simulate the flight up to t_k = k / fps, draw its clusters.
+  if (!flight_) flight_ = std::make_unique<FlightJob>(scene_);
+  flight_->advance_to(k / scene_.fps);
+  std::vector<physics::Cluster> clusters = flight_->simulation().render_clusters();
+  clusters.insert(clusters.end(), scene_.clusters.begin(), scene_.clusters.end());
+  return renderer_->render(camera_at(k), scene_.settings, clusters);
 }
 
 }  // namespace brownout::tools

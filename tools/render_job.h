@@ -9,6 +9,7 @@
 #include "render/frame_renderer.h"
 #include "render/gl_context.h"
 #include "render/image.h"
+#include "tools/flight_job.h"
 #include "tools/scene.h"
 
 namespace brownout::tools {
@@ -25,8 +26,11 @@ class RenderJob {
   RenderJob(const Scene& scene, render::GlBackend backend, const std::filesystem::path& shader_dir);
   ~RenderJob();
 
-  // Frame k of the scene, at t = k / fps.
+  // Frame k of the scene, at t = k / fps exactly. With dust physics, the
+  // flight is simulated up to that time (frames must come in order).
   render::Image render_frame(int k);
+  // The camera of frame k (fixed, or riding in the cockpit).
+  render::Camera camera_at(int k) const;
   const render::GlContext& context() const { return *context_; }
   const render::FrameRenderer& renderer() const { return *renderer_; }
 
@@ -35,6 +39,7 @@ class RenderJob {
   std::unique_ptr<render::TerrainMesh> terrain_;
   std::unique_ptr<render::GlContext> context_;
   std::unique_ptr<render::FrameRenderer> renderer_;
+  std::unique_ptr<FlightJob> flight_;
 };
 
 }  // namespace brownout::tools

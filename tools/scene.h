@@ -12,6 +12,9 @@
 #include "physics/atmosphere.h"
 #include "physics/cluster.h"
 #include "physics/free_wake.h"
+#include "physics/ground_cover.h"
+#include "physics/simulation.h"
+#include "physics/trajectory.h"
 #include "physics/rotor.h"
 #include "physics/wind.h"
 #include "physics/error.h"
@@ -37,8 +40,20 @@ struct FlowScene {
   physics::Wind wind;
   physics::WakeOptions wake;
   std::shared_ptr<physics::GriddedFlow> external;  // external_flow.table, if any
+  std::optional<physics::Trajectory> trajectory;   // none: hover at `state`
+  bool wake_given = false;              // the scene set wake keys (else each use picks its default)
 
   double height_above_terrain() const { return state.position.z() - ground_height; }
+  physics::AircraftState state_at(double t) const {
+    return trajectory ? trajectory->state_at(t) : state;
+  }
+};
+
+// The dust part: ground cover and the simulation's settings.
+struct DustScene {
+  physics::GroundCover cover;
+  physics::SimulationOptions options;      // wake/wind/external filled from the FlowScene when run
+  Eigen::Vector3d landing_point = Eigen::Vector3d::Zero();  // for the visibility metrics, m
 };
 
 struct Scene {
@@ -51,6 +66,9 @@ struct Scene {
   std::vector<physics::Cluster> clusters;  // from dust.clusters, if given
   bool has_view = false;               // image and camera given (render needs them)
   std::optional<FlowScene> flow;       // aircraft given (probe needs it)
+  std::optional<DustScene> dust;       // ground_cover given (with an aircraft: physics-driven dust)
+  bool cockpit_camera = false;         // camera.attach: cockpit (rides at the pilot's eye)
+  double camera_pitch = 0.0;           // cockpit camera pitch relative to the aircraft, rad
 };
 
 // Largest image side and pixel count the renderer accepts; beyond this the

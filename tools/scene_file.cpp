@@ -30,7 +30,13 @@ void read_camera(YamlMap& root, Scene& scene) {
   scene.has_view = true;
   YamlMap cam = root.map("camera");
   render::Camera& c = scene.camera;
-  const Eigen::Vector3d position = cam.vector3("position");
+  const Eigen::Vector3d position = cam.vector3("position", Eigen::Vector3d::Zero());
+  if (!cam.has("position") && !cam.has("attach")) cam.fail("position", "required key is missing");
+  if (cam.has("attach")) {
+    const std::string attach = cam.string("attach");
+    if (attach != "cockpit") cam.fail("attach", "must be cockpit (got '" + attach + "')");
+    scene.cockpit_camera = true;
+  }
   const bool by_target = cam.has("look_at");
   const bool by_attitude = cam.has("heading_deg") || cam.has("pitch_deg") || cam.has("roll_deg");
   if (by_target && by_attitude)
@@ -46,6 +52,7 @@ void read_camera(YamlMap& root, Scene& scene) {
     const double roll = cam.number("roll_deg", 0.0);
     cam.require_range("pitch_deg", pitch, -90.0, 90.0);
     c = render::from_attitude(position, heading * kDegree, pitch * kDegree, roll * kDegree);
+    scene.camera_pitch = pitch * kDegree;
   }
   c.width = width;
   c.height = height;
@@ -211,6 +218,7 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
     const long threads = wk.integer("threads", 0);
     if (threads < 0 || threads > 256) wk.fail("threads", "must be 0 (all cores) to 256");
     flow.wake.threads = unsigned(threads);
+    flow.wake_given = true;
     wk.finish();
   }
   if (root.has("external_flow")) {
@@ -227,7 +235,103 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
     }
     e.finish();
   }
+  if (root.has("trajectory")) {
+    YamlMap tr = root.map("trajectory");
+    std::vector<YamlMap> keys = tr.list_of_maps("keyframes");
+    if (keys.size() < 2) tr.fail("keyframes", "needs at least two keyframes");
+    std::vector<physics::Keyframe> frames;
+    for (size_t i = 0; i < keys.size(); ++i) {
+      physics::Keyframe k;
+      k.t = keys[i].number("t");
+      if (!frames.empty() && !(k.t > frames.back().t))
+        keys[i].fail("t", "keyframe times must increase strictly (" + format_number(k.t) +
+                              " after " + format_number(frames.back().t) + ")");
+      k.position = keys[i].length_vector3("position");
+      k.heading = keys[i].number("heading_deg", flow.state.heading / kDegree) * kDegree;
+      k.pitch = keys[i].number("pitch_deg", flow.state.pitch / kDegree) * kDegree;
+      k.roll = keys[i].number("roll_deg", 0.0) * kDegree;
+      // The trajectory may not go through the ground.
+      for (const auto& r : flow.aircraft.rotors) {
+        const Eigen::Vector3d hub =
+            k.position + physics::world_from_body(k.heading, k.pitch, k.roll) * r.hub_body;
+        if (hub.z() <= flow.ground_height || k.position.z() < flow.ground_height - 1e-9)
+          keys[i].fail("position", "the aircraft is below the ground here (ground at " +
+                                       format_number(flow.ground_height) + " m)");
+      }
+      keys[i].finish();
+      frames.push_back(k);
+    }
+    tr.finish();
+    flow.trajectory.emplace(std::move(frames));
+    flow.state = flow.trajectory->state_at(flow.trajectory->start());
+  }
   scene.flow = std::move(flow);
+}
+
+void read_ground_cover(YamlMap& root, Scene& scene) {
+  if (!root.has("ground_cover")) return;
+  if (!root.has("aircraft")) root.fail("ground_cover", "needs an aircraft section");
+  YamlMap g = root.map("ground_cover");
+  DustScene dust;
+  physics::GroundCover& c = dust.cover;
+  const std::string preset = g.string("preset", "fine_dust");
+  if (!physics::ground_cover_preset(preset, &c))
+    g.fail("preset", "unknown ground cover '" + preset + "' (known: " +
+                         physics::ground_cover_preset_names() + ")");
+  c.diameter = g.length_m("diameter", c.diameter);
+  g.require_positive("diameter", c.diameter);
+  if (c.diameter > 0.01) g.fail("diameter", "must be at most 1 cm (got " + format_number(c.diameter) + " m)");
+  c.particle_density = g.number("particle_density", c.particle_density);
+  g.require_positive("particle_density", c.particle_density);
+  c.friction = g.number("friction", c.friction);
+  g.require_positive("friction", c.friction);
+  c.displacement_height = g.length_m("displacement_height", c.displacement_height);
+  g.require_positive("displacement_height", c.displacement_height);
+  c.roughness = g.length_m("roughness", c.roughness);
+  g.require_positive("roughness", c.roughness);
+  c.surface_loading = g.number("surface_loading", c.surface_loading);
+  if (!(c.surface_loading >= 0))
+    g.fail("surface_loading", "must be >= 0 kg/m^2 (got " + format_number(c.surface_loading) + ")");
+  c.vertical_flux_ratio = g.number("vertical_flux_ratio", c.vertical_flux_ratio);
+  g.require_range("vertical_flux_ratio", c.vertical_flux_ratio, 0.0, 1.0);
+  if (g.has("threshold")) {
+    const std::string t = g.string("threshold");
+    if (t != "equation1" && t != "shao_lu") g.fail("threshold", "must be equation1 or shao_lu (got '" + t + "')");
+    c.threshold = t == "shao_lu" ? physics::ThresholdModel::kShaoLu : physics::ThresholdModel::kEquation1;
+  }
+  c.albedo = g.color("albedo", c.albedo);
+  if (g.has("region")) {
+    YamlMap r = g.map("region");
+    physics::CoverRegion& region = dust.options.region;
+    if (r.has("radius")) {
+      region.kind = physics::CoverRegion::Kind::kCircle;
+      const Eigen::Vector3d centre = r.length_vector3("centre", Eigen::Vector3d::Zero());
+      region.centre = centre.head<2>();
+      region.radius = r.length_m("radius");
+      r.require_positive("radius", region.radius);
+    } else {
+      r.fail("radius", "give centre and radius");
+    }
+    r.finish();
+  }
+  g.finish();
+  if (root.has("simulation")) {
+    YamlMap s = root.map("simulation");
+    const long budget = s.integer("cluster_budget", long(dust.options.cluster_budget));
+    if (budget < 1 || budget > 10'000'000)
+      s.fail("cluster_budget", "must be 1 to 10,000,000 (got " + std::to_string(budget) + "; about " +
+                                   std::to_string(std::max(budget, 0L) / 10'000'000 + 1) + " GB at 100 bytes a cluster)");
+    dust.options.cluster_budget = size_t(budget);
+    dust.landing_point = s.length_vector3("landing_point", Eigen::Vector3d(0, 0, scene.flow->ground_height));
+    dust.options.active_radius = s.number("active_radius", dust.options.active_radius);
+    s.require_range("active_radius", dust.options.active_radius, 1.0, 20.0);
+    dust.options.recycle_radius = s.number("recycle_radius", dust.options.recycle_radius);
+    s.require_range("recycle_radius", dust.options.recycle_radius, 2.0, 100.0);
+    s.finish();
+  } else {
+    dust.landing_point = {0, 0, scene.flow->ground_height};
+  }
+  scene.dust = std::move(dust);
 }
 
 Scene build_scene(const YAML::Node& root_node, const std::string& label,
@@ -251,6 +355,9 @@ Scene build_scene(const YAML::Node& root_node, const std::string& label,
   read_terrain(root, scene, dir);
   read_dust(root, scene, dir);
   read_flow(root, scene, dir);
+  read_ground_cover(root, scene);
+  if (root.has("simulation") && !scene.dust) root.fail("simulation", "needs a ground_cover section");
+  if (scene.cockpit_camera && !scene.flow) root.fail("camera", "attach: cockpit needs an aircraft section");
   root.finish();
   return scene;
 }

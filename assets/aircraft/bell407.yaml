@@ -6,6 +6,7 @@
 # 11 ft 8 in), chord 0.27 m.
 name: Bell-407
 max_gross_weight: "5250 lb"
+pilot_eye: [ "6 ft", "1.5 ft", "-6.5 ft" ]   # body frame from the wheels' contact point; right seat, unverified
 rotors:
   - name: main
     radius: "17.5 ft"

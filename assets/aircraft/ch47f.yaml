@@ -8,6 +8,7 @@
 # REFERENCE.md: unverified.
 name: CH-47F
 max_gross_weight: "50000 lb"
+pilot_eye: [ "43 ft", "2 ft", "-8 ft" ]   # body frame from the wheels' contact point; right seat, unverified
 rotors:
   - name: forward
     radius: "30 ft"

@@ -5,6 +5,7 @@
 # chord 0.527 m (solidity 0.082) from the same.
 name: UH-60M
 max_gross_weight: "22000 lb"
+pilot_eye: [ "13 ft", "2 ft", "-7.5 ft" ]   # body frame from the wheels' contact point; right seat, unverified
 rotors:
   - name: main
     radius: "26.83 ft"

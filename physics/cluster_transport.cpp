@@ -1,0 +1,35 @@
+#include "physics/cluster_transport.h"
+
+#include <cmath>
+
+#include "physics/ground_cover.h"
+
+namespace brownout::physics {
+
+double response_time(double d, double rho_p, double w, const Atmosphere& air) {
+  const double re = w * d / air.kinematic_viscosity();
+  // tau = 4 rho_p D / (3 rho_a C_D |w|) with C_D = 24/Re (1 + 0.15 Re^0.687).
+  return rho_p * d * d / (18.0 * air.dynamic_viscosity * (1.0 + 0.15 * std::pow(re, 0.687)));
+}
+
+double terminal_speed(double d, double rho_p, const Atmosphere& air) {
+  double v = kGravity * response_time(d, rho_p, 0.0, air);  // Stokes first
+  for (int i = 0; i < 200; ++i) {
+    const double next = kGravity * response_time(d, rho_p, v, air);
+    if (std::abs(next - v) < 1e-13 * next) return next;
+    v = 0.5 * (v + next);
+  }
+  return v;
+}
+
+void advance_cluster(DustCluster& c, const Eigen::Vector3d& u, double terminal, double tau,
+                     double dt) {
+  const Eigen::Vector3d v_eq = u - Eigen::Vector3d(0, 0, terminal);
+  const double decay = std::exp(-dt / tau);
+  const Eigen::Vector3d dv = c.velocity - v_eq;
+  c.position += v_eq * dt + dv * (tau * (1.0 - decay));
+  c.velocity = v_eq + dv * decay;
+  c.age += dt;
+}
+
+}  // namespace brownout::physics

@@ -1,0 +1,240 @@
+#include "physics/simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "physics/obscuration.h"
+
+namespace brownout::physics {
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+}  // namespace
+
+Simulation::Simulation(AircraftSpec aircraft, double mass_kg, GroundCover cover,
+                       SimulationOptions options)
+    : aircraft_(std::move(aircraft)),
+      cover_(std::move(cover)),
+      options_(std::move(options)),
+      cells_(1.0, 0.0, {}) {
+  require(!aircraft_.rotors.empty(), "aircraft: no rotors");
+  require(mass_kg > 0 && std::isfinite(mass_kg), "mass must be > 0 kg");
+  require(cover_.diameter > 0, "ground cover diameter must be > 0");
+  require(cover_.particle_density > 0, "ground cover particle density must be > 0");
+  require(cover_.friction > 0, "ground cover friction coefficient must be > 0");
+  require(cover_.surface_loading >= 0, "ground cover surface loading must be >= 0");
+  require(cover_.roughness > 0 && cover_.displacement_height > 0,
+          "ground cover roughness and displacement height must be > 0");
+  require(options_.cluster_budget >= 1 && options_.cluster_budget <= 10'000'000,
+          "cluster budget must be 1 to 10,000,000 (about 100 bytes each)");
+  reference_radius_ = aircraft_.rotors[0].radius;
+  for (const auto& r : aircraft_.rotors) reference_radius_ = std::max(reference_radius_, r.radius);
+  const double cell = options_.cell_size > 0 ? options_.cell_size : 0.5 * reference_radius_;
+  cells_ = GroundCells(cell, cover_.surface_loading, options_.region);
+  wake_ = std::make_unique<FreeWake>(aircraft_, mass_kg, options_.air, options_.wake, options_.wind,
+                                     options_.external);
+  terminal_ = terminal_speed(cover_.diameter, cover_.particle_density, options_.air);
+  tau_ = response_time(cover_.diameter, cover_.particle_density, terminal_, options_.air);
+  threshold_u_star_ = threshold_friction_velocity(cover_, options_.air);
+  // The flow grid covers the lifting region and a margin.
+  grid_spec_.half_width = (options_.active_radius + 1.0) * reference_radius_;
+  grid_spec_.spacing = reference_radius_ / 2.5;
+}
+
+Eigen::Vector3d Simulation::air_velocity(const Eigen::Vector3d& p) const {
+  // Outside the grid the wake's far field is small: the wind alone.
+  return grid_.at(p, options_.wind.velocity(p.z() - wake_->ground_height()));
+}
+
+void Simulation::update(const AircraftState& next, double hat, double dt) {
+  require(dt > 0 && std::isfinite(dt), "update: dt must be > 0 s (got " + std::to_string(dt) + ")");
+  require(next.position.allFinite() && std::isfinite(hat), "update: the aircraft state must be finite");
+  if (!started_) {
+    wake_->reset(next, hat, 0.0);
+    state_ = next;
+    started_ = true;
+  }
+  using clock = std::chrono::steady_clock;
+  auto seconds = [](clock::time_point a, clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  };
+  const auto c0 = clock::now();
+  // The wake in its own steps, the aircraft moved linearly across the frame.
+  const AircraftState from = state_;
+  const double t0 = time_, t1 = time_ + dt;
+  while (wake_->time() + 0.5 * wake_->time_step() < t1) {
+    const double s = std::clamp((wake_->time() + wake_->time_step() - t0) / dt, 0.0, 1.0);
+    AircraftState mid = next;
+    mid.position = from.position + s * (next.position - from.position);
+    const double ground_z = next.position.z() - hat;
+    wake_->step(mid, mid.position.z() - ground_z);
+  }
+  state_ = next;
+  time_ = t1;
+  const auto c1 = clock::now();
+  since_grid_ += dt;
+  if (since_grid_ >= options_.grid_interval - 1e-12) {
+    const Eigen::Vector3d centre = wake_->hub(0);
+    grid_.sample(*wake_, centre, grid_spec_);
+    since_grid_ = 0;
+  }
+  const auto c2 = clock::now();
+  entrain(dt);
+  const auto c3 = clock::now();
+  transport(dt);
+  recycle();
+  const auto c4 = clock::now();
+  times_.wake += seconds(c0, c1);
+  times_.flow_grid += seconds(c1, c2);
+  times_.entrainment += seconds(c2, c3);
+  times_.transport += seconds(c3, c4);
+}
+
+void Simulation::entrain(double dt) {
+  const double ground_z = wake_->ground_height();
+  const Eigen::Vector2d hub = wake_->hub(0).head<2>();
+  const double h = cover_.displacement_height;
+  for (const Eigen::Vector2d& c : cells_.centres_near(hub, options_.active_radius * reference_radius_)) {
+    GroundCell& cell = cells_.at(c);
+    cell.since_emit += dt;
+    if (cell.mass > 0) {
+      // U at the displacement height, u* by the log law, the flux law.
+      const Eigen::Vector3d p(c.x(), c.y(), ground_z + h);
+      const double u = air_velocity(p).head<2>().norm();
+      const double u_star = friction_velocity(u, h, cover_.roughness);
+      const double flux = vertical_dust_flux(cover_, options_.air, u_star);
+      const double lifted = std::min(cell.mass, flux * cells_.cell_area() * dt);
+      cell.mass -= lifted;
+      cell.pending += lifted;
+    }
+    // Release what was lifted as one cluster now and then (a cluster per
+    // cell per step would exhaust any budget).
+    if (cell.pending > 0 && cell.since_emit >= options_.emission_interval) {
+      DustCluster d;
+      d.diameter = cover_.diameter;
+      d.density = cover_.particle_density;
+      d.mass = cell.pending;
+      d.sigma = 0.5 * cells_.cell_size();
+      d.position = {c.x(), c.y(), ground_z + std::max(h, 0.5 * d.sigma)};
+      d.velocity = air_velocity(d.position);
+      if (dust_.size() >= options_.cluster_budget) {
+        // At the budget: the cluster farthest from the aircraft makes room.
+        auto far = std::max_element(
+            dust_.begin(), dust_.end(), [&](const DustCluster& a, const DustCluster& b) {
+              return (a.position.head<2>() - hub).squaredNorm() <
+                     (b.position.head<2>() - hub).squaredNorm();
+            });
+        removed_ += far->mass;
+        *far = dust_.back();
+        dust_.pop_back();
+      }
+      dust_.push_back(d);
+      cell.pending = 0;
+      cell.since_emit = 0;
+    }
+  }
+}
+
+void Simulation::transport(double dt) {
+  const double ground_z = wake_->ground_height();
+  for (size_t i = 0; i < dust_.size();) {
+    DustCluster& d = dust_[i];
+    const Eigen::Vector3d u = air_velocity(d.position);
+    advance_cluster(d, u, terminal_, tau_, dt);
+    // K: calm air plus the wake's turbulence, growing with the puff.
+    const Eigen::Vector3d wind = options_.wind.velocity(d.position.z() - ground_z);
+    const double k = options_.atmospheric_diffusivity +
+                     options_.turbulence_coefficient * (u - wind).norm() * d.sigma;
+    if (d.sigma < options_.max_sigma) diffuse_cluster(d, k, dt);
+    // A centroid that reaches the ground deposits: none is ever below it.
+    if (d.position.z() <= ground_z) {
+      deposited_ += d.mass;
+      dust_[i] = dust_.back();
+      dust_.pop_back();
+      continue;
+    }
+    ++i;
+  }
+}
+
+void Simulation::recycle() {
+  const Eigen::Vector2d hub = wake_->hub(0).head<2>();
+  const double r2 = std::pow(options_.recycle_radius * reference_radius_, 2);
+  for (size_t i = 0; i < dust_.size();) {
+    if ((dust_[i].position.head<2>() - hub).squaredNorm() > r2) {
+      removed_ += dust_[i].mass;
+      dust_[i] = dust_.back();
+      dust_.pop_back();
+      continue;
+    }
+    ++i;
+  }
+}
+
+MassBudget Simulation::mass_budget() const {
+  MassBudget b;
+  b.initial = cells_.initial_mass();
+  b.ground = cells_.ground_mass();
+  b.airborne = cells_.pending_mass();
+  for (const DustCluster& d : dust_) b.airborne += d.mass;
+  b.deposited = deposited_;
+  b.removed = removed_;
+  return b;
+}
+
+VisibilityMetrics Simulation::metrics(const Eigen::Vector3d& eye_body,
+                                      const Eigen::Vector3d& landing_point) const {
+  ViewOfGround view;
+  view.eye = state_.position + state_.world_from_body() * eye_body;
+  view.heading = state_.heading;
+  view.landing_point = landing_point;
+  view.ground_z = wake_->ground_height();
+  const std::vector<Cluster> c = render_clusters();
+  VisibilityMetrics m = visibility_metrics(c, view);
+  std::vector<std::pair<double, double>> heights, radii;
+  for (const DustCluster& d : dust_) {
+    m.airborne_mass += d.mass;
+    heights.emplace_back(d.position.z() - view.ground_z, d.mass);
+    radii.emplace_back((d.position.head<2>() - landing_point.head<2>()).norm(), d.mass);
+  }
+  m.cloud_height = mass_weighted_percentile(heights, 0.95);
+  m.cloud_radius = mass_weighted_percentile(radii, 0.95);
+  return m;
+}
+
+std::vector<ClusterView> Simulation::clusters() const {
+  std::vector<ClusterView> out;
+  out.reserve(dust_.size());
+  for (const DustCluster& d : dust_) {
+    Cluster c;
+    c.count = d.count();
+    c.diameter = d.diameter;
+    c.sigma = d.sigma;
+    out.push_back({d.position, d.sigma, 0.5 * d.diameter, c.count,
+                   1.0 - std::exp(-central_optical_depth(c))});
+  }
+  return out;
+}
+
+std::vector<Cluster> Simulation::render_clusters() const {
+  std::vector<Cluster> out;
+  out.reserve(dust_.size());
+  for (const DustCluster& d : dust_) {
+    Cluster c;
+    c.position = d.position;
+    c.sigma = d.sigma;
+    c.count = d.count();
+    c.diameter = d.diameter;
+    c.color = cover_.albedo;
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace brownout::physics

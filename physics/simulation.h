@@ -1,0 +1,135 @@
+#pragma once
+// The host-simulation API (DESIGN.md, Data flow): what a flight simulator
+// links to put a brownout cloud in its image generator.
+//
+//   Simulation sim(aircraft, mass_kg, ground_cover, options);   // init, once
+//   every frame (60 Hz):
+//     sim.update(state, height_above_terrain, dt);
+//     for (const ClusterView& c : sim.clusters()) draw a billboard;
+//
+// The host owns the aircraft state and feeds it in (one-way coupling). Each
+// update advances the free wake (in its own steps of delta-psi / Omega),
+// samples the flow on a grid around the aircraft, lifts dust where the
+// threshold passes, moves, spreads, deposits and recycles clusters, and
+// keeps the mass budget exact. No OpenGL, no files.
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "physics/aircraft_state.h"
+#include "physics/cluster.h"
+#include "physics/cluster_transport.h"
+#include "physics/entrainment.h"
+#include "physics/free_wake.h"
+#include "physics/ground_cover.h"
+#include "physics/velocity_grid.h"
+#include "physics/visibility.h"
+
+namespace brownout::physics {
+
+// Defaults for the dust's wake: kept 8 revolutions, so that the outwash of a
+// rotor 2-3 R up reaches the ground and runs out past 3 R (at 4, the default
+// of the wake alone, it ends near 1.5 R and dust lifts only below ~1.5 R).
+inline WakeOptions dust_wake_options() {
+  WakeOptions w;
+  w.age_revolutions = 8.0;
+  return w;
+}
+
+struct SimulationOptions {
+  Atmosphere air;
+  Wind wind;
+  WakeOptions wake = dust_wake_options();
+  const ExternalFlow* external = nullptr;  // not owned
+  CoverRegion region;                      // where the ground cover lies
+  size_t cluster_budget = 20000;           // clusters at most
+  double cell_size = 0.0;                  // ground cell side, m; 0: R / 2
+  double active_radius = 5.0;              // cells within this many R of the hub can lift
+  double recycle_radius = 12.0;            // clusters beyond this many R are removed
+  double emission_interval = 0.25;         // a cell releases its lifted mass as a cluster this often, s
+  double grid_interval = 1.0 / 30.0;       // the flow grid is resampled this often, s
+  double atmospheric_diffusivity = 0.05;   // K of calm air, m^2/s
+  double turbulence_coefficient = 0.02;    // K_wake = c |u_wake| sigma: 10% intensity x 0.2 sigma mixing length
+  double max_sigma = 40.0;                 // spread stops growing here, m
+};
+
+// What an image generator needs per cluster (the seed's run-time protocol).
+struct ClusterView {
+  Eigen::Vector3d position;  // centroid, world, m
+  double sigma;              // Gaussian spread, m
+  double particle_radius;    // a = D / 2, m
+  double count;              // particles
+  double opacity;            // 1 - exp(-tau(0)): alpha through the centre
+};
+
+// Wall time spent in each stage of update, s (for benchmarks).
+struct StageTimes {
+  double wake = 0;       // free-wake steps
+  double flow_grid = 0;  // velocity at the grid (what the clusters and ground cells read)
+  double entrainment = 0;
+  double transport = 0;  // clusters: drag, diffusion, deposition, recycling
+};
+
+// Airborne + ground + deposited + removed = initial, at every step.
+struct MassBudget {
+  double initial = 0;    // loose material in every ground cell created, kg
+  double ground = 0;     // still on the ground, kg
+  double airborne = 0;   // in clusters and lifted-but-pending, kg
+  double deposited = 0;  // settled back on the ground, kg
+  double removed = 0;    // recycled far behind the aircraft, kg
+};
+
+class Simulation {
+ public:
+  // init. Throws std::invalid_argument for non-physical inputs (the message
+  // names the value).
+  Simulation(AircraftSpec aircraft, double mass_kg, GroundCover cover, SimulationOptions options);
+
+  // update: the aircraft state at the end of this frame, its height above
+  // terrain, and the frame's duration dt (> 0, s).
+  void update(const AircraftState& state, double height_above_terrain, double dt);
+
+  // clusters: what to draw this frame.
+  std::vector<ClusterView> clusters() const;
+  // The same as the renderer's clusters (with the cover's albedo).
+  std::vector<Cluster> render_clusters() const;
+
+  MassBudget mass_budget() const;
+  const StageTimes& stage_times() const { return times_; }
+  // Visibility from the pilot's eye (body-frame offset) towards the landing
+  // point, and the cloud's size.
+  VisibilityMetrics metrics(const Eigen::Vector3d& eye_body, const Eigen::Vector3d& landing_point) const;
+  double time() const { return time_; }
+  const FreeWake& wake() const { return *wake_; }
+  const GroundCover& cover() const { return cover_; }
+  const std::vector<DustCluster>& dust() const { return dust_; }
+  const VelocityGrid& flow_grid() const { return grid_; }
+  const VelocityGridSpec& flow_grid_spec() const { return grid_spec_; }
+  double ground_height() const { return wake_->ground_height(); }
+
+ private:
+  void entrain(double dt);
+  void transport(double dt);
+  void recycle();
+  Eigen::Vector3d air_velocity(const Eigen::Vector3d& p) const;
+
+  AircraftSpec aircraft_;
+  GroundCover cover_;
+  SimulationOptions options_;
+  std::unique_ptr<FreeWake> wake_;
+  GroundCells cells_;
+  VelocityGrid grid_;
+  VelocityGridSpec grid_spec_;
+  std::vector<DustCluster> dust_;
+  AircraftState state_;
+  bool started_ = false;
+  double time_ = 0, since_grid_ = 1e9;
+  double terminal_ = 0, tau_ = 0, threshold_u_star_ = 0;
+  double deposited_ = 0, removed_ = 0;
+  double reference_radius_ = 1;
+  StageTimes times_;
+};
+
+}  // namespace brownout::physics

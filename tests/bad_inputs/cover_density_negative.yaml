@@ -1,0 +1,6 @@
+aircraft:
+  preset: UH-60M
+  position: [0, 0, 20]
+ground_cover:
+  preset: fine_dust
+  particle_density: -2650

@@ -1,0 +1,1 @@
+ground_cover: {preset: fine_dust}

@@ -1,0 +1,9 @@
+aircraft:
+  preset: UH-60M
+  position: [0, 0, 20]
+ground_cover:
+  preset: fine_dust
+trajectory:
+  keyframes:
+    - {t: 0, position: [0, 0, 20]}
+    - {t: 5, position: [0, 0, -30]}

@@ -1,0 +1,8 @@
+aircraft:
+  preset: UH-60M
+  position: [0, 0, 20]
+ground_cover:
+  preset: fine_dust
+trajectory:
+  keyframes:
+    - {t: 2, position: [0, 0, 20]}

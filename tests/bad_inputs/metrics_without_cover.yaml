@@ -1,0 +1,3 @@
+aircraft:
+  preset: UH-60M
+  position: [0, 0, 20]

@@ -1,0 +1,276 @@
+// Dust: settling, thresholds, diffusion, mass conservation over a landing,
+// the flow grid against the direct sum, and the brownout itself.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "physics/cluster_transport.h"
+#include "physics/ground_cover.h"
+#include "physics/simulation.h"
+#include "physics/trajectory.h"
+#include "wake_test_support.h"
+
+namespace brownout::physics {
+namespace {
+
+const Atmosphere kAir;
+
+// Falls from rest in still air for `seconds` at steps of dt; speed reached.
+double settle(double d, double dt, double seconds, double* time_to_99 = nullptr) {
+  DustCluster c;
+  c.diameter = d;
+  const double vt = terminal_speed(d, 2650, kAir);
+  const double tau = response_time(d, 2650, vt, kAir);
+  double t = 0;
+  bool reached = false;
+  while (t < seconds - 1e-12) {
+    advance_cluster(c, Eigen::Vector3d::Zero(), vt, tau, dt);
+    t += dt;
+    if (!reached && -c.velocity.z() >= 0.99 * vt) {
+      reached = true;
+      if (time_to_99) *time_to_99 = t;
+    }
+  }
+  return -c.velocity.z();
+}
+
+TEST(Settling, TerminalSpeedsMatchStokesAndSchillerNaumann) {
+  // REFERENCE.md: 10 um quartz 7.98e-3 m/s (Stokes), 100 um 0.577 m/s (S-N).
+  EXPECT_NEAR(settle(10e-6, 1.0 / 60, 1.0) / 7.98e-3, 1.0, 0.02);
+  EXPECT_NEAR(settle(100e-6, 1.0 / 60, 2.0) / 0.577, 1.0, 0.02);
+}
+
+TEST(Settling, ReachedWithinFiveResponseTimesAndIndependentOfTheStep) {
+  for (double d : {10e-6, 50e-6, 100e-6}) {
+    const double vt = terminal_speed(d, 2650, kAir);
+    const double tau = response_time(d, 2650, vt, kAir);
+    double t99 = 1e9;
+    settle(d, tau / 20, 10 * tau, &t99);
+    EXPECT_LE(t99, 5 * tau) << d;
+    // dt from 1/240 s to 1/15 s: the same terminal speed and position.
+    DustCluster a, b;
+    a.diameter = b.diameter = d;
+    for (int i = 0; i < 240; ++i) advance_cluster(a, {1, 0, 0}, vt, tau, 1.0 / 240);
+    for (int i = 0; i < 15; ++i) advance_cluster(b, {1, 0, 0}, vt, tau, 1.0 / 15);
+    EXPECT_NEAR((a.velocity - b.velocity).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((a.position - b.position).norm(), 0.0, 1e-9);
+  }
+}
+
+// Eq. 1 by hand: bisection on C_D(Re) rho_a U^2 = mu rho_p g D.
+double eq1_by_hand(double d, double rho_p, double mu) {
+  double lo = 1e-6, hi = 100;
+  for (int i = 0; i < 200; ++i) {
+    const double u = 0.5 * (lo + hi), re = u * d / kAir.kinematic_viscosity();
+    const double cd = 24 / re * (1 + 0.15 * std::pow(re, 0.687));
+    (cd * kAir.density * u * u > mu * rho_p * kGravity * d ? hi : lo) = u;
+  }
+  return 0.5 * (lo + hi);
+}
+
+TEST(Entrainment, Equation1ThresholdsMatchHandCalculation) {
+  // REFERENCE.md with mu = 1: 0.006 m/s at 10 um, 0.137 at 50, 0.452 at 100, 1.19 at 200.
+  const double ref[4][2] = {{10e-6, 0.006}, {50e-6, 0.137}, {100e-6, 0.452}, {200e-6, 1.19}};
+  for (const auto& r : ref) {
+    GroundCover c;
+    c.diameter = r[0];
+    c.friction = 1.0;
+    EXPECT_NEAR(equation1_threshold_speed(c, kAir) / r[1], 1.0, 0.03) << r[0];
+  }
+  for (const char* name : {"desert_sand", "fine_dust", "disturbed_soil", "desert_pavement", "snow"}) {
+    GroundCover c;
+    ASSERT_TRUE(ground_cover_preset(name, &c));
+    EXPECT_NEAR(equation1_threshold_speed(c, kAir) / eq1_by_hand(c.diameter, c.particle_density, c.friction),
+                1.0, 1e-6)
+        << name;
+  }
+}
+
+TEST(Entrainment, ShaoLuMinimumNear107Micrometres) {
+  double best_d = 0, best_u = 1e9;
+  for (double d = 50e-6; d <= 200e-6; d += 0.01e-6) {
+    const double u = shao_lu_threshold_friction_velocity(d, 2650, kAir);
+    if (u < best_u) {
+      best_u = u;
+      best_d = d;
+    }
+  }
+  EXPECT_NEAR(best_d * 1e6, 107.0, 1.0);
+  EXPECT_NEAR(best_u, 0.237, 0.001);
+  EXPECT_NEAR(shao_lu_threshold_friction_velocity(10e-6, 2650, kAir), 0.551, 0.002);
+}
+
+TEST(Entrainment, FluxIsZeroBelowAndGrowsAboveThreshold) {
+  GroundCover c;
+  ASSERT_TRUE(ground_cover_preset("desert_sand", &c));
+  const double ut = threshold_friction_velocity(c, kAir);
+  EXPECT_EQ(vertical_dust_flux(c, kAir, 0.99 * ut), 0.0);
+  const double f1 = vertical_dust_flux(c, kAir, 1.2 * ut), f2 = vertical_dust_flux(c, kAir, 2 * ut);
+  EXPECT_GT(f1, 0.0);
+  EXPECT_GT(f2, f1);
+}
+
+TEST(Transport, SpreadGrowsAsTwoKt) {
+  DustCluster c;
+  c.sigma = 1.5;
+  const double k = 0.7;
+  for (int i = 0; i < 600; ++i) diffuse_cluster(c, k, 1.0 / 60);
+  EXPECT_NEAR(c.sigma * c.sigma, 1.5 * 1.5 + 2 * k * 10.0, 1e-9);
+}
+
+AircraftState approach_state(double t) {
+  // 30 s: from 40 m up, 150 m south, to the wheels on the pad at 24 s.
+  static const Trajectory path({{0, {0, -150, 40}}, {12, {0, -40, 15}}, {24, {0, 0, 0.0}}, {30, {0, 0, 0.0}}});
+  return path.state_at(t);
+}
+
+TEST(Dust, MassIsConservedOverALandingAndNothingGoesBelowGround) {
+  const AircraftSpec a = testing::preset("UH-60M");
+  GroundCover cover;
+  ASSERT_TRUE(ground_cover_preset("fine_dust", &cover));
+  SimulationOptions o;
+  o.cluster_budget = 3000;   // small: the budget's recycling runs too
+  o.recycle_radius = 4.0;    // and the distance recycling
+  Simulation sim(a, 22000 * testing::kLbToKg, cover, o);
+  double worst = 0, lowest_cluster = 1e9, lowest_marker = 1e9;
+  for (int k = 1; k <= 30 * 60; ++k) {
+    const AircraftState s = approach_state(k / 60.0);
+    sim.update(s, s.position.z(), 1.0 / 60);
+    const MassBudget b = sim.mass_budget();
+    if (b.initial > 0)
+      worst = std::max(worst, std::abs(b.airborne + b.ground + b.deposited + b.removed - b.initial) / b.initial);
+    for (const DustCluster& d : sim.dust()) lowest_cluster = std::min(lowest_cluster, d.position.z());
+    for (const auto& f : sim.wake().filaments(0))
+      for (const auto& m : f) lowest_marker = std::min(lowest_marker, m.z());
+  }
+  const MassBudget b = sim.mass_budget();
+  std::printf("landing: initial %.1f kg, airborne %.2f, deposited %.2f, removed %.2f; worst imbalance %.1e\n",
+              b.initial, b.airborne, b.deposited, b.removed, worst);
+  EXPECT_GT(b.airborne + b.deposited + b.removed, 1.0);  // dust was lifted
+  EXPECT_GT(b.removed, 0.0);                             // and recycled
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GE(lowest_cluster, 0.0);
+  EXPECT_GE(lowest_marker, 0.0);
+}
+
+TEST(Dust, FlowGridMatchesDirectSum) {
+  const AircraftSpec a = testing::preset("UH-60M");
+  GroundCover cover;
+  ASSERT_TRUE(ground_cover_preset("fine_dust", &cover));
+  Simulation sim(a, 22000 * testing::kLbToKg, cover, SimulationOptions{});
+  const AircraftState s = testing::hover_state(a, 1.0);
+  for (int k = 0; k < 4 * 60; ++k) sim.update(s, s.position.z(), 1.0 / 60);
+  // Points where the dust is: 0.5-3.5 R out, 0.3-12 m up.
+  // The first 300 at the displacement height (0.3 m), where entrainment
+  // reads the flow; the next 300 anywhere up to 12 m.
+  std::vector<Eigen::Vector3d> points, direct;
+  for (int i = 0; i < 600; ++i) {
+    const double r = (0.5 + 3.0 * std::fmod(i * 0.618034, 1.0)) * 8.18, az = i * 2.399963;
+    const double z = i < 300 ? 0.3 : 0.3 + 12.0 * std::fmod(i * 0.7548777, 1.0);
+    points.emplace_back(r * std::cos(az), r * std::sin(az), z);
+  }
+  direct.resize(points.size());
+  sim.wake().velocity(points, direct);
+  // The interpolation error alone: a grid sampled at this instant.
+  VelocityGrid now;
+  now.sample(sim.wake(), sim.wake().hub(0), sim.flow_grid_spec());
+  double err2[2] = {0, 0}, lag2[2] = {0, 0}, ref2[2] = {0, 0};
+  for (size_t k = 0; k < points.size(); ++k) {
+    const int set = k < 300 ? 0 : 1;
+    err2[set] += (now.at(points[k], Eigen::Vector3d::Zero()) - direct[k]).squaredNorm();
+    lag2[set] += (sim.flow_grid().at(points[k], Eigen::Vector3d::Zero()) - direct[k]).squaredNorm();
+    ref2[set] += direct[k].squaredNorm();
+  }
+  double rms[2], lag[2];
+  for (int set = 0; set < 2; ++set) {
+    rms[set] = std::sqrt(err2[set] / ref2[set]);
+    lag[set] = std::sqrt(lag2[set] / ref2[set]);
+  }
+  std::printf("flow grid (%zu points) vs direct sum, RMS error / RMS speed: at 0.3 m %.1f%% "
+              "(%.1f%% with the grid up to 1/30 s old); 0.3-12 m %.1f%% (%.1f%%)\n",
+              now.point_count(), 100 * rms[0], 100 * lag[0], 100 * rms[1], 100 * lag[1]);
+  // Regression bounds, not accuracy claims (measured: 20% at 0.3 m, 46%
+  // over 0.3-12 m). Tip-vortex cores of 0.26 m sweep the wall jet and the
+  // wake between grid points 3.3 m apart; a cluster (sigma of metres)
+  // averages over them too, so the grid keeps what the dust feels, the
+  // mean flow. A broken grid (indexing, levels, centring) gives ~100%.
+  EXPECT_LT(rms[0], 0.3);
+  EXPECT_LT(rms[1], 0.6);
+}
+
+struct DescentResult {
+  double min_visible_before_touchdown = 1, altitude_below_half = -1, airborne_at_touchdown = 0;
+};
+
+DescentResult vertical_descent(const char* cover_name) {
+  const AircraftSpec a = testing::preset("UH-60M");
+  GroundCover cover;
+  EXPECT_TRUE(ground_cover_preset(cover_name, &cover));
+  Simulation sim(a, 22000 * testing::kLbToKg, cover, SimulationOptions{});
+  const Trajectory path({{0, {0, 0, 30}}, {20, {0, 0, 0}}});
+  DescentResult r;
+  for (int k = 1; k <= 20 * 60; ++k) {
+    const AircraftState s = path.state_at(k / 60.0);
+    s.position.z();
+    AircraftState trimmed = s;
+    trimmed.pitch = a.rotors[0].shaft_tilt_forward;
+    sim.update(trimmed, s.position.z(), 1.0 / 60);
+    if (k % 15 == 0 && k < 20 * 60) {
+      const VisibilityMetrics m = sim.metrics(a.pilot_eye_body, {0, 0, 0});
+      r.min_visible_before_touchdown = std::min(r.min_visible_before_touchdown, m.ground_visible_fraction);
+      if (r.altitude_below_half < 0 && m.ground_visible_fraction < 0.5) r.altitude_below_half = s.position.z();
+      r.airborne_at_touchdown = m.airborne_mass;
+    }
+  }
+  return r;
+}
+
+TEST(Brownout, VerticalDescentOverFineDustBrownsOutButPavementDoesNot) {
+  const DescentResult dust = vertical_descent("fine_dust");
+  const DescentResult pavement = vertical_descent("desert_pavement");
+  std::printf("fine dust: visible fraction first below 0.5 at %.1f m radar altitude, lowest %.2f; "
+              "airborne %.1f kg vs %.2f kg over desert pavement\n",
+              dust.altitude_below_half, dust.min_visible_before_touchdown, dust.airborne_at_touchdown,
+              pavement.airborne_at_touchdown);
+  EXPECT_LT(dust.min_visible_before_touchdown, 0.2);
+  EXPECT_GT(dust.altitude_below_half, 0.0);
+  EXPECT_GT(dust.airborne_at_touchdown, 5.0 * pavement.airborne_at_touchdown);
+}
+
+TEST(HostApi, RefusesNonPhysicalInput) {
+  const AircraftSpec a = testing::preset("UH-60M");
+  GroundCover cover;
+  ASSERT_TRUE(ground_cover_preset("fine_dust", &cover));
+  auto make = [&](GroundCover c, SimulationOptions o) { Simulation(a, 9000, c, o); };
+  GroundCover bad = cover;
+  bad.diameter = 0;
+  EXPECT_THROW(make(bad, {}), std::invalid_argument);
+  bad = cover;
+  bad.particle_density = -1;
+  EXPECT_THROW(make(bad, {}), std::invalid_argument);
+  bad = cover;
+  bad.friction = 0;
+  EXPECT_THROW(make(bad, {}), std::invalid_argument);
+  bad = cover;
+  bad.surface_loading = -2;
+  EXPECT_THROW(make(bad, {}), std::invalid_argument);
+  SimulationOptions o;
+  o.cluster_budget = 0;
+  EXPECT_THROW(make(cover, o), std::invalid_argument);
+  o.cluster_budget = 1'000'000'000;
+  EXPECT_THROW(make(cover, o), std::invalid_argument);
+  Simulation sim(a, 9000, cover, SimulationOptions{});
+  const AircraftState s = testing::hover_state(a, 2.0);
+  EXPECT_THROW(sim.update(s, s.position.z(), 0.0), std::invalid_argument);
+  EXPECT_THROW(sim.update(s, s.position.z(), -1.0 / 60), std::invalid_argument);
+  sim.update(s, s.position.z(), 1.0 / 60);
+  for (const ClusterView& c : sim.clusters()) {
+    EXPECT_TRUE(c.position.allFinite());
+    EXPECT_GE(c.opacity, 0.0);
+    EXPECT_LE(c.opacity, 1.0);
+  }
+}
+
+}  // namespace
+}  // namespace brownout::physics

@@ -1,0 +1,75 @@
+// brownout metrics SCENE --out metrics.csv [--plot metrics.png]
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "physics/error.h"
+#include "render/png_writer.h"
+#include "tools/cli_args.h"
+#include "tools/commands.h"
+#include "tools/flight_job.h"
+#include "tools/metrics_plot.h"
+#include "tools/output_folder.h"
+
+namespace brownout::tools {
+
+Scene load_dust_scene(const std::string& path, const char* command);
+
+namespace {
+
+const char* kHelp = R"(usage: brownout metrics SCENE --out metrics.csv [--plot metrics.png]
+
+Flies the scene (its frames: t = k / fps) and writes per frame the
+visibility metrics: t_s, radar_altitude_m, landing_transmittance (pilot's
+eye to the landing point), horizon_transmittance (along the heading),
+ground_visible_fraction (rays of the lower field of view reaching the
+ground with T > 0.5), airborne_mass_kg, cluster_count, cloud_height_m (95th
+percentile), cloud_radius_m (95th percentile from the landing point).
+
+options:
+  --out F.csv      output CSV
+  --plot P.png     also draw them against time: landing T blue, horizon T
+                   green, visible fraction red, airborne mass (scaled) grey
+)";
+
+}  // namespace
+
+int command_metrics(int argc, char** argv) {
+  const CliArgs args = parse_cli(argc, argv, 2, {"--out", "--plot"}, {"--help"}, "metrics");
+  if (args.flag("--help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  if (args.positional.size() != 1)
+    throw InputError("command line: metrics takes one SCENE file (see brownout metrics --help)");
+  if (!args.option("--out")) throw InputError("command line: --out: required");
+  const Scene scene = load_dust_scene(args.positional[0], "metrics");
+  for (const char* option : {"--out", "--plot"})
+    if (const auto o = args.option(option)) {
+      const std::filesystem::path p = *o;
+      prepare_output_folder(p.parent_path().empty() ? "." : p.parent_path(), option);
+    }
+
+  FlightJob job(scene);
+  std::vector<MetricsRow> rows;
+  std::ostringstream csv;
+  csv << "t_s,radar_altitude_m,landing_transmittance,horizon_transmittance,"
+         "ground_visible_fraction,airborne_mass_kg,cluster_count,cloud_height_m,cloud_radius_m\n";
+  char line[400];
+  for (int k = 0; k < scene.frame_count; ++k) {
+    const double t = k / scene.fps;
+    job.advance_to(t);
+    const physics::VisibilityMetrics m = job.metrics();
+    const double alt = job.state().position.z() - scene.flow->ground_height;
+    rows.push_back({t, m, alt});
+    std::snprintf(line, sizeof line, "%.6f,%.4f,%.6f,%.6f,%.6f,%.6g,%zu,%.4f,%.4f\n", t, alt,
+                  m.landing_transmittance, m.horizon_transmittance, m.ground_visible_fraction,
+                  m.airborne_mass, m.cluster_count, m.cloud_height, m.cloud_radius);
+    csv << line;
+  }
+  write_text_atomic(*args.option("--out"), csv.str());
+  if (const auto p = args.option("--plot")) render::write_png_atomic(*p, plot_metrics(rows));
+  return 0;
+}
+
+}  // namespace brownout::tools

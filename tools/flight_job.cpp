@@ -1,0 +1,38 @@
+#include "tools/flight_job.h"
+
+#include <cmath>
+
+#include "physics/error.h"
+
+namespace brownout::tools {
+
+FlightJob::FlightJob(const Scene& scene) : scene_(scene) {
+  const FlowScene& f = *scene.flow;
+  physics::SimulationOptions o = scene.dust->options;
+  o.air = f.air;
+  o.wind = f.wind;
+  if (f.wake_given) o.wake = f.wake;
+  o.external = f.external.get();
+  sim_ = std::make_unique<physics::Simulation>(f.aircraft, f.mass_kg, scene.dust->cover, o);
+}
+
+void FlightJob::advance_to(double t) {
+  const double step = 1.0 / kHostRate;
+  const double ground = scene_.flow->ground_height;
+  while (time_ < t - 1e-9) {
+    const double dt = std::min(step, t - time_);
+    const physics::AircraftState s = scene_.flow->state_at(time_ + dt);
+    try {
+      sim_->update(s, s.position.z() - ground, dt);
+    } catch (const physics::WakeDivergence& e) {
+      throw SystemError(scene_.file.string() + ": " + e.what());
+    }
+    time_ += dt;
+  }
+}
+
+physics::VisibilityMetrics FlightJob::metrics() const {
+  return sim_->metrics(scene_.flow->aircraft.pilot_eye_body, scene_.dust->landing_point);
+}
+
+}  // namespace brownout::tools

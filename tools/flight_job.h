@@ -1,0 +1,33 @@
+#pragma once
+// A scene's flight through the dust physics: the host-simulation API driven
+// at 60 Hz along the scene's trajectory (or hover), as a flight simulator
+// would drive it. Used by render, snapshot and metrics alike.
+
+#include <memory>
+
+#include "physics/simulation.h"
+#include "tools/scene.h"
+
+namespace brownout::tools {
+
+class FlightJob {
+ public:
+  static constexpr double kHostRate = 60.0;  // update calls per second, as an image generator's frame rate
+
+  // The scene must have flow and dust sections.
+  explicit FlightJob(const Scene& scene);
+
+  // Advances to time t (s, not before the current time) in 1/60 s updates.
+  void advance_to(double t);
+  double time() const { return time_; }
+  const physics::Simulation& simulation() const { return *sim_; }
+  physics::AircraftState state() const { return scene_.flow->state_at(time_); }
+  physics::VisibilityMetrics metrics() const;
+
+ private:
+  const Scene& scene_;
+  std::unique_ptr<physics::Simulation> sim_;
+  double time_ = 0;
+};
+
+}  // namespace brownout::tools

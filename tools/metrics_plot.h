@@ -1,0 +1,25 @@
+#pragma once
+// A plot of the visibility metrics against time, as a PNG: the three
+// transmittance-like series on a 0..1 axis, airborne mass scaled to its
+// maximum. Text comes with issue "flights and videos" (stb_truetype);
+// until then the legend is the fixed colour order documented here.
+
+#include <vector>
+
+#include "physics/visibility.h"
+#include "render/image.h"
+
+namespace brownout::tools {
+
+struct MetricsRow {
+  double t;
+  physics::VisibilityMetrics m;
+  double radar_altitude;
+};
+
+// Series colours: landing transmittance blue, horizon green, visible
+// fraction red, airborne mass (scaled) grey; grid lines every 0.1 and every
+// 5 s.
+render::Image plot_metrics(const std::vector<MetricsRow>& rows, int width = 960, int height = 540);
+
+}  // namespace brownout::tools

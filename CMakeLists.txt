@@ -14,11 +14,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(BROWNOUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BROWNOUT_TESTS "Build the tests" ON)
 option(BROWNOUT_BENCHMARKS "Build the benchmarks" ON)
+option(BROWNOUT_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
-if(BROWNOUT_SANITIZE)
+if(BROWNOUT_SANITIZE OR BROWNOUT_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(BROWNOUT_FUZZ)
+  # Every library instrumented for coverage; the fuzz targets add the driver.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -39,6 +44,9 @@ add_subdirectory(tools)
 
 if(BROWNOUT_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(BROWNOUT_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(BROWNOUT_TESTS)

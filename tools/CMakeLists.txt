@@ -8,6 +8,7 @@ add_library(brownout_io
   output_folder.cpp
   render_job.cpp
   scene_file.cpp
+  trajectory_csv.cpp
   wind_table.cpp
   yaml_reader.cpp
 )

@@ -24,6 +24,8 @@ options:
   --height H         override the scene's image height (pixels)
   --gl osmesa|egl    OpenGL backend (default osmesa; egl for Mesa >= 25.1)
   --shaders DIR      folder of the GLSL sources (default: the source tree's shaders/)
+  --resume           keep the frames already complete in DIR, render the rest
+                     (the physics is re-simulated up to the first missing one)
   --quiet            print nothing but errors
 )";
 
@@ -54,7 +56,7 @@ FrameRange parse_frames(const std::string& text, int count) {
 int command_render(int argc, char** argv) {
   const CliArgs args =
       parse_cli(argc, argv, 2, {"--out", "--frames", "--width", "--height", "--gl", "--shaders"},
-                {"--help", "--quiet"}, "render");
+                {"--help", "--quiet", "--resume"}, "render");
   if (args.flag("--help")) {
     std::cout << kHelp;
     return 0;
@@ -86,14 +88,37 @@ int command_render(int argc, char** argv) {
   // so a bad mesh leaves nothing behind.
   RenderJob job(scene, backend, shader_dir);
   prepare_output_folder(*out, "--out");
-  const bool quiet = args.flag("--quiet");
+  const bool quiet = args.flag("--quiet"), resume = args.flag("--resume");
+  // Temporaries of an interrupted run (".frame_NNNNNN.png.tmpPID") are stale.
+  for (const auto& e : std::filesystem::directory_iterator(*out)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind(".frame_", 0) == 0 && n.find(".png.tmp") != std::string::npos) {
+      std::error_code ec;
+      std::filesystem::remove(e.path(), ec);
+    }
+  }
+  int rendered = 0, kept = 0;
   for (int k = frames.first; k < frames.last; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06d.png", k);
-    render::write_png_atomic(std::filesystem::path(*out) / name, job.render_frame(k));
+    const std::filesystem::path path = std::filesystem::path(*out) / name;
+    if (resume && std::filesystem::exists(path)) {
+      // Complete means it decodes at the right size; anything else is redone.
+      try {
+        const render::Image done = render::read_png(path);
+        if (done.width == width && done.height == height) {
+          ++kept;
+          continue;
+        }
+      } catch (const InputError&) {
+      }
+    }
+    render::write_png_atomic(path, job.render_frame(k));
+    ++rendered;
   }
+  if (!quiet && kept) std::cout << "kept " << kept << " complete frame(s)\n";
   if (!quiet)
-    std::cout << "rendered " << (frames.last - frames.first) << " frame(s) of "
+    std::cout << "rendered " << rendered << " frame(s) of "
               << scene.file.string() << " to " << *out << " (" << width << "x" << height << ", "
               << job.context().renderer() << ")\n";
   return 0;

@@ -17,17 +17,16 @@ FlightJob::FlightJob(const Scene& scene) : scene_(scene) {
 }
 
 void FlightJob::advance_to(double t) {
-  const double step = 1.0 / kHostRate;
+  const long target = std::lround(t * kHostRate);
   const double ground = scene_.flow->ground_height;
-  while (time_ < t - 1e-9) {
-    const double dt = std::min(step, t - time_);
-    const physics::AircraftState s = scene_.flow->state_at(time_ + dt);
+  while (steps_ < target) {
+    const physics::AircraftState s = scene_.flow->state_at(double(steps_ + 1) / kHostRate);
     try {
-      sim_->update(s, s.position.z() - ground, dt);
+      sim_->update(s, s.position.z() - ground, 1.0 / kHostRate);
     } catch (const physics::WakeDivergence& e) {
       throw SystemError(scene_.file.string() + ": " + e.what());
     }
-    time_ += dt;
+    ++steps_;
   }
 }
 

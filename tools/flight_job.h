@@ -17,17 +17,20 @@ class FlightJob {
   // The scene must have flow and dust sections.
   explicit FlightJob(const Scene& scene);
 
-  // Advances to time t (s, not before the current time) in 1/60 s updates.
+  // Advances to time t (s) in updates of exactly 1/60 s: to update number
+  // round(60 t). However the calls are spaced (every frame, or a jump to
+  // the first frame a resumed render lacks), the same updates run, so the
+  // results are bit-identical.
   void advance_to(double t);
-  double time() const { return time_; }
+  double time() const { return double(steps_) / kHostRate; }
   const physics::Simulation& simulation() const { return *sim_; }
-  physics::AircraftState state() const { return scene_.flow->state_at(time_); }
+  physics::AircraftState state() const { return scene_.flow->state_at(time()); }
   physics::VisibilityMetrics metrics() const;
 
  private:
   const Scene& scene_;
   std::unique_ptr<physics::Simulation> sim_;
-  double time_ = 0;
+  long steps_ = 0;
 };
 
 }  // namespace brownout::tools

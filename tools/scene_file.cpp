@@ -4,6 +4,7 @@
 
 #include "tools/aircraft_file.h"
 #include "tools/cluster_csv.h"
+#include "tools/trajectory_csv.h"
 #include "tools/wind_table.h"
 #include "tools/scene.h"
 #include "tools/yaml_reader.h"
@@ -237,9 +238,30 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
   }
   if (root.has("trajectory")) {
     YamlMap tr = root.map("trajectory");
-    std::vector<YamlMap> keys = tr.list_of_maps("keyframes");
-    if (keys.size() < 2) tr.fail("keyframes", "needs at least two keyframes");
     std::vector<physics::Keyframe> frames;
+    if (tr.has("csv") == tr.has("keyframes")) tr.fail("keyframes", "give either keyframes or csv, not both or neither");
+    if (tr.has("csv")) {
+      const std::filesystem::path csv = dir / tr.string("csv");
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(csv, ec))
+        tr.fail("csv", (std::filesystem::exists(csv, ec) ? "not a regular file: " : "file not found: ") + csv.string());
+      try {
+        frames = read_trajectory_csv(csv);
+      } catch (const InputError& err) {
+        throw InputError(tr.loc("csv"), tr.name("csv"), err.what());
+      }
+      for (const physics::Keyframe& k : frames)
+        for (const auto& r : flow.aircraft.rotors)
+          if ((k.position + physics::world_from_body(k.heading, k.pitch, k.roll) * r.hub_body).z() <=
+                  flow.ground_height ||
+              k.position.z() < flow.ground_height - 1e-9)
+            tr.fail("csv", "the aircraft is below the ground at t = " + format_number(k.t) + " s");
+    }
+    std::vector<YamlMap> keys;
+    if (tr.has("keyframes")) {
+      keys = tr.list_of_maps("keyframes");
+      if (keys.size() < 2) tr.fail("keyframes", "needs at least two keyframes");
+    }
     for (size_t i = 0; i < keys.size(); ++i) {
       physics::Keyframe k;
       k.t = keys[i].number("t");

@@ -30,9 +30,16 @@ std::vector<double> grid_axis(const CsvTable& t, const char* column) {
 std::unique_ptr<physics::GriddedFlow> build(const CsvTable& t) {
   if (t.rows() == 0) throw InputError(FileLoc{t.file(), t.header_line()}, "", "the table has no rows");
   const std::vector<double> xs = grid_axis(t, "x"), ys = grid_axis(t, "y"), zs = grid_axis(t, "z");
-  const size_t n = xs.size() * ys.size() * zs.size();
-  if (n > 50'000'000)
-    throw InputError(FileLoc{t.file(), 0}, "", "grid of " + std::to_string(n) + " points is too large");
+  const double n_points = double(xs.size()) * double(ys.size()) * double(zs.size());
+  // Every grid point needs its row: fewer rows than points is an error found
+  // before anything the size of the grid is allocated.
+  if (n_points > double(t.rows()))
+    throw InputError(FileLoc{t.file(), 0}, "",
+                     "missing grid points: the coordinates span " + format_number(n_points) +
+                         " grid points (" + std::to_string(xs.size()) + " x " + std::to_string(ys.size()) +
+                         " x " + std::to_string(zs.size()) + ") but the table has " +
+                         std::to_string(t.rows()) + " rows");
+  const size_t n = size_t(n_points);
   std::vector<Eigen::Vector3d> u(n, Eigen::Vector3d::Zero());
   std::vector<char> seen(n, 0);
   auto index = [](const std::vector<double>& axis, double v) {
@@ -45,16 +52,7 @@ std::unique_ptr<physics::GriddedFlow> build(const CsvTable& t) {
     seen[at] = 1;
     u[at] = {t.at(r, "u"), t.at(r, "v"), t.at(r, "w")};
   }
-  if (t.rows() != n) {
-    for (size_t at = 0; at < n; ++at)
-      if (!seen[at]) {
-        const size_t i = at % xs.size(), j = (at / xs.size()) % ys.size(), k = at / (xs.size() * ys.size());
-        throw InputError(FileLoc{t.file(), 0}, "",
-                         "missing grid point (" + format_number(xs[i]) + ", " + format_number(ys[j]) +
-                             ", " + format_number(zs[k]) + "): " + std::to_string(n - t.rows()) +
-                             " of " + std::to_string(n) + " points have no row");
-      }
-  }
+  (void)seen;
   auto step = [](const std::vector<double>& a) { return a.size() > 1 ? a[1] - a[0] : 1.0; };
   return std::make_unique<physics::GriddedFlow>(
       Eigen::Vector3d(xs[0], ys[0], zs[0]), Eigen::Vector3d(step(xs), step(ys), step(zs)),

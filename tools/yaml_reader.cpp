@@ -38,6 +38,34 @@ YAML::Node YamlMap::load_file(const std::filesystem::path& file) {
 }
 
 YAML::Node YamlMap::parse_text(const std::string& text, const std::string& label) {
+  // yaml-cpp's parser recurses once per nesting level: refuse depths no
+  // scene needs before it can run out of stack. Flow brackets and block
+  // indentation are both counted (roughly; quotes are not parsed here).
+  {
+    int depth = 0, line = 1, deepest_line = 0;
+    size_t indent = 0;
+    bool at_line_start = true;
+    for (char ch : text) {
+      if (ch == '\n') {
+        ++line;
+        at_line_start = true;
+        indent = 0;
+        continue;
+      }
+      if (at_line_start && (ch == ' ' || ch == '-')) {
+        if (++indent > 256 && !deepest_line) deepest_line = line;
+        continue;
+      }
+      at_line_start = false;
+      if (ch == '[' || ch == '{') {
+        if (++depth > 64 && !deepest_line) deepest_line = line;
+      } else if ((ch == ']' || ch == '}') && depth > 0) {
+        --depth;
+      }
+    }
+    if (deepest_line) throw InputError({label, deepest_line}, "", "nesting too deep (more than 64 levels)");
+    if (text.size() > (64u << 20)) throw InputError({label, 0}, "", "larger than 64 MiB");
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text);

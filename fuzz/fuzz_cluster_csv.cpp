@@ -1,0 +1,16 @@
+// libFuzzer target: the cluster CSV reader.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "physics/error.h"
+#include "tools/cluster_csv.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
+  try {
+    brownout::tools::parse_cluster_csv(std::string(reinterpret_cast<const char*>(data), size),
+                                       "fuzz.csv", Eigen::Vector3f(0.5f, 0.5f, 0.5f));
+  } catch (const brownout::InputError&) {
+  }
+  return 0;
+}

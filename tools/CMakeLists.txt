@@ -26,7 +26,7 @@ add_executable(brownout
   command_snapshot.cpp
   metrics_plot.cpp
 )
-target_link_libraries(brownout PRIVATE brownout_io)
+target_link_libraries(brownout PRIVATE brownout_io PkgConfig::STB)
 set_target_properties(brownout PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # Generator of the default landing-zone terrain (assets/terrain/).

@@ -1,8 +1,7 @@
 #pragma once
 // A plot of the visibility metrics against time, as a PNG: the three
 // transmittance-like series on a 0..1 axis, airborne mass scaled to its
-// maximum. Text comes with issue "flights and videos" (stb_truetype);
-// until then the legend is the fixed colour order documented here.
+// maximum, with a legend and axis labels (stb_easy_font's bitmap font).
 
 #include <vector>
 

@@ -331,8 +331,28 @@ void read_ground_cover(YamlMap& root, Scene& scene) {
       region.centre = centre.head<2>();
       region.radius = r.length_m("radius");
       r.require_positive("radius", region.radius);
+    } else if (r.has("polygon")) {
+      region.kind = physics::CoverRegion::Kind::kPolygon;
+      region.polygon = r.length_pairs("polygon", 3);
     } else {
-      r.fail("radius", "give centre and radius");
+      r.fail("radius", "give centre and radius, or polygon");
+    }
+    // The landing site must lie on the terrain the scene flies over.
+    if (scene.terrain) {
+      const render::TerrainMesh mesh = render::load_terrain_mesh(scene.terrain->mesh, scene.terrain->options);
+      Eigen::Vector2f lo(1e30f, 1e30f), hi(-1e30f, -1e30f);
+      for (const auto& p : mesh.positions) {
+        lo = lo.cwiseMin(p.head<2>());
+        hi = hi.cwiseMax(p.head<2>());
+      }
+      std::vector<Eigen::Vector2d> corners = region.polygon;
+      if (region.kind == physics::CoverRegion::Kind::kCircle) corners = {region.centre};
+      for (const Eigen::Vector2d& c : corners)
+        if (c.x() < lo.x() || c.y() < lo.y() || c.x() > hi.x() || c.y() > hi.y())
+          r.fail(region.kind == physics::CoverRegion::Kind::kCircle ? "centre" : "polygon",
+                 "the landing site (" + format_number(c.x()) + ", " + format_number(c.y()) +
+                     ") is outside the terrain (x " + format_number(lo.x()) + " to " + format_number(hi.x()) +
+                     ", y " + format_number(lo.y()) + " to " + format_number(hi.y()) + ")");
     }
     r.finish();
   }

@@ -261,6 +261,21 @@ YamlMap YamlMap::map(const std::string& key) {
   return YamlMap(n, file_, name(key));
 }
 
+std::vector<Eigen::Vector2d> YamlMap::length_pairs(const std::string& key, size_t min_count) {
+  const std::optional<YAML::Node> n = find(key);
+  if (!n) fail(key, "required key is missing");
+  if (!n->IsSequence() || n->size() < min_count)
+    fail(key, "must be a list of at least " + std::to_string(min_count) + " [x, y] points");
+  std::vector<Eigen::Vector2d> out;
+  for (size_t i = 0; i < n->size(); ++i) {
+    const YAML::Node p = (*n)[i];
+    if (!p.IsSequence() || p.size() != 2) fail(key, "point " + std::to_string(i + 1) + " must be [x, y]");
+    out.emplace_back(quantity(key, p[0], kLengthUnits, "12 or \"40 ft\""),
+                     quantity(key, p[1], kLengthUnits, "12 or \"40 ft\""));
+  }
+  return out;
+}
+
 std::vector<YamlMap> YamlMap::list_of_maps(const std::string& key) {
   used_.insert(key);
   const YAML::Node n = node_[key];

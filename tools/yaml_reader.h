@@ -50,6 +50,8 @@ class YamlMap {
   // Three numbers in [0, 1].
   Eigen::Vector3f color(const std::string& key,
                         std::optional<Eigen::Vector3f> fallback = std::nullopt);
+  // A list of [x, y] pairs of lengths (at least `min_count`).
+  std::vector<Eigen::Vector2d> length_pairs(const std::string& key, size_t min_count);
   // A nested mapping (must be a mapping).
   YamlMap map(const std::string& key);
   // A list of mappings, each labelled key[i] in messages.

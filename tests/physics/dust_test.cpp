@@ -274,3 +274,28 @@ TEST(HostApi, RefusesNonPhysicalInput) {
 
 }  // namespace
 }  // namespace brownout::physics
+
+namespace brownout::physics {
+namespace {
+
+TEST(Entrainment, CoverRegionsHoldMaterialOnlyInside) {
+  CoverRegion polygon;
+  polygon.kind = CoverRegion::Kind::kPolygon;
+  polygon.polygon = {{-10, -10}, {10, -10}, {10, 10}, {-10, 10}};
+  EXPECT_TRUE(polygon.contains({0, 0}));
+  EXPECT_FALSE(polygon.contains({11, 0}));
+  CoverRegion circle;
+  circle.kind = CoverRegion::Kind::kCircle;
+  circle.centre = {5, 5};
+  circle.radius = 3;
+  EXPECT_TRUE(circle.contains({6, 6}));
+  EXPECT_FALSE(circle.contains({0, 0}));
+  // Cells outside the region start empty; the initial mass counts only inside.
+  GroundCells cells(2.0, 4.0, polygon);
+  EXPECT_DOUBLE_EQ(cells.at({1, 1}).mass, 16.0);
+  EXPECT_DOUBLE_EQ(cells.at({30, 30}).mass, 0.0);
+  EXPECT_DOUBLE_EQ(cells.initial_mass(), 16.0);
+}
+
+}  // namespace
+}  // namespace brownout::physics

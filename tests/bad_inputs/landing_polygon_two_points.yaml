@@ -1,0 +1,8 @@
+aircraft:
+  preset: UH-60M
+  position: [0, 0, 20]
+terrain:
+  mesh: ../data/quad.obj
+ground_cover:
+  preset: fine_dust
+  region: {polygon: [[0, 0], [5, 5]]}

@@ -18,6 +18,7 @@ struct DustCluster {
   double diameter = 10e-6;                             // particle diameter D, m
   double density = 2650.0;                             // particle density, kg/m^3
   double age = 0.0;                                    // s since lift-off
+  int bin = 0;                                         // size bin of its ground cover
 
   double particle_mass() const { return density * 3.14159265358979 / 6.0 * diameter * diameter * diameter; }
   double count() const { return mass / particle_mass(); }

@@ -26,8 +26,9 @@ bool CoverRegion::contains(const Eigen::Vector2d& p) const {
   return false;
 }
 
-GroundCells::GroundCells(double cell_size, double loading, CoverRegion region)
-    : size_(cell_size), loading_(loading), region_(std::move(region)) {}
+GroundCells::GroundCells(double cell_size, double loading, std::vector<double> fractions,
+                         CoverRegion region)
+    : size_(cell_size), loading_(loading), fractions_(std::move(fractions)), region_(std::move(region)) {}
 
 std::int64_t GroundCells::key(const Eigen::Vector2d& p) const {
   const std::int64_t i = std::int64_t(std::floor(p.x() / size_));
@@ -41,10 +42,12 @@ Eigen::Vector2d GroundCells::centre_of(const Eigen::Vector2d& p) const {
 
 GroundCell& GroundCells::at(const Eigen::Vector2d& p) {
   auto [it, created] = cells_.try_emplace(key(p));
-  if (created) {
-    // Loose material only inside the cover's region.
-    it->second.mass = region_.contains(centre_of(p)) ? loading_ * cell_area() : 0.0;
-    initial_ += it->second.mass;
+  if (created && region_.contains(centre_of(p))) {
+    // Loose material only inside the cover's region, split by size.
+    for (size_t b = 0; b < fractions_.size(); ++b) {
+      it->second.mass[b] = loading_ * cell_area() * fractions_[b];
+      initial_ += it->second.mass[b];
+    }
   }
   return it->second;
 }
@@ -63,13 +66,15 @@ std::vector<Eigen::Vector2d> GroundCells::centres_near(const Eigen::Vector2d& p,
 
 double GroundCells::ground_mass() const {
   double m = 0;
-  for (const auto& [k, c] : cells_) m += c.mass;
+  for (const auto& [k, c] : cells_)
+    for (double v : c.mass) m += v;
   return m;
 }
 
 double GroundCells::pending_mass() const {
   double m = 0;
-  for (const auto& [k, c] : cells_) m += c.pending;
+  for (const auto& [k, c] : cells_)
+    for (double v : c.pending) m += v;
   return m;
 }
 

@@ -23,15 +23,19 @@ struct CoverRegion {
   bool contains(const Eigen::Vector2d& p) const;
 };
 
+// Up to this many particle sizes per cover.
+inline constexpr int kMaxSizeBins = 8;
+
 struct GroundCell {
-  double mass = 0.0;     // loose material left, kg
-  double pending = 0.0;  // lifted, not yet released as a cluster, kg
-  double since_emit = 0.0;  // s since this cell last released a cluster
+  double mass[kMaxSizeBins] = {};     // loose material left, per size bin, kg
+  double pending[kMaxSizeBins] = {};  // lifted, not yet released as a cluster, kg
+  double since_emit = 0.0;            // s since this cell last released its clusters
 };
 
 class GroundCells {
  public:
-  GroundCells(double cell_size, double loading, CoverRegion region);
+  // `fractions`: each size bin's share of `loading` (kg/m^2).
+  GroundCells(double cell_size, double loading, std::vector<double> fractions, CoverRegion region);
 
   // The cell containing p (created, with its initial loading, on first use).
   GroundCell& at(const Eigen::Vector2d& p);
@@ -48,6 +52,7 @@ class GroundCells {
  private:
   std::int64_t key(const Eigen::Vector2d& p) const;
   double size_, loading_;
+  std::vector<double> fractions_;
   CoverRegion region_;
   std::unordered_map<std::int64_t, GroundCell> cells_;
   double initial_ = 0.0;

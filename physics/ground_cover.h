@@ -3,6 +3,7 @@
 // Entrainment), its lift-off thresholds, and the presets.
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -16,6 +17,12 @@ enum class ThresholdModel {
   kShaoLu,     // Shao & Lu (2000): u*t = sqrt(A_N (rho_p g D / rho_a + gamma / (rho_a D)))
 };
 
+// One particle size of a cover's mixture and its share of the loose mass.
+struct SizeBin {
+  double diameter;  // m
+  double fraction;  // of the surface loading, 0..1
+};
+
 struct GroundCover {
   std::string name = "fine_dust";
   double diameter = 10e-6;           // particle diameter D, m
@@ -27,6 +34,20 @@ struct GroundCover {
   double vertical_flux_ratio = 1e-2; // F / Q of the lifted size, 1/m (see ground_cover.cpp)
   ThresholdModel threshold = ThresholdModel::kEquation1;
   Eigen::Vector3f albedo = Eigen::Vector3f(0.55f, 0.45f, 0.33f);  // linear
+  // Several sizes (fractions summing to 1); empty: one size, `diameter`.
+  std::vector<SizeBin> size_bins;
+
+  // The bins in use: `size_bins`, or the single {diameter, 1}.
+  std::vector<SizeBin> bins() const {
+    return size_bins.empty() ? std::vector<SizeBin>{{diameter, 1.0}} : size_bins;
+  }
+  // The same cover for one particle size (threshold and flux per bin).
+  GroundCover with_diameter(double d) const {
+    GroundCover c = *this;
+    c.diameter = d;
+    c.size_bins.clear();
+    return c;
+  }
 };
 
 // The presets: desert_sand, fine_dust, disturbed_soil, desert_pavement,

@@ -22,10 +22,20 @@ Simulation::Simulation(AircraftSpec aircraft, double mass_kg, GroundCover cover,
     : aircraft_(std::move(aircraft)),
       cover_(std::move(cover)),
       options_(std::move(options)),
-      cells_(1.0, 0.0, {}) {
+      cells_(1.0, 0.0, {}, {}) {
   require(!aircraft_.rotors.empty(), "aircraft: no rotors");
   require(mass_kg > 0 && std::isfinite(mass_kg), "mass must be > 0 kg");
   require(cover_.diameter > 0, "ground cover diameter must be > 0");
+  {
+    const std::vector<SizeBin> bins = cover_.bins();
+    require(bins.size() <= size_t(kMaxSizeBins), "ground cover: at most 8 size bins");
+    double sum = 0;
+    for (const SizeBin& b : bins) {
+      require(b.diameter > 0 && b.fraction >= 0, "ground cover size bins: diameter > 0, fraction >= 0");
+      sum += b.fraction;
+    }
+    require(std::abs(sum - 1.0) < 1e-6, "ground cover size bin fractions must sum to 1");
+  }
   require(cover_.particle_density > 0, "ground cover particle density must be > 0");
   require(cover_.friction > 0, "ground cover friction coefficient must be > 0");
   require(cover_.surface_loading >= 0, "ground cover surface loading must be >= 0");
@@ -36,12 +46,16 @@ Simulation::Simulation(AircraftSpec aircraft, double mass_kg, GroundCover cover,
   reference_radius_ = aircraft_.rotors[0].radius;
   for (const auto& r : aircraft_.rotors) reference_radius_ = std::max(reference_radius_, r.radius);
   const double cell = options_.cell_size > 0 ? options_.cell_size : 0.5 * reference_radius_;
-  cells_ = GroundCells(cell, cover_.surface_loading, options_.region);
+  std::vector<double> fractions;
+  for (const SizeBin& b : cover_.bins()) {
+    fractions.push_back(b.fraction);
+    const double vt = terminal_speed(b.diameter, cover_.particle_density, options_.air);
+    bins_.push_back({b.diameter, vt, response_time(b.diameter, cover_.particle_density, vt, options_.air),
+                     cover_.with_diameter(b.diameter)});
+  }
+  cells_ = GroundCells(cell, cover_.surface_loading, fractions, options_.region);
   wake_ = std::make_unique<FreeWake>(aircraft_, mass_kg, options_.air, options_.wake, options_.wind,
                                      options_.external);
-  terminal_ = terminal_speed(cover_.diameter, cover_.particle_density, options_.air);
-  tau_ = response_time(cover_.diameter, cover_.particle_density, terminal_, options_.air);
-  threshold_u_star_ = threshold_friction_velocity(cover_, options_.air);
   // The flow grid covers the lifting region and a margin.
   grid_spec_.half_width = (options_.active_radius + 1.0) * reference_radius_;
   grid_spec_.spacing = reference_radius_ / 2.5;
@@ -103,41 +117,48 @@ void Simulation::entrain(double dt) {
   for (const Eigen::Vector2d& c : cells_.centres_near(hub, options_.active_radius * reference_radius_)) {
     GroundCell& cell = cells_.at(c);
     cell.since_emit += dt;
-    if (cell.mass > 0) {
-      // U at the displacement height, u* by the log law, the flux law.
-      const Eigen::Vector3d p(c.x(), c.y(), ground_z + h);
-      const double u = air_velocity(p).head<2>().norm();
-      const double u_star = friction_velocity(u, h, cover_.roughness);
-      const double flux = vertical_dust_flux(cover_, options_.air, u_star);
-      const double lifted = std::min(cell.mass, flux * cells_.cell_area() * dt);
-      cell.mass -= lifted;
-      cell.pending += lifted;
+    // U at the displacement height, u* by the log law, the flux law per size.
+    const Eigen::Vector3d p(c.x(), c.y(), ground_z + h);
+    const double u = air_velocity(p).head<2>().norm();
+    const double u_star = friction_velocity(u, h, cover_.roughness);
+    bool any_pending = false;
+    for (size_t b = 0; b < bins_.size(); ++b) {
+      if (cell.mass[b] > 0) {
+        const double flux = vertical_dust_flux(bins_[b].cover, options_.air, u_star);
+        const double lifted = std::min(cell.mass[b], flux * cells_.cell_area() * dt);
+        cell.mass[b] -= lifted;
+        cell.pending[b] += lifted;
+      }
+      any_pending |= cell.pending[b] > 0;
     }
-    // Release what was lifted as one cluster now and then (a cluster per
-    // cell per step would exhaust any budget).
-    if (cell.pending > 0 && cell.since_emit >= options_.emission_interval) {
+    // Release what was lifted as one cluster per size now and then (a
+    // cluster per cell per step would exhaust any budget).
+    if (!any_pending || cell.since_emit < options_.emission_interval) continue;
+    for (size_t b = 0; b < bins_.size(); ++b) {
+      if (!(cell.pending[b] > 0)) continue;
       DustCluster d;
-      d.diameter = cover_.diameter;
+      d.diameter = bins_[b].diameter;
       d.density = cover_.particle_density;
-      d.mass = cell.pending;
+      d.bin = int(b);
+      d.mass = cell.pending[b];
       d.sigma = 0.5 * cells_.cell_size();
       d.position = {c.x(), c.y(), ground_z + std::max(h, 0.5 * d.sigma)};
       d.velocity = air_velocity(d.position);
       if (dust_.size() >= options_.cluster_budget) {
         // At the budget: the cluster farthest from the aircraft makes room.
         auto far = std::max_element(
-            dust_.begin(), dust_.end(), [&](const DustCluster& a, const DustCluster& b) {
+            dust_.begin(), dust_.end(), [&](const DustCluster& a, const DustCluster& o) {
               return (a.position.head<2>() - hub).squaredNorm() <
-                     (b.position.head<2>() - hub).squaredNorm();
+                     (o.position.head<2>() - hub).squaredNorm();
             });
         removed_ += far->mass;
         *far = dust_.back();
         dust_.pop_back();
       }
       dust_.push_back(d);
-      cell.pending = 0;
-      cell.since_emit = 0;
+      cell.pending[b] = 0;
     }
+    cell.since_emit = 0;
   }
 }
 
@@ -146,7 +167,7 @@ void Simulation::transport(double dt) {
   for (size_t i = 0; i < dust_.size();) {
     DustCluster& d = dust_[i];
     const Eigen::Vector3d u = air_velocity(d.position);
-    advance_cluster(d, u, terminal_, tau_, dt);
+    advance_cluster(d, u, bins_[d.bin].terminal, bins_[d.bin].tau, dt);
     // K: calm air plus the wake's turbulence, growing with the puff.
     const Eigen::Vector3d wind = options_.wind.velocity(d.position.z() - ground_z);
     const double k = options_.atmospheric_diffusivity +

@@ -126,7 +126,11 @@ class Simulation {
   AircraftState state_;
   bool started_ = false;
   double time_ = 0, since_grid_ = 1e9;
-  double terminal_ = 0, tau_ = 0, threshold_u_star_ = 0;
+  struct Bin {
+    double diameter, terminal, tau;
+    GroundCover cover;  // the cover at this size, for its threshold and flux
+  };
+  std::vector<Bin> bins_;
   double deposited_ = 0, removed_ = 0;
   double reference_radius_ = 1;
   StageTimes times_;

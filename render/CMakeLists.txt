@@ -16,6 +16,7 @@ add_library(brownout_render
   sky_pass.cpp
   terrain_mesh.cpp
   terrain_pass.cpp
+  video_writer.cpp
 )
 target_include_directories(brownout_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(brownout_render

@@ -5,6 +5,7 @@
 
 #include "physics/error.h"
 #include "render/png_writer.h"
+#include "render/video_writer.h"
 #include "tools/cli_args.h"
 #include "tools/commands.h"
 #include "tools/output_folder.h"
@@ -24,6 +25,9 @@ options:
   --height H         override the scene's image height (pixels)
   --gl osmesa|egl    OpenGL backend (default osmesa; egl for Mesa >= 25.1)
   --shaders DIR      folder of the GLSL sources (default: the source tree's shaders/)
+  --video FILE.mp4   also write the frames as an H.264 MP4 through ffmpeg (odd
+                     sizes are padded by a pixel); frames and video from one run
+  --crf N            video quality, 0 (lossless) to 51 (default 18)
   --resume           keep the frames already complete in DIR, render the rest
                      (the physics is re-simulated up to the first missing one)
   --quiet            print nothing but errors
@@ -55,7 +59,8 @@ FrameRange parse_frames(const std::string& text, int count) {
 
 int command_render(int argc, char** argv) {
   const CliArgs args =
-      parse_cli(argc, argv, 2, {"--out", "--frames", "--width", "--height", "--gl", "--shaders"},
+      parse_cli(argc, argv, 2,
+                {"--out", "--frames", "--width", "--height", "--gl", "--shaders", "--video", "--crf"},
                 {"--help", "--quiet", "--resume"}, "render");
   if (args.flag("--help")) {
     std::cout << kHelp;
@@ -84,6 +89,16 @@ int command_render(int argc, char** argv) {
                                 ? parse_frames(*args.option("--frames"), scene.frame_count)
                                 : FrameRange{0, scene.frame_count};
   const std::filesystem::path shader_dir = resolve_shader_dir(args.option("--shaders").value_or(""));
+  const auto video_path = args.option("--video");
+  const int crf = int(args.integer_option("--crf", 0, 51).value_or(18));
+  if (video_path) {
+    if (std::filesystem::path(*video_path).extension() != ".mp4")
+      throw InputError("command line: --video: " + *video_path + ": must end in .mp4");
+    if (render::find_ffmpeg().empty())
+      throw SystemError("--video: the ffmpeg program is not on PATH (install it: apt-get install ffmpeg)");
+    const std::filesystem::path folder = std::filesystem::path(*video_path).parent_path();
+    prepare_output_folder(folder.empty() ? "." : folder, "--video");
+  }
   // The mesh is read (and the context made) before the folder is created,
   // so a bad mesh leaves nothing behind.
   RenderJob job(scene, backend, shader_dir);
@@ -97,6 +112,9 @@ int command_render(int argc, char** argv) {
       std::filesystem::remove(e.path(), ec);
     }
   }
+  std::unique_ptr<render::VideoWriter> video;
+  if (video_path)
+    video = std::make_unique<render::VideoWriter>(*video_path, int(width), int(height), scene.fps, crf);
   int rendered = 0, kept = 0;
   for (int k = frames.first; k < frames.last; ++k) {
     char name[32];
@@ -108,14 +126,18 @@ int command_render(int argc, char** argv) {
         const render::Image done = render::read_png(path);
         if (done.width == width && done.height == height) {
           ++kept;
+          if (video) video->write(done);
           continue;
         }
       } catch (const InputError&) {
       }
     }
-    render::write_png_atomic(path, job.render_frame(k));
+    const render::Image image = job.render_frame(k);
+    render::write_png_atomic(path, image);
+    if (video) video->write(image);
     ++rendered;
   }
+  if (video) video->finish();
   if (!quiet && kept) std::cout << "kept " << kept << " complete frame(s)\n";
   if (!quiet)
     std::cout << "rendered " << rendered << " frame(s) of "

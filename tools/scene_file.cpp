@@ -2,6 +2,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "physics/entrainment.h"
 #include "tools/aircraft_file.h"
 #include "tools/cluster_csv.h"
 #include "tools/trajectory_csv.h"
@@ -322,6 +323,23 @@ void read_ground_cover(YamlMap& root, Scene& scene) {
     c.threshold = t == "shao_lu" ? physics::ThresholdModel::kShaoLu : physics::ThresholdModel::kEquation1;
   }
   c.albedo = g.color("albedo", c.albedo);
+  if (g.has("size_bins")) {
+    std::vector<YamlMap> bins = g.list_of_maps("size_bins");
+    if (bins.empty() || bins.size() > size_t(physics::kMaxSizeBins))
+      g.fail("size_bins", "give 1 to " + std::to_string(physics::kMaxSizeBins) + " bins");
+    double sum = 0;
+    for (YamlMap& b : bins) {
+      const double d = b.length_m("diameter");
+      b.require_positive("diameter", d);
+      const double f = b.number("fraction");
+      b.require_range("fraction", f, 0.0, 1.0);
+      b.finish();
+      c.size_bins.push_back({d, f});
+      sum += f;
+    }
+    if (std::abs(sum - 1.0) > 1e-6)
+      g.fail("size_bins", "fractions must sum to 1 (sum " + format_number(sum) + ")");
+  }
   if (g.has("region")) {
     YamlMap r = g.map("region");
     physics::CoverRegion& region = dust.options.region;

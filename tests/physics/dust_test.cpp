@@ -291,10 +291,39 @@ TEST(Entrainment, CoverRegionsHoldMaterialOnlyInside) {
   EXPECT_TRUE(circle.contains({6, 6}));
   EXPECT_FALSE(circle.contains({0, 0}));
   // Cells outside the region start empty; the initial mass counts only inside.
-  GroundCells cells(2.0, 4.0, polygon);
-  EXPECT_DOUBLE_EQ(cells.at({1, 1}).mass, 16.0);
-  EXPECT_DOUBLE_EQ(cells.at({30, 30}).mass, 0.0);
+  GroundCells cells(2.0, 4.0, {0.25, 0.75}, polygon);
+  EXPECT_DOUBLE_EQ(cells.at({1, 1}).mass[0], 4.0);
+  EXPECT_DOUBLE_EQ(cells.at({1, 1}).mass[1], 12.0);
+  EXPECT_DOUBLE_EQ(cells.at({30, 30}).mass[0] + cells.at({30, 30}).mass[1], 0.0);
   EXPECT_DOUBLE_EQ(cells.initial_mass(), 16.0);
+}
+
+TEST(Dust, SeveralSizeBinsLiftSettleApartAndConserveMass) {
+  const AircraftSpec a = testing::preset("UH-60M");
+  GroundCover cover;
+  ASSERT_TRUE(ground_cover_preset("disturbed_soil", &cover));
+  cover.threshold = ThresholdModel::kEquation1;
+  cover.size_bins = {{10e-6, 0.5}, {80e-6, 0.5}};
+  Simulation sim(a, 22000 * testing::kLbToKg, cover, SimulationOptions{});
+  const AircraftState s = testing::hover_state(a, 1.0);
+  double worst = 0;
+  for (int k = 0; k < 6 * 60; ++k) {
+    sim.update(s, s.position.z(), 1.0 / 60);
+    const MassBudget b = sim.mass_budget();
+    if (b.initial > 0)
+      worst = std::max(worst, std::abs(b.airborne + b.ground + b.deposited + b.removed - b.initial) / b.initial);
+  }
+  int small = 0, large = 0;
+  for (const DustCluster& d : sim.dust()) {
+    (d.bin == 0 ? small : large)++;
+    EXPECT_EQ(d.diameter, d.bin == 0 ? 10e-6 : 80e-6);
+  }
+  EXPECT_GT(small, 0);
+  EXPECT_GT(large, 0);
+  EXPECT_LT(worst, 1e-9);
+  // The 80 um grains settle at about 0.3 m/s, the 10 um ones at 8 mm/s.
+  EXPECT_GT(terminal_speed(80e-6, cover.particle_density, Atmosphere{}),
+            20 * terminal_speed(10e-6, cover.particle_density, Atmosphere{}));
 }
 
 }  // namespace

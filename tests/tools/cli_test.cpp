@@ -68,6 +68,26 @@ TEST(Cli, TwoRunsGiveBitIdenticalPngs) {
   EXPECT_EQ(bytes(a / "frame_000000.png"), bytes(b / "frame_000000.png"));
 }
 
+TEST(Cli, VideoHasTheFramesSizeAndRate) {
+  const fs::path out = fresh_dir("video");
+  const auto r = run_brownout("render tests/data/valid_scene.yaml --quiet --out " + out.string() +
+                              " --video " + (out / "v.mp4").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_TRUE(fs::exists(out / "v.mp4"));
+  // ffprobe (from the ffmpeg package) counts the decoded frames.
+  const std::string probe = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                            "stream=nb_read_frames,width,height,r_frame_rate -of csv=p=0 '" +
+                            (out / "v.mp4").string() + "' > '" + (out / "probe.txt").string() + "'";
+  ASSERT_EQ(std::system(probe.c_str()), 0);
+  std::ifstream in(out / "probe.txt");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "64,36,30/1,3") << line;
+  // No temporary is left beside it.
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
 TEST(Cli, EglBackendRenders) {
   const fs::path out = fresh_dir("egl");
   const auto r = run_brownout("render tests/data/valid_scene.yaml --gl egl --frames 0:1 --out " + out.string());

@@ -232,14 +232,9 @@ VisibilityMetrics Simulation::metrics(const Eigen::Vector3d& eye_body,
 std::vector<ClusterView> Simulation::clusters() const {
   std::vector<ClusterView> out;
   out.reserve(dust_.size());
-  for (const DustCluster& d : dust_) {
-    Cluster c;
-    c.count = d.count();
-    c.diameter = d.diameter;
-    c.sigma = d.sigma;
-    out.push_back({d.position, d.sigma, 0.5 * d.diameter, c.count,
+  for (const Cluster& c : render_clusters())
+    out.push_back({c.position, c.sigma, 0.5 * c.diameter, c.count,
                    1.0 - std::exp(-central_optical_depth(c))});
-  }
   return out;
 }
 

@@ -24,22 +24,16 @@ Trajectory::Trajectory(std::vector<Keyframe> keys) : keys_(std::move(keys)) {
 
 AircraftState Trajectory::state_at(double t) const {
   AircraftState s;
-  if (t <= keys_.front().t || keys_.size() == 1) {
-    const Keyframe& k = keys_.front();
+  // Before the first and after the last keyframe: at rest there.
+  auto at_rest = [&s](const Keyframe& k) {
     s.position = k.position;
     s.heading = k.heading;
     s.pitch = k.pitch;
     s.roll = k.roll;
     return s;
-  }
-  if (t >= keys_.back().t) {
-    const Keyframe& k = keys_.back();
-    s.position = k.position;
-    s.heading = k.heading;
-    s.pitch = k.pitch;
-    s.roll = k.roll;
-    return s;
-  }
+  };
+  if (t <= keys_.front().t || keys_.size() == 1) return at_rest(keys_.front());
+  if (t >= keys_.back().t) return at_rest(keys_.back());
   const auto it = std::upper_bound(keys_.begin(), keys_.end(), t,
                                    [](double v, const Keyframe& k) { return v < k.t; });
   const size_t i = size_t(it - keys_.begin()) - 1;

@@ -13,18 +13,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_brownout;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path p = fs::path(BROWNOUT_TEST_BINARY_DIR) / "cli-out" / name;
-  fs::remove_all(p);
-  return p;
-}
-
-std::string bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path fresh_dir(const std::string& name) { return testing::fresh_dir("cli-out", name); }
+std::string bytes(const fs::path& p) { return testing::file_bytes(p); }
 
 TEST(Cli, HelpListsCommands) {
   const auto r = run_brownout("--help");

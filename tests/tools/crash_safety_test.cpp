@@ -28,18 +28,8 @@ using testing::run_brownout;
 
 const char* kScene = "tests/data/flight_small.yaml";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path p = fs::path(BROWNOUT_TEST_BINARY_DIR) / "crash-out" / name;
-  fs::remove_all(p);
-  return p;
-}
-
-std::string bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path fresh_dir(const std::string& name) { return testing::fresh_dir("crash-out", name); }
+std::string bytes(const fs::path& p) { return testing::file_bytes(p); }
 
 // Starts a render and SIGKILLs it after `delay`.
 void render_and_kill(const fs::path& out, std::chrono::milliseconds delay) {

@@ -6,6 +6,9 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace brownout::testing {
@@ -27,6 +30,21 @@ inline ProgramResult run_brownout(const std::string& args) {
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return r;
+}
+
+// An empty (not yet created) folder under the build's `group` folder.
+inline std::filesystem::path fresh_dir(const std::string& group, const std::string& name) {
+  const std::filesystem::path p = std::filesystem::path(BROWNOUT_TEST_BINARY_DIR) / group / name;
+  std::filesystem::remove_all(p);
+  return p;
+}
+
+// A file's bytes.
+inline std::string file_bytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace brownout::testing

@@ -20,5 +20,12 @@ add_library(brownout_physics
 # ground-normal term and its image's differently (they must cancel exactly).
 set_source_files_properties(biot_savart.cpp PROPERTIES
   COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-ffp-contract=off")
+if(BROWNOUT_SANITIZE)
+  # UBSan's arithmetic checks keep the kernel's loops scalar (about 30x
+  # slower under the sanitizer suite); it is plain float arithmetic on
+  # arrays, which AddressSanitizer still checks.
+  set_source_files_properties(biot_savart.cpp PROPERTIES
+    COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-ffp-contract=off;-fno-sanitize=undefined")
+endif()
 target_include_directories(brownout_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(brownout_physics PUBLIC Eigen3::Eigen)

@@ -72,7 +72,10 @@ class EglContext final : public GlContext {
   ~EglContext() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
-    eglTerminate(display_);
+    // The display is process-wide (the next context gets the same one) and
+    // is not terminated: eglTerminate unloads Mesa's driver, whose
+    // process-lifetime allocations then show up in LeakSanitizer with
+    // stacks that no longer resolve.
   }
 
  private:

@@ -438,14 +438,25 @@ void validate_image_size(long width, long height, const FileLoc& where, const st
                          std::to_string(kMaxImagePixels * kBytesPerPixel >> 20) + " MiB)");
 }
 
+// yaml-cpp throws its own exceptions for shapes no getter expected (a
+// mapping used as a key, say): they are bad input too, located by its mark.
+Scene build_scene_checked(const YAML::Node& root, const std::string& label,
+                          const std::filesystem::path& dir) {
+  try {
+    return build_scene(root, label, dir);
+  } catch (const YAML::Exception& e) {
+    throw InputError({label, e.mark.line >= 0 ? e.mark.line + 1 : 0}, "", "YAML: " + e.msg);
+  }
+}
+
 Scene load_scene(const std::filesystem::path& file) {
   const YAML::Node root = YamlMap::load_file(file);
-  return build_scene(root, file.string(), file.parent_path());
+  return build_scene_checked(root, file.string(), file.parent_path());
 }
 
 Scene parse_scene(const std::string& text, const std::string& file_label,
                   const std::filesystem::path& dir) {
-  return build_scene(YamlMap::parse_text(text, file_label), file_label, dir);
+  return build_scene_checked(YamlMap::parse_text(text, file_label), file_label, dir);
 }
 
 }  // namespace brownout::tools

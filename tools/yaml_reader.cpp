@@ -293,7 +293,10 @@ std::vector<YamlMap> YamlMap::list_of_maps(const std::string& key) {
 
 void YamlMap::finish() const {
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar())
+      throw InputError({file_, line_of(kv.first)}, path_.empty() ? "document" : path_,
+                       "keys must be plain names, not lists or mappings");
+    const std::string key = kv.first.Scalar();
     if (!used_.count(key))
       throw InputError({file_, line_of(kv.first)}, name(key), "unknown key");
   }

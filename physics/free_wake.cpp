@@ -84,6 +84,7 @@ void FreeWake::reset(const AircraftState& state, double height_above_terrain, do
       rotors_[i].markers[b] = {tip(i, b, state, t)};
       rotors_[i].ages[b] = {0.0};
     }
+  build_segments(state_, time_);
   for (size_t i = 0; i < rotors_.size(); ++i)
     if (hub(i).z() <= ground_z_) {
       std::ostringstream m;
@@ -194,7 +195,7 @@ void FreeWake::marker_velocities(std::vector<Eigen::Vector3d>& out) const {
 void FreeWake::step(const AircraftState& next, double height_above_terrain) {
   // Heun's method: u_n at x_n, predictor x* = x_n + dt u_n, then
   // x_{n+1} = x_n + dt/2 (u_n + u(x*)), tips moved to t_{n+1} for u(x*).
-  build_segments(state_, time_);
+  // The segments of x_n were built at the end of the last step (or reset).
   std::vector<Eigen::Vector3d> u0, u1;
   marker_velocities(u0);
   std::vector<std::vector<std::vector<Eigen::Vector3d>>> start(rotors_.size());

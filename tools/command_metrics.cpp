@@ -12,9 +12,6 @@
 #include "tools/output_folder.h"
 
 namespace brownout::tools {
-
-Scene load_dust_scene(const std::string& path, const char* command);
-
 namespace {
 
 const char* kHelp = R"(usage: brownout metrics SCENE --out metrics.csv [--plot metrics.png]

@@ -26,7 +26,6 @@ options:
 
 }  // namespace
 
-// Shared by snapshot and metrics: a scene with aircraft and ground cover.
 Scene load_dust_scene(const std::string& path, const char* command) {
   Scene scene = load_scene(path);
   if (!scene.flow || !scene.dust)

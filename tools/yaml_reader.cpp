@@ -92,6 +92,12 @@ void YamlMap::fail(const std::string& key, const std::string& what) const {
 
 bool YamlMap::has(const std::string& key) const { return bool(node_[key]); }
 
+std::optional<YAML::Node> YamlMap::find_required(const std::string& key, bool has_fallback) {
+  std::optional<YAML::Node> n = find(key);
+  if (!n && !has_fallback) fail(key, "required key is missing");
+  return n;
+}
+
 std::optional<YAML::Node> YamlMap::find(const std::string& key) {
   used_.insert(key);
   YAML::Node found = node_[key];
@@ -100,11 +106,8 @@ std::optional<YAML::Node> YamlMap::find(const std::string& key) {
 }
 
 double YamlMap::number(const std::string& key, std::optional<double> fallback) {
-  const std::optional<YAML::Node> n = find(key);
-  if (!n) {
-    if (fallback) return *fallback;
-    fail(key, "required key is missing");
-  }
+  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  if (!n) return *fallback;
   double v = 0.0;
   if (!n->IsScalar() || !YAML::convert<double>::decode(*n, v))
     fail(key, "must be a number (got " + (n->IsScalar() ? "'" + n->Scalar() + "'" : "a list or mapping") + ")");
@@ -151,39 +154,27 @@ double YamlMap::quantity(const std::string& key, const YAML::Node& node,
 }
 
 double YamlMap::length_m(const std::string& key, std::optional<double> fallback) {
-  const std::optional<YAML::Node> n = find(key);
-  if (!n) {
-    if (fallback) return *fallback;
-    fail(key, "required key is missing");
-  }
+  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  if (!n) return *fallback;
   return quantity(key, *n, kLengthUnits, "12 or \"40 ft\"");
 }
 
 double YamlMap::mass_kg(const std::string& key, std::optional<double> fallback) {
-  const std::optional<YAML::Node> n = find(key);
-  if (!n) {
-    if (fallback) return *fallback;
-    fail(key, "required key is missing");
-  }
+  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  if (!n) return *fallback;
   return quantity(key, *n, kMassUnits, "9979 or \"22000 lb\"");
 }
 
 double YamlMap::speed_mps(const std::string& key, std::optional<double> fallback) {
-  const std::optional<YAML::Node> n = find(key);
-  if (!n) {
-    if (fallback) return *fallback;
-    fail(key, "required key is missing");
-  }
+  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  if (!n) return *fallback;
   return quantity(key, *n, kSpeedUnits, "5 or \"10 kt\"");
 }
 
 Eigen::Vector3d YamlMap::length_vector3(const std::string& key,
                                         std::optional<Eigen::Vector3d> fallback) {
-  const std::optional<YAML::Node> n = find(key);
-  if (!n) {
-    if (fallback) return *fallback;
-    fail(key, "required key is missing");
-  }
+  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  if (!n) return *fallback;
   if (!n->IsSequence() || n->size() != 3) fail(key, "must be a list of three lengths [x, y, z]");
   Eigen::Vector3d v;
   for (int i = 0; i < 3; ++i) v[i] = quantity(key, (*n)[i], kLengthUnits, "12 or \"40 ft\"");
@@ -191,11 +182,8 @@ Eigen::Vector3d YamlMap::length_vector3(const std::string& key,
 }
 
 long YamlMap::integer(const std::string& key, std::optional<long> fallback) {
-  const std::optional<YAML::Node> n = find(key);
-  if (!n) {
-    if (fallback) return *fallback;
-    fail(key, "required key is missing");
-  }
+  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  if (!n) return *fallback;
   long v = 0;
   if (!n->IsScalar() || !YAML::convert<long>::decode(*n, v))
     fail(key, "must be a whole number (got " + (n->IsScalar() ? "'" + n->Scalar() + "'" : "a list or mapping") + ")");
@@ -203,11 +191,8 @@ long YamlMap::integer(const std::string& key, std::optional<long> fallback) {
 }
 
 bool YamlMap::boolean(const std::string& key, std::optional<bool> fallback) {
-  const std::optional<YAML::Node> n = find(key);
-  if (!n) {
-    if (fallback) return *fallback;
-    fail(key, "required key is missing");
-  }
+  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  if (!n) return *fallback;
   bool v = false;
   if (!n->IsScalar() || !YAML::convert<bool>::decode(*n, v))
     fail(key, "must be true or false");
@@ -215,21 +200,15 @@ bool YamlMap::boolean(const std::string& key, std::optional<bool> fallback) {
 }
 
 std::string YamlMap::string(const std::string& key, std::optional<std::string> fallback) {
-  const std::optional<YAML::Node> n = find(key);
-  if (!n) {
-    if (fallback) return *fallback;
-    fail(key, "required key is missing");
-  }
+  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  if (!n) return *fallback;
   if (!n->IsScalar()) fail(key, "must be a string");
   return n->Scalar();
 }
 
 Eigen::Vector3d YamlMap::vector3(const std::string& key, std::optional<Eigen::Vector3d> fallback) {
-  const std::optional<YAML::Node> n = find(key);
-  if (!n) {
-    if (fallback) return *fallback;
-    fail(key, "required key is missing");
-  }
+  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  if (!n) return *fallback;
   if (!n->IsSequence() || n->size() != 3) fail(key, "must be a list of three numbers [x, y, z]");
   Eigen::Vector3d v;
   for (int i = 0; i < 3; ++i) {

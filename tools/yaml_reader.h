@@ -72,6 +72,8 @@ class YamlMap {
 
  private:
   std::optional<YAML::Node> find(const std::string& key);
+  // find, failing "required key is missing" when absent and there is no fallback.
+  std::optional<YAML::Node> find_required(const std::string& key, bool has_fallback);
   // A scalar with an optional unit suffix from `units` (name -> factor to SI).
   double quantity(const std::string& key, const YAML::Node& node,
                   const std::vector<std::pair<std::string, double>>& units, const char* example);

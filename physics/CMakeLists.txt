@@ -7,6 +7,8 @@ add_library(brownout_physics
   cluster_transport.cpp
   entrainment.cpp
   simulation.cpp
+  manoeuvre.cpp
+  terrain_raycast.cpp
   trajectory.cpp
   velocity_grid.cpp
   visibility.cpp

@@ -20,7 +20,6 @@ terrain:
 aircraft:
   preset: UH-60M
   weight: "22000 lb"
-  position: [0, -160, 40]
 trajectory:
   keyframes:
     - {t: 0, position: [0, -120, 32]}

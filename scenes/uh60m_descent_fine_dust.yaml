@@ -13,7 +13,6 @@ terrain:
 aircraft:
   preset: UH-60M
   weight: "22000 lb"
-  position: [0, 0, 30]
 trajectory:
   keyframes:
     - {t: 0, position: [0, 0, 30]}

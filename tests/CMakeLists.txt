@@ -21,7 +21,8 @@ brownout_test(physics_tests
   physics/biot_savart_test.cpp
   physics/dust_test.cpp
   physics/free_wake_test.cpp
-  physics/obscuration_test.cpp)
+  physics/obscuration_test.cpp
+  physics/trajectory_test.cpp)
 brownout_test(render_tests
   render/dust_pass_test.cpp
   render/image_compare_test.cpp

@@ -57,7 +57,7 @@ int command_metrics(int argc, char** argv) {
     const double t = k / scene.fps;
     job.advance_to(t);
     const physics::VisibilityMetrics m = job.metrics();
-    const double alt = job.state().position.z() - scene.flow->ground_height;
+    const double alt = job.state().position.z() - scene.flow->ground_below(job.state().position);
     rows.push_back({t, m, alt});
     std::snprintf(line, sizeof line, "%.6f,%.4f,%.6f,%.6f,%.6f,%.6g,%zu,%.4f,%.4f\n", t, alt,
                   m.landing_transmittance, m.horizon_transmittance, m.ground_visible_fraction,

@@ -18,11 +18,10 @@ FlightJob::FlightJob(const Scene& scene) : scene_(scene) {
 
 void FlightJob::advance_to(double t) {
   const long target = std::lround(t * kHostRate);
-  const double ground = scene_.flow->ground_height;
   while (steps_ < target) {
     const physics::AircraftState s = scene_.flow->state_at(double(steps_ + 1) / kHostRate);
     try {
-      sim_->update(s, s.position.z() - ground, 1.0 / kHostRate);
+      sim_->update(s, s.position.z() - scene_.flow->ground_below(s.position), 1.0 / kHostRate);
     } catch (const physics::WakeDivergence& e) {
       throw SystemError(scene_.file.string() + ": " + e.what());
     }

@@ -22,18 +22,10 @@ std::filesystem::path resolve_shader_dir(const std::string& requested) {
 RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
                      const std::filesystem::path& shader_dir)
     : scene_(scene) {
-  if (scene.terrain) {
-    // Name the scene's key as well as the mesh's own problem.
-    try {
-      terrain_ = std::make_unique<render::TerrainMesh>(
-          render::load_terrain_mesh(scene.terrain->mesh, scene.terrain->options));
-    } catch (const InputError& e) {
-      throw InputError(scene.terrain->mesh_loc, "terrain.mesh", e.what());
-    }
-  }
   context_ = render::create_gl_context(backend);
   renderer_ = std::make_unique<render::FrameRenderer>(
-      *context_, shader_dir, scene.camera.width, scene.camera.height, terrain_.get());
+      *context_, shader_dir, scene.camera.width, scene.camera.height,
+      scene.terrain ? scene.terrain->loaded.get() : nullptr);
 }
 
 RenderJob::~RenderJob() = default;

@@ -21,8 +21,7 @@ std::filesystem::path resolve_shader_dir(const std::string& requested);
 
 class RenderJob {
  public:
-  // Loads the terrain mesh (InputError if bad) and creates the context
-  // (SystemError if none can be made).
+  // Creates the context (SystemError if none can be made).
   RenderJob(const Scene& scene, render::GlBackend backend, const std::filesystem::path& shader_dir);
   ~RenderJob();
 
@@ -36,7 +35,6 @@ class RenderJob {
 
  private:
   const Scene& scene_;
-  std::unique_ptr<render::TerrainMesh> terrain_;
   std::unique_ptr<render::GlContext> context_;
   std::unique_ptr<render::FrameRenderer> renderer_;
   std::unique_ptr<FlightJob> flight_;

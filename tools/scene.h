@@ -14,6 +14,7 @@
 #include "physics/free_wake.h"
 #include "physics/ground_cover.h"
 #include "physics/simulation.h"
+#include "physics/terrain_raycast.h"
 #include "physics/trajectory.h"
 #include "physics/rotor.h"
 #include "physics/wind.h"
@@ -28,6 +29,7 @@ struct TerrainSpec {
   std::filesystem::path mesh;  // resolved against the scene file's folder
   FileLoc mesh_loc;            // where the scene names it, for errors in the mesh
   render::TerrainLoadOptions options;
+  std::shared_ptr<const render::TerrainMesh> loaded;  // read once by the parser
 };
 
 // The flow part of a scene: aircraft, where it hovers, the ground, the air.
@@ -42,8 +44,18 @@ struct FlowScene {
   std::shared_ptr<physics::GriddedFlow> external;  // external_flow.table, if any
   std::optional<physics::Trajectory> trajectory;   // none: hover at `state`
   bool wake_given = false;              // the scene set wake keys (else each use picks its default)
+  // The terrain mesh as the physics sees it (HAT by ray cast); none: flat
+  // ground at ground_height.
+  std::shared_ptr<const physics::TerrainRaycast> terrain;
 
-  double height_above_terrain() const { return state.position.z() - ground_height; }
+  // Ground height under a point: the terrain's surface below it (cast from
+  // 1 m above, so wheels resting on it find it), else the flat ground.
+  double ground_below(const Eigen::Vector3d& p) const {
+    if (terrain)
+      if (const auto z = terrain->height_below(p + Eigen::Vector3d(0, 0, 1.0))) return *z;
+    return ground_height;
+  }
+  double height_above_terrain() const { return state.position.z() - ground_below(state.position); }
   physics::AircraftState state_at(double t) const {
     return trajectory ? trajectory->state_at(t) : state;
   }

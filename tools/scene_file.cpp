@@ -1,8 +1,11 @@
 // Scene file parsing and validation (docs/scene-format.md).
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <variant>
 
 #include "physics/entrainment.h"
+#include "physics/manoeuvre.h"
 #include "tools/aircraft_file.h"
 #include "tools/cluster_csv.h"
 #include "tools/trajectory_csv.h"
@@ -121,6 +124,12 @@ void read_terrain(YamlMap& root, Scene& scene, const std::filesystem::path& dir)
   if (!std::filesystem::is_regular_file(spec.mesh, ec))
     t.fail("mesh", (std::filesystem::exists(spec.mesh, ec) ? "not a regular file: " : "file not found: ") +
                        spec.mesh.string());
+  // Read once here: the physics casts rays against it, the renderer draws it.
+  try {
+    spec.loaded = std::make_shared<const render::TerrainMesh>(render::load_terrain_mesh(spec.mesh, spec.options));
+  } catch (const InputError& e) {
+    throw InputError(spec.mesh_loc, "terrain.mesh", e.what());
+  }
   scene.terrain = spec;
 }
 
@@ -148,6 +157,185 @@ void read_dust(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
   d.finish();
 }
 
+// Why the aircraft at `s` is not above the ground (wheels below it by more
+// than 1 cm, or a rotor hub at or below it), or null.
+const char* below_ground(const FlowScene& flow, const physics::AircraftState& s) {
+  if (flow.terrain && !flow.terrain->height_at(s.position.x(), s.position.y()))
+    return "the aircraft is off the terrain mesh";
+  if (s.position.z() < flow.ground_below(s.position) - 0.01) return "the aircraft is below the ground";
+  const Eigen::Matrix3d w = s.world_from_body();
+  for (const auto& r : flow.aircraft.rotors) {
+    const Eigen::Vector3d hub = s.position + w * r.hub_body;
+    if (hub.z() <= flow.ground_below(hub)) return "a rotor hub is at or below the ground";
+  }
+  return nullptr;
+}
+
+physics::Manoeuvre read_manoeuvre(YamlMap& m, const FlowScene& flow) {
+  const std::string kind = m.string("manoeuvre");
+  if (kind == "approach") {
+    physics::Approach a;
+    const Eigen::Vector3d td = m.length_vector3("touchdown");
+    a.touchdown = td;
+    // The touchdown point is on the ground: its height is the terrain's.
+    a.touchdown.z() = flow.terrain ? flow.terrain->height_at(td.x(), td.y()).value_or(flow.ground_height)
+                                   : flow.ground_height;
+    if (flow.terrain && !flow.terrain->height_at(td.x(), td.y()))
+      m.fail("touchdown", "is off the terrain mesh");
+    a.course = m.number("course_deg", 0.0) * kDegree;
+    a.glide_slope = m.number("glide_slope_deg", a.glide_slope / kDegree) * kDegree;
+    m.require_range("glide_slope_deg", a.glide_slope / kDegree, 1.0, 45.0);
+    a.initial_speed = m.speed_mps("initial_speed", a.initial_speed);
+    m.require_positive("initial_speed", a.initial_speed);
+    a.initial_height = m.length_m("initial_height", a.initial_height);
+    a.deceleration = m.number("deceleration", 0.0);
+    if (!(a.deceleration >= 0)) m.fail("deceleration", "must be >= 0 m/s^2 (0: constant all the way)");
+    a.flare_height = m.length_m("flare_height", a.flare_height);
+    if (!(a.flare_height >= 0)) m.fail("flare_height", "must be >= 0");
+    if (!(a.initial_height > a.flare_height)) m.fail("initial_height", "must be above flare_height");
+    a.hover_time = m.number("hover_time", a.hover_time);
+    if (!(a.hover_time >= 0)) m.fail("hover_time", "must be >= 0 s");
+    a.descent_rate = m.speed_mps("descent_rate", a.descent_rate);
+    m.require_positive("descent_rate", a.descent_rate);
+    const double length = (a.initial_height - a.flare_height) / std::sin(a.glide_slope);
+    if (a.deceleration > 0 && a.initial_speed * a.initial_speed / (2 * a.deceleration) > length)
+      m.fail("deceleration", "cannot stop from " + format_number(a.initial_speed) + " m/s on the " +
+                                 format_number(length) + " m glide path (needs at least " +
+                                 format_number(a.initial_speed * a.initial_speed / (2 * length)) + " m/s^2)");
+    m.finish();
+    return a;
+  }
+  if (kind == "vertical_descent") {
+    physics::VerticalDescent d;
+    d.to_height = m.length_m("to_height", 0.0);
+    if (!(d.to_height >= 0)) m.fail("to_height", "must be >= 0");
+    d.rate = m.speed_mps("rate", d.rate);
+    m.require_positive("rate", d.rate);
+    m.finish();
+    return d;
+  }
+  if (kind == "hover") {
+    physics::Hover h;
+    h.duration = m.number("duration");
+    m.require_range("duration", h.duration, 1e-3, 1e6);
+    m.finish();
+    return h;
+  }
+  if (kind == "hover_taxi") {
+    physics::HoverTaxi x;
+    x.to = m.length_vector3("to").head<2>();
+    x.speed = m.speed_mps("speed", x.speed);
+    m.require_positive("speed", x.speed);
+    m.finish();
+    return x;
+  }
+  if (kind == "take_off") {
+    physics::TakeOff o;
+    o.hover_height = m.length_m("hover_height", o.hover_height);
+    m.require_positive("hover_height", o.hover_height);
+    o.climb_rate = m.speed_mps("climb_rate", o.climb_rate);
+    m.require_positive("climb_rate", o.climb_rate);
+    o.speed = m.speed_mps("speed", o.speed);
+    m.require_positive("speed", o.speed);
+    o.acceleration = m.number("acceleration", o.acceleration);
+    m.require_range("acceleration", o.acceleration, 0.05, 5.0);
+    o.climb_angle = m.number("climb_angle_deg", o.climb_angle / kDegree) * kDegree;
+    m.require_range("climb_angle_deg", o.climb_angle / kDegree, 0.0, 80.0);
+    m.finish();
+    return o;
+  }
+  m.fail("manoeuvre", "unknown manoeuvre '" + kind +
+                          "' (known: approach, vertical_descent, hover, hover_taxi, take_off)");
+}
+
+void read_trajectory(YamlMap& root, YamlMap& aircraft, FlowScene& flow, const std::filesystem::path& dir,
+                     double trim_pitch, bool heading_given) {
+  YamlMap tr = root.map("trajectory");
+  std::vector<physics::Keyframe> frames;
+  const int sources = int(tr.has("csv")) + int(tr.has("keyframes")) + int(tr.has("manoeuvres"));
+  if (sources != 1) tr.fail("keyframes", "give one of keyframes, csv or manoeuvres");
+  std::string key = tr.name(tr.has("csv") ? "csv" : tr.has("keyframes") ? "keyframes" : "manoeuvres");
+  physics::AttitudeOptions attitude;
+  attitude.trim_pitch = trim_pitch;
+  if (heading_given) attitude.initial_heading = flow.state.heading;
+  if (tr.has("csv")) {
+    const std::filesystem::path csv = dir / tr.string("csv");
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(csv, ec))
+      tr.fail("csv", (std::filesystem::exists(csv, ec) ? "not a regular file: " : "file not found: ") + csv.string());
+    try {
+      frames = read_trajectory_csv(csv);
+    } catch (const InputError& err) {
+      throw InputError(tr.loc("csv"), tr.name("csv"), err.what());
+    }
+  } else if (tr.has("keyframes")) {
+    std::vector<YamlMap> keys = tr.list_of_maps("keyframes");
+    if (keys.size() < 2) tr.fail("keyframes", "needs at least two keyframes");
+    for (size_t i = 0; i < keys.size(); ++i) {
+      physics::Keyframe k;
+      k.t = keys[i].number("t");
+      if (!frames.empty() && !(k.t > frames.back().t))
+        keys[i].fail("t", "keyframe times must increase strictly (" + format_number(k.t) +
+                              " after " + format_number(frames.back().t) + ")");
+      k.position = keys[i].length_vector3("position");
+      if (keys[i].has("heading_deg")) k.heading = keys[i].number("heading_deg") * kDegree;
+      if (keys[i].has("pitch_deg")) k.pitch = keys[i].number("pitch_deg") * kDegree;
+      if (keys[i].has("roll_deg")) k.roll = keys[i].number("roll_deg") * kDegree;
+      if (keys[i].has("pitch_deg")) keys[i].require_range("pitch_deg", *k.pitch / kDegree, -60, 60);
+      if (keys[i].has("roll_deg")) keys[i].require_range("roll_deg", *k.roll / kDegree, -60, 60);
+      // The trajectory may not go through the ground at a keyframe.
+      physics::AircraftState at;
+      at.position = k.position;
+      at.heading = k.heading.value_or(0.0);
+      at.pitch = k.pitch.value_or(trim_pitch);
+      at.roll = k.roll.value_or(0.0);
+      if (const char* why = below_ground(flow, at))
+        keys[i].fail("position", std::string(why) + " here (ground at " +
+                                     format_number(flow.ground_below(k.position)) + " m)");
+      keys[i].finish();
+      frames.push_back(k);
+    }
+  } else {
+    std::vector<YamlMap> items = tr.list_of_maps("manoeuvres");
+    if (items.empty()) tr.fail("manoeuvres", "needs at least one manoeuvre");
+    std::vector<physics::Manoeuvre> list;
+    for (size_t i = 0; i < items.size(); ++i) {
+      list.push_back(read_manoeuvre(items[i], flow));
+      if (i > 0 && std::holds_alternative<physics::Approach>(list.back()))
+        items[i].fail("manoeuvre", "an approach starts the flight (it sets its own start point); put it first");
+    }
+    const bool approach_first = std::holds_alternative<physics::Approach>(list.front());
+    if (approach_first && aircraft.has("position"))
+      aircraft.fail("position", "the approach sets where the flight starts; remove this key");
+    if (!approach_first && !aircraft.has("position"))
+      aircraft.fail("position", "required: where the manoeuvres start");
+    physics::FlightStart start{flow.state.position, flow.state.heading, flow.ground_below(flow.state.position)};
+    try {
+      physics::ManoeuvreFlight f = physics::fly_manoeuvres(list, start);
+      frames = std::move(f.keys);
+      if (!heading_given) attitude.initial_heading = f.initial_heading;
+    } catch (const std::invalid_argument& e) {
+      tr.fail("manoeuvres", e.what());
+    }
+  }
+  if ((tr.has("keyframes") || tr.has("csv")) && aircraft.has("position"))
+    aircraft.fail("position", "the trajectory sets where the aircraft is; remove this key");
+  tr.finish();
+  flow.trajectory.emplace(std::move(frames), attitude);
+  flow.state = flow.trajectory->state_at(flow.trajectory->start());
+  // Fly it through at 10 Hz (and every keyframe): never below the ground,
+  // never off the terrain mesh.
+  const physics::Trajectory& path = *flow.trajectory;
+  std::vector<double> times;
+  for (double t = path.start(); t < path.end(); t += 0.1) times.push_back(t);
+  for (const physics::Keyframe& k : path.keyframes()) times.push_back(k.t);
+  std::sort(times.begin(), times.end());
+  for (double t : times)
+    if (const char* why = below_ground(flow, path.state_at(t)))
+      throw InputError(tr.loc(tr.has("csv") ? "csv" : tr.has("keyframes") ? "keyframes" : "manoeuvres"), key,
+                       std::string(why) + " at t = " + format_number(t) + " s");
+}
+
 void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
   if (!root.has("aircraft")) {
     for (const char* key : {"wind", "wake", "external_flow", "ground"})
@@ -167,8 +355,10 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
   }
   flow.mass_kg = a.mass_kg("weight", flow.aircraft.max_gross_weight_kg);
   a.require_positive("weight", flow.mass_kg);
-  flow.state.position = a.length_vector3("position");
+  const bool has_trajectory = root.has("trajectory");
+  if (!has_trajectory || a.has("position")) flow.state.position = a.length_vector3("position");
   flow.state.heading = a.number("heading_deg", 0.0) * kDegree;
+  const bool heading_given = a.has("heading_deg");
   // Hover trim: by default the nose comes up by the shaft's forward tilt so
   // the disk is level.
   double tilt = 0;
@@ -177,20 +367,20 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
   flow.state.roll = a.number("roll_deg", 0.0) * kDegree;
   a.require_range("pitch_deg", flow.state.pitch / kDegree, -60, 60);
   a.require_range("roll_deg", flow.state.roll / kDegree, -60, 60);
-  a.finish();
 
   if (root.has("ground")) {
     YamlMap g = root.map("ground");
     flow.ground_height = g.length_m("height", 0.0);
     g.finish();
   }
+  if (scene.terrain)
+    flow.terrain = std::make_shared<const physics::TerrainRaycast>(scene.terrain->loaded->positions,
+                                                                   scene.terrain->loaded->indices);
   // No rotor may start at or below the ground.
-  const Eigen::Matrix3d w = flow.state.world_from_body();
-  for (const auto& r : flow.aircraft.rotors) {
-    const double hub_z = (flow.state.position + w * r.hub_body).z();
-    if (hub_z <= flow.ground_height)
-      a.fail("position", "rotor '" + r.name + "' hub is " + format_number(flow.ground_height - hub_z) +
-                             " m below the ground (ground at " + format_number(flow.ground_height) + " m)");
+  if (!has_trajectory) {
+    if (const char* why = below_ground(flow, flow.state))
+      a.fail("position", std::string(why) + " (ground at " +
+                             format_number(flow.ground_below(flow.state.position)) + " m)");
   }
 
   if (root.has("wind")) {
@@ -237,57 +427,8 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
     }
     e.finish();
   }
-  if (root.has("trajectory")) {
-    YamlMap tr = root.map("trajectory");
-    std::vector<physics::Keyframe> frames;
-    if (tr.has("csv") == tr.has("keyframes")) tr.fail("keyframes", "give either keyframes or csv, not both or neither");
-    if (tr.has("csv")) {
-      const std::filesystem::path csv = dir / tr.string("csv");
-      std::error_code ec;
-      if (!std::filesystem::is_regular_file(csv, ec))
-        tr.fail("csv", (std::filesystem::exists(csv, ec) ? "not a regular file: " : "file not found: ") + csv.string());
-      try {
-        frames = read_trajectory_csv(csv);
-      } catch (const InputError& err) {
-        throw InputError(tr.loc("csv"), tr.name("csv"), err.what());
-      }
-      for (const physics::Keyframe& k : frames)
-        for (const auto& r : flow.aircraft.rotors)
-          if ((k.position + physics::world_from_body(k.heading, k.pitch, k.roll) * r.hub_body).z() <=
-                  flow.ground_height ||
-              k.position.z() < flow.ground_height - 1e-9)
-            tr.fail("csv", "the aircraft is below the ground at t = " + format_number(k.t) + " s");
-    }
-    std::vector<YamlMap> keys;
-    if (tr.has("keyframes")) {
-      keys = tr.list_of_maps("keyframes");
-      if (keys.size() < 2) tr.fail("keyframes", "needs at least two keyframes");
-    }
-    for (size_t i = 0; i < keys.size(); ++i) {
-      physics::Keyframe k;
-      k.t = keys[i].number("t");
-      if (!frames.empty() && !(k.t > frames.back().t))
-        keys[i].fail("t", "keyframe times must increase strictly (" + format_number(k.t) +
-                              " after " + format_number(frames.back().t) + ")");
-      k.position = keys[i].length_vector3("position");
-      k.heading = keys[i].number("heading_deg", flow.state.heading / kDegree) * kDegree;
-      k.pitch = keys[i].number("pitch_deg", flow.state.pitch / kDegree) * kDegree;
-      k.roll = keys[i].number("roll_deg", 0.0) * kDegree;
-      // The trajectory may not go through the ground.
-      for (const auto& r : flow.aircraft.rotors) {
-        const Eigen::Vector3d hub =
-            k.position + physics::world_from_body(k.heading, k.pitch, k.roll) * r.hub_body;
-        if (hub.z() <= flow.ground_height || k.position.z() < flow.ground_height - 1e-9)
-          keys[i].fail("position", "the aircraft is below the ground here (ground at " +
-                                       format_number(flow.ground_height) + " m)");
-      }
-      keys[i].finish();
-      frames.push_back(k);
-    }
-    tr.finish();
-    flow.trajectory.emplace(std::move(frames));
-    flow.state = flow.trajectory->state_at(flow.trajectory->start());
-  }
+  if (has_trajectory) read_trajectory(root, a, flow, dir, tilt, heading_given);
+  a.finish();
   scene.flow = std::move(flow);
 }
 
@@ -357,7 +498,7 @@ void read_ground_cover(YamlMap& root, Scene& scene) {
     }
     // The landing site must lie on the terrain the scene flies over.
     if (scene.terrain) {
-      const render::TerrainMesh mesh = render::load_terrain_mesh(scene.terrain->mesh, scene.terrain->options);
+      const render::TerrainMesh& mesh = *scene.terrain->loaded;
       Eigen::Vector2f lo(1e30f, 1e30f), hi(-1e30f, -1e30f);
       for (const auto& p : mesh.positions) {
         lo = lo.cwiseMin(p.head<2>());
@@ -382,14 +523,14 @@ void read_ground_cover(YamlMap& root, Scene& scene) {
       s.fail("cluster_budget", "must be 1 to 10,000,000 (got " + std::to_string(budget) + "; about " +
                                    std::to_string(std::max(budget, 0L) / 10'000'000 + 1) + " GB at 100 bytes a cluster)");
     dust.options.cluster_budget = size_t(budget);
-    dust.landing_point = s.length_vector3("landing_point", Eigen::Vector3d(0, 0, scene.flow->ground_height));
+    dust.landing_point = s.length_vector3("landing_point", Eigen::Vector3d(0, 0, scene.flow->ground_below({0, 0, 1e6})));
     dust.options.active_radius = s.number("active_radius", dust.options.active_radius);
     s.require_range("active_radius", dust.options.active_radius, 1.0, 20.0);
     dust.options.recycle_radius = s.number("recycle_radius", dust.options.recycle_radius);
     s.require_range("recycle_radius", dust.options.recycle_radius, 2.0, 100.0);
     s.finish();
   } else {
-    dust.landing_point = {0, 0, scene.flow->ground_height};
+    dust.landing_point = {0, 0, scene.flow->ground_below({0, 0, 1e6})};
   }
   scene.dust = std::move(dust);
 }

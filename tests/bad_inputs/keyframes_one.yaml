@@ -1,6 +1,5 @@
 aircraft:
   preset: UH-60M
-  position: [0, 0, 20]
 ground_cover:
   preset: fine_dust
 trajectory:

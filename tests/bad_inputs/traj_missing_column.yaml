@@ -1,6 +1,5 @@
 aircraft:
   preset: UH-60M
-  position: [0, 0, 20]
 trajectory:
   csv: traj_missing_column.csv
 ground_cover:

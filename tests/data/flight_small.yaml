@@ -10,7 +10,6 @@ terrain:
   mesh: quad.obj
 aircraft:
   preset: UH-60M
-  position: [0, 0, 12]
 trajectory:
   keyframes:
     - {t: 0, position: [0, 0, 12]}

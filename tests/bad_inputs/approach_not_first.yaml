@@ -1,0 +1,9 @@
+aircraft:
+  preset: UH-60M
+  position: [0, 0, 10]
+trajectory:
+  manoeuvres:
+    - {manoeuvre: hover, duration: 2}
+    - {manoeuvre: approach, touchdown: [0, 0, 0]}
+ground_cover:
+  preset: fine_dust

@@ -1,6 +1,7 @@
 # The renderer: OSMesa/EGL context, passes, image I/O. Reads physics
 # snapshots; never changes physics state.
 add_library(brownout_render
+  aircraft_pass.cpp
   camera.cpp
   dust_pass.cpp
   frame_renderer.cpp
@@ -16,6 +17,7 @@ add_library(brownout_render
   sky_pass.cpp
   terrain_mesh.cpp
   terrain_pass.cpp
+  text_renderer.cpp
   video_writer.cpp
 )
 target_include_directories(brownout_render PUBLIC ${PROJECT_SOURCE_DIR})

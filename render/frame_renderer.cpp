@@ -15,11 +15,17 @@ FrameRenderer::FrameRenderer(const GlContext& context, const std::filesystem::pa
       output_(gl_, width, height, {ColorFormat::kRgba8}, false),
       sky_(gl_, shader_dir),
       terrain_(terrain ? std::make_unique<TerrainPass>(gl_, shader_dir, *terrain) : nullptr),
+      shader_dir_(shader_dir),
       dust_(gl_, shader_dir),
       resolve_(gl_, shader_dir) {}
 
+int FrameRenderer::add_aircraft(const physics::AircraftSpec& aircraft) {
+  aircraft_.push_back(std::make_unique<AircraftPass>(gl_, shader_dir_, aircraft));
+  return int(aircraft_.size()) - 1;
+}
+
 Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings,
-                            std::span<const physics::Cluster> clusters) {
+                            std::span<const physics::Cluster> clusters, std::span<const AircraftPose> aircraft) {
   if (camera.width != width_ || camera.height != height_)
     throw SystemError("camera size does not match the renderer's");
 
@@ -29,6 +35,7 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   gl_.Clear(GL_DEPTH_BUFFER_BIT);
   sky_.draw(camera, settings);
   if (terrain_) terrain_->draw(camera, settings);
+  for (const AircraftPose& a : aircraft) aircraft_.at(size_t(a.id))->draw(camera, settings, a.state);
 
   // Dust: optical depth and radiance, summed.
   accumulation_.bind();

@@ -6,7 +6,10 @@
 #include <memory>
 #include <span>
 
+#include "physics/aircraft_state.h"
 #include "physics/cluster.h"
+#include "physics/rotor.h"
+#include "render/aircraft_pass.h"
 #include "render/camera.h"
 #include "render/dust_pass.h"
 #include "render/framebuffer.h"
@@ -21,15 +24,24 @@ namespace brownout::render {
 
 class GlContext;
 
+// An aircraft to draw: which (add_aircraft's number) and where.
+struct AircraftPose {
+  int id = 0;
+  physics::AircraftState state;
+};
+
 class FrameRenderer {
  public:
   // `terrain` may be null (sky and dust only).
   FrameRenderer(const GlContext& context, const std::filesystem::path& shader_dir, int width,
                 int height, const TerrainMesh* terrain);
 
+  // Makes an aircraft drawable; returns its id for AircraftPose.
+  int add_aircraft(const physics::AircraftSpec& aircraft);
+
   // Renders one frame; camera.width/height must match the renderer's size.
   Image render(const Camera& camera, const RenderSettings& settings,
-               std::span<const physics::Cluster> clusters);
+               std::span<const physics::Cluster> clusters, std::span<const AircraftPose> aircraft = {});
   const DustDrawStats& last_dust_stats() const { return dust_stats_; }
 
  private:
@@ -40,6 +52,8 @@ class FrameRenderer {
   Framebuffer output_;        // RGBA8
   SkyPass sky_;
   std::unique_ptr<TerrainPass> terrain_;
+  std::vector<std::unique_ptr<AircraftPass>> aircraft_;
+  std::filesystem::path shader_dir_;
   DustPass dust_;
   ResolvePass resolve_;
   DustDrawStats dust_stats_;

@@ -25,6 +25,7 @@ namespace brownout::render {
   X(CheckFramebufferStatus, CHECKFRAMEBUFFERSTATUS)          \
   X(Clear, CLEAR)                                            \
   X(ClearBufferfv, CLEARBUFFERFV)                            \
+  X(ColorMaski, COLORMASKI)                                  \
   X(ClearColor, CLEARCOLOR)                                  \
   X(ClearDepth, CLEARDEPTH)                                  \
   X(CompileShader, COMPILESHADER)                            \
@@ -40,11 +41,13 @@ namespace brownout::render {
   X(DepthFunc, DEPTHFUNC)                                    \
   X(DepthMask, DEPTHMASK)                                    \
   X(Disable, DISABLE)                                        \
+  X(Disablei, DISABLEI)                                      \
   X(DrawArrays, DRAWARRAYS)                                  \
   X(DrawArraysInstanced, DRAWARRAYSINSTANCED)                \
   X(DrawBuffers, DRAWBUFFERS)                                \
   X(DrawElements, DRAWELEMENTS)                              \
   X(Enable, ENABLE)                                          \
+  X(Enablei, ENABLEI)                                        \
   X(EnableVertexAttribArray, ENABLEVERTEXATTRIBARRAY)        \
   X(EndQuery, ENDQUERY)                                      \
   X(Finish, FINISH)                                          \

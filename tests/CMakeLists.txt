@@ -37,5 +37,6 @@ brownout_test(tools_tests
   tools/cluster_csv_test.cpp
   tools/bad_input_test.cpp
   tools/cli_test.cpp
-  tools/crash_safety_test.cpp)
+  tools/crash_safety_test.cpp
+  tools/comparison_test.cpp)
 add_dependencies(tools_tests brownout)

@@ -1,6 +1,9 @@
 # Input layer (scene files, CSV tables) shared by the program, tests and fuzzers.
 add_library(brownout_io
   aircraft_file.cpp
+  briefing_overlay.cpp
+  comparison_frame.cpp
+  progress.cpp
   cli_args.cpp
   cluster_csv.cpp
   csv_table.cpp

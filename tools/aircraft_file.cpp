@@ -49,6 +49,24 @@ physics::AircraftSpec read_aircraft(YamlMap& m) {
   a.max_gross_weight_kg = m.mass_kg("max_gross_weight");
   m.require_positive("max_gross_weight", a.max_gross_weight_kg);
   a.pilot_eye_body = m.length_vector3("pilot_eye", a.pilot_eye_body);
+  if (m.has("airframe")) {
+    YamlMap f = m.map("airframe");
+    physics::Airframe& s = a.airframe;
+    s.cabin_length = f.length_m("cabin_length", s.cabin_length);
+    f.require_range("cabin_length", s.cabin_length, 0.5, 100.0);
+    s.cabin_width = f.length_m("cabin_width", s.cabin_width);
+    f.require_range("cabin_width", s.cabin_width, 0.3, 30.0);
+    s.cabin_height = f.length_m("cabin_height", s.cabin_height);
+    f.require_range("cabin_height", s.cabin_height, 0.3, 30.0);
+    s.cabin_x = f.length_m("cabin_x", s.cabin_x);
+    f.require_range("cabin_x", s.cabin_x, -50.0, 50.0);
+    s.cabin_floor = f.length_m("cabin_floor", s.cabin_floor);
+    f.require_range("cabin_floor", s.cabin_floor, 0.0, 10.0);
+    s.tail_length = f.length_m("tail_length", s.tail_length);
+    f.require_range("tail_length", s.tail_length, 0.0, 100.0);
+    s.color = f.color("color", s.color);
+    f.finish();
+  }
   // Rotors: a list of mappings.
   std::vector<YamlMap> maps = m.list_of_maps("rotors");
   if (maps.empty()) m.fail("rotors", "must list at least one rotor");

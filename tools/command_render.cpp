@@ -1,5 +1,7 @@
 // brownout render SCENE --out DIR [--frames A:B] [--width W] [--height H]
+#include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 
@@ -9,6 +11,7 @@
 #include "tools/cli_args.h"
 #include "tools/commands.h"
 #include "tools/output_folder.h"
+#include "tools/progress.h"
 #include "tools/render_job.h"
 
 namespace brownout::tools {
@@ -30,7 +33,10 @@ options:
   --crf N            video quality, 0 (lossless) to 51 (default 18)
   --resume           keep the frames already complete in DIR, render the rest
                      (the physics is re-simulated up to the first missing one)
-  --quiet            print nothing but errors
+  --quiet            print nothing but errors (no progress bar)
+
+A scene with several views writes DIR/NAME/frame_NNNNNN.png per view and,
+with --video, FILE_NAME.mp4 per view. Progress goes to stderr.
 )";
 
 struct FrameRange {
@@ -91,6 +97,17 @@ int command_render(int argc, char** argv) {
   const std::filesystem::path shader_dir = resolve_shader_dir(args.option("--shaders").value_or(""));
   const auto video_path = args.option("--video");
   const int crf = int(args.integer_option("--crf", 0, 51).value_or(18));
+  // One folder (and video) per view when the scene lists views.
+  const size_t view_count = scene.views.size();
+  std::vector<std::filesystem::path> folders, videos;
+  for (const ViewSpec& v : scene.views) {
+    folders.push_back(scene.views_in_folders ? std::filesystem::path(*out) / v.name : std::filesystem::path(*out));
+    if (video_path) {
+      std::filesystem::path p = *video_path;
+      if (scene.views_in_folders) p.replace_filename(p.stem().string() + "_" + v.name + ".mp4");
+      videos.push_back(p);
+    }
+  }
   if (video_path) {
     if (std::filesystem::path(*video_path).extension() != ".mp4")
       throw InputError("command line: --video: " + *video_path + ": must end in .mp4");
@@ -102,47 +119,74 @@ int command_render(int argc, char** argv) {
   // The mesh is read (and the context made) before the folder is created,
   // so a bad mesh leaves nothing behind.
   RenderJob job(scene, backend, shader_dir);
+  const int out_w = job.output_width(), out_h = job.output_height();
   prepare_output_folder(*out, "--out");
+  for (const auto& f : folders) prepare_output_folder(f, "--out");
   const bool quiet = args.flag("--quiet"), resume = args.flag("--resume");
   // Temporaries of an interrupted run (".frame_NNNNNN.png.tmpPID") are stale.
-  for (const auto& e : std::filesystem::directory_iterator(*out)) {
-    const std::string n = e.path().filename().string();
-    if (n.rfind(".frame_", 0) == 0 && n.find(".png.tmp") != std::string::npos) {
-      std::error_code ec;
-      std::filesystem::remove(e.path(), ec);
+  for (const auto& f : folders)
+    for (const auto& e : std::filesystem::directory_iterator(f)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind(".frame_", 0) == 0 && n.find(".png.tmp") != std::string::npos) {
+        std::error_code ec;
+        std::filesystem::remove(e.path(), ec);
+      }
     }
-  }
-  std::unique_ptr<render::VideoWriter> video;
-  if (video_path)
-    video = std::make_unique<render::VideoWriter>(*video_path, int(width), int(height), scene.fps, crf);
-  int rendered = 0, kept = 0;
+  std::vector<std::unique_ptr<render::VideoWriter>> video;
+  for (const auto& v : videos) video.push_back(std::make_unique<render::VideoWriter>(v, out_w, out_h, scene.fps, crf));
+  using Clock = std::chrono::steady_clock;
+  double png_seconds = 0, encode_seconds = 0;
+  int rendered = 0, kept = 0, frames_drawn = 0;
+  Progress progress(frames.last - frames.first, quiet);
   for (int k = frames.first; k < frames.last; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06d.png", k);
-    const std::filesystem::path path = std::filesystem::path(*out) / name;
-    if (resume && std::filesystem::exists(path)) {
-      // Complete means it decodes at the right size; anything else is redone.
+    // Complete means it decodes at the right size; anything else is redone.
+    std::vector<bool> wanted(view_count, true);
+    std::vector<render::Image> done(view_count);
+    for (size_t v = 0; v < view_count && resume; ++v) {
+      const std::filesystem::path path = folders[v] / name;
+      if (!std::filesystem::exists(path)) continue;
       try {
-        const render::Image done = render::read_png(path);
-        if (done.width == width && done.height == height) {
-          ++kept;
-          if (video) video->write(done);
-          continue;
-        }
+        done[v] = render::read_png(path);
+        wanted[v] = !(done[v].width == out_w && done[v].height == out_h);
       } catch (const InputError&) {
       }
     }
-    const render::Image image = job.render_frame(k);
-    render::write_png_atomic(path, image);
-    if (video) video->write(image);
-    ++rendered;
+    std::vector<render::Image> images;
+    if (std::count(wanted.begin(), wanted.end(), true) > 0) {
+      images = job.render_views(k, wanted);
+      ++frames_drawn;
+    }
+    for (size_t v = 0; v < view_count; ++v) {
+      const render::Image& image = wanted[v] ? images[v] : done[v];
+      const auto t0 = Clock::now();
+      if (wanted[v]) render::write_png_atomic(folders[v] / name, image);
+      const auto t1 = Clock::now();
+      if (!video.empty()) video[v]->write(image);
+      png_seconds += std::chrono::duration<double>(t1 - t0).count();
+      encode_seconds += std::chrono::duration<double>(Clock::now() - t1).count();
+      wanted[v] ? ++rendered : ++kept;
+    }
+    progress.update(k - frames.first + 1);
   }
-  if (video) video->finish();
+  const auto t_finish = Clock::now();
+  for (auto& v : video) v->finish();
+  encode_seconds += std::chrono::duration<double>(Clock::now() - t_finish).count();
+  progress.finish();
   if (!quiet && kept) std::cout << "kept " << kept << " complete frame(s)\n";
-  if (!quiet)
-    std::cout << "rendered " << rendered << " frame(s) of "
-              << scene.file.string() << " to " << *out << " (" << width << "x" << height << ", "
-              << job.context().renderer() << ")\n";
+  if (!quiet) {
+    std::cout << "rendered " << rendered << " frame(s) of " << scene.file.string() << " to " << *out << " ("
+              << out_w << "x" << out_h << ", " << job.context().renderer() << ")\n";
+    // Per frame drawn (all its views); encoding per frame written.
+    const int n = std::max(frames_drawn, 1);
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "per frame: physics %.1f ms, render %.1f ms, png %.1f ms, encode %.1f ms\n",
+                  1e3 * job.physics_seconds() / n, 1e3 * job.render_seconds() / n, 1e3 * png_seconds / n,
+                  1e3 * encode_seconds / std::max(frames.last - frames.first, 1));
+    std::cout << line;
+  }
   return 0;
 }
 

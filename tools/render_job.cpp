@@ -1,8 +1,13 @@
 #include "tools/render_job.h"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
 
 #include "physics/error.h"
+#include "tools/briefing_overlay.h"
+#include "tools/comparison_frame.h"
 
 namespace brownout::tools {
 
@@ -26,36 +31,127 @@ RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
   renderer_ = std::make_unique<render::FrameRenderer>(
       *context_, shader_dir, scene.camera.width, scene.camera.height,
       scene.terrain ? scene.terrain->loaded.get() : nullptr);
+  sides_.resize(scene.compare.empty() ? 1 : 2);
+  sides_[0].scene = &scene;
+  if (!scene.compare.empty()) {
+    // The second aircraft flies the first's trajectory over the same ground.
+    sides_[1].own_scene = std::make_unique<Scene>(scene);
+    sides_[1].own_scene->flow->aircraft = scene.compare[1].aircraft;
+    sides_[1].own_scene->flow->mass_kg = scene.compare[1].mass_kg;
+    sides_[1].scene = sides_[1].own_scene.get();
+  }
+  if (scene.overlay || !scene.compare.empty()) text_ = std::make_unique<render::TextRenderer>(render::default_font_path());
+}
+
+int RenderJob::output_width() const { return scene_.camera.width * int(sides_.size()); }
+int RenderJob::output_height() const {
+  return scene_.camera.height + (sides_.size() > 1 ? comparison_strip_height(scene_.camera.height) : 0);
 }
 
 RenderJob::~RenderJob() = default;
 
-render::Camera RenderJob::camera_at(int k) const {
-  render::Camera cam = scene_.camera;
-  if (scene_.cockpit_camera && scene_.flow) {
-    // At the pilot's eye, looking along the nose, pitched by the camera's pitch.
-    const physics::AircraftState s = scene_.flow->state_at(k / scene_.fps);
-    const Eigen::Vector3d eye = s.position + s.world_from_body() * scene_.flow->aircraft.pilot_eye_body;
-    render::Camera c = render::from_attitude(eye, s.heading, s.pitch + scene_.camera_pitch, s.roll);
-    c.width = cam.width;
-    c.height = cam.height;
+physics::AircraftState RenderJob::pose_at(int k) const {
+  return scene_.flow ? scene_.flow->state_at(k / scene_.fps) : physics::AircraftState{};
+}
+
+render::Camera RenderJob::camera_at(const ViewSpec& view, int k) const {
+  render::Camera cam = view.camera;
+  if (view.kind != ViewKind::kFixed && scene_.flow) {
+    const physics::AircraftState s = pose_at(k);
+    // What the outside cameras look at: the middle of the airframe.
+    const physics::Airframe& f = scene_.flow->aircraft.airframe;
+    const Eigen::Vector3d centre = s.position + s.world_from_body() *
+        Eigen::Vector3d(f.cabin_x, 0, -(f.cabin_floor + 0.5 * f.cabin_height));
+    render::Camera c;
+    switch (view.kind) {
+      case ViewKind::kCockpit: {
+        // At the pilot's eye, looking along the nose, pitched by the view's pitch.
+        const Eigen::Vector3d eye = s.position + s.world_from_body() * scene_.flow->aircraft.pilot_eye_body;
+        c = render::from_attitude(eye, s.heading, s.pitch + view.pitch, s.roll);
+        break;
+      }
+      case ViewKind::kChase: {
+        // Behind along the heading (level), above; never below the ground.
+        const Eigen::Vector3d back(-std::sin(s.heading), -std::cos(s.heading), 0);
+        Eigen::Vector3d eye = centre + view.chase_distance * back + Eigen::Vector3d(0, 0, view.chase_height);
+        eye.z() = std::max(eye.z(), scene_.flow->ground_below(eye + Eigen::Vector3d(0, 0, 1e4)) + 1.5);
+        c = render::look_at(eye, centre);
+        break;
+      }
+      default:
+        c = (view.observer - centre).norm() < 1e-6 ? render::look_at(view.observer, centre + Eigen::Vector3d(0, 1, 0))
+                                                     : render::look_at(view.observer, centre);
+        break;
+    }
     c.vertical_fov_rad = cam.vertical_fov_rad;
     c.near_m = cam.near_m;
     c.far_m = cam.far_m;
     cam = c;
   }
+  cam.width = scene_.camera.width;
+  cam.height = scene_.camera.height;
   return cam;
 }
 
-render::Image RenderJob::render_frame(int k) {
-  if (!scene_.dust || !scene_.flow)
-    return renderer_->render(camera_at(k), scene_.settings, scene_.clusters);
-  // Physics-driven: simulate the flight up to t_k = k / fps, draw its clusters.
-  if (!flight_) flight_ = std::make_unique<FlightJob>(scene_);
-  flight_->advance_to(k / scene_.fps);
-  std::vector<physics::Cluster> clusters = flight_->simulation().render_clusters();
-  clusters.insert(clusters.end(), scene_.clusters.begin(), scene_.clusters.end());
-  return renderer_->render(camera_at(k), scene_.settings, clusters);
+std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool>& wanted) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const bool physics = scene_.dust && scene_.flow;
+  const bool need_metrics = physics && (scene_.overlay || sides_.size() > 1);
+  // Simulate every frame up to k in order (each side), keeping what the
+  // strip and the overlay read, so a resumed render draws the same frames.
+  if (physics)
+    for (int j = next_frame_; j <= k; ++j)
+      for (Side& side : sides_) {
+        if (!side.flight) side.flight = std::make_unique<FlightJob>(*side.scene);
+        side.flight->advance_to(j / scene_.fps);
+        if (need_metrics && (j == k || sides_.size() > 1)) side.metrics = side.flight->metrics();
+        if (sides_.size() > 1) side.transmittance.push_back(side.metrics.landing_transmittance);
+      }
+  next_frame_ = std::max(next_frame_, k + 1);
+  const auto t1 = Clock::now();
+
+  std::vector<render::Image> images(scene_.views.size());
+  const physics::AircraftState pose = pose_at(k);
+  for (size_t v = 0; v < scene_.views.size(); ++v) {
+    if (!wanted.empty() && !wanted[v]) continue;
+    const ViewSpec& view = scene_.views[v];
+    std::vector<render::Image> panels;
+    for (Side& side : sides_) {
+      std::vector<physics::Cluster> clusters;
+      if (physics) clusters = side.flight->simulation().render_clusters();
+      clusters.insert(clusters.end(), scene_.clusters.begin(), scene_.clusters.end());
+      if (side.scene->flow && side.aircraft_id < 0) side.aircraft_id = renderer_->add_aircraft(side.scene->flow->aircraft);
+      std::vector<render::AircraftPose> poses;
+      if (view.show_aircraft && side.scene->flow) poses.push_back({side.aircraft_id, pose});
+      render::Image image = renderer_->render(camera_at(view, k), scene_.settings, clusters, poses);
+      if (scene_.overlay) {
+        OverlayValues values;
+        values.t = k / scene_.fps;
+        values.radar_altitude = pose.position.z() - scene_.flow->ground_below(pose.position);
+        values.ground_speed = pose.velocity.head<2>().norm();
+        if (physics) {
+          values.visibility = side.metrics.ground_visible_fraction;
+          values.landing_transmittance = side.metrics.landing_transmittance;
+        }
+        draw_overlay(image, *text_, *scene_.overlay, values);
+      }
+      panels.push_back(std::move(image));
+    }
+    if (sides_.size() == 1) {
+      images[v] = std::move(panels[0]);
+    } else {
+      ComparisonSeries a{scene_.compare[0].label, sides_[0].transmittance};
+      ComparisonSeries b{scene_.compare[1].label, sides_[1].transmittance};
+      if (!physics) a.transmittance = b.transmittance = std::vector<double>(size_t(k) + 1, 1.0);
+      a.transmittance.resize(size_t(k) + 1, a.transmittance.empty() ? 1.0 : a.transmittance.back());
+      b.transmittance.resize(size_t(k) + 1, b.transmittance.empty() ? 1.0 : b.transmittance.back());
+      images[v] = compose_comparison(panels[0], panels[1], a, b, scene_.fps, scene_.frame_count, *text_);
+    }
+  }
+  physics_seconds_ += std::chrono::duration<double>(t1 - t0).count();
+  render_seconds_ += std::chrono::duration<double>(Clock::now() - t1).count();
+  return images;
 }
 
 }  // namespace brownout::tools

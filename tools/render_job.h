@@ -9,6 +9,7 @@
 #include "render/frame_renderer.h"
 #include "render/gl_context.h"
 #include "render/image.h"
+#include "render/text_renderer.h"
 #include "tools/flight_job.h"
 #include "tools/scene.h"
 
@@ -25,11 +26,28 @@ class RenderJob {
   RenderJob(const Scene& scene, render::GlBackend backend, const std::filesystem::path& shader_dir);
   ~RenderJob();
 
-  // Frame k of the scene, at t = k / fps exactly. With dust physics, the
-  // flight is simulated up to that time (frames must come in order).
-  render::Image render_frame(int k);
-  // The camera of frame k (fixed, or riding in the cockpit).
-  render::Camera camera_at(int k) const;
+  // Frame k of every view of the scene, at t = k / fps exactly. With dust
+  // physics, the flight is simulated up to that time once for all views
+  // (frames must come in order). `wanted` (if given) says which views to
+  // draw; the others come back empty.
+  std::vector<render::Image> render_views(int k, const std::vector<bool>& wanted = {});
+  // The first view's frame k.
+  render::Image render_frame(int k) { return render_views(k).front(); }
+  // The camera of a view at frame k.
+  render::Camera camera_at(const ViewSpec& view, int k) const;
+  // The aircraft's pose at frame k (the trajectory's, or the hover).
+  physics::AircraftState pose_at(int k) const;
+  // Size of the frames render_views returns: the image, or the comparison
+  // frame (two panels and the strip).
+  int output_width() const;
+  int output_height() const;
+  // The flight of side 0 or 1 (1 only when comparing); null before the
+  // first frame or without dust physics.
+  const FlightJob* flight(size_t side = 0) const { return side < sides_.size() ? sides_[side].flight.get() : nullptr; }
+  // Wall time spent so far, s: simulating, and drawing (GL, read-back,
+  // overlay, composition).
+  double physics_seconds() const { return physics_seconds_; }
+  double render_seconds() const { return render_seconds_; }
   const render::GlContext& context() const { return *context_; }
   const render::FrameRenderer& renderer() const { return *renderer_; }
 
@@ -37,7 +55,20 @@ class RenderJob {
   const Scene& scene_;
   std::unique_ptr<render::GlContext> context_;
   std::unique_ptr<render::FrameRenderer> renderer_;
-  std::unique_ptr<FlightJob> flight_;
+  // One side per aircraft: the scene's, and when comparing the second's
+  // (a copy of the scene flying the other aircraft).
+  struct Side {
+    std::unique_ptr<Scene> own_scene;  // the second side's scene; null for the first
+    const Scene* scene = nullptr;
+    std::unique_ptr<FlightJob> flight;
+    int aircraft_id = -1;
+    std::vector<double> transmittance;  // eye to landing point, one per frame simulated
+    physics::VisibilityMetrics metrics;  // at the newest frame
+  };
+  std::vector<Side> sides_;
+  int next_frame_ = 0;  // frames below this have been simulated
+  std::unique_ptr<render::TextRenderer> text_;
+  double physics_seconds_ = 0, render_seconds_ = 0;
 };
 
 }  // namespace brownout::tools

@@ -22,6 +22,7 @@
 #include "render/camera.h"
 #include "render/render_settings.h"
 #include "render/terrain_mesh.h"
+#include "tools/briefing_overlay.h"
 
 namespace brownout::tools {
 
@@ -68,6 +69,33 @@ struct DustScene {
   Eigen::Vector3d landing_point = Eigen::Vector3d::Zero();  // for the visibility metrics, m
 };
 
+// One camera of a scene. A fixed camera stands where the scene says; the
+// others ride with the aircraft.
+enum class ViewKind {
+  kFixed,     // position and look_at or heading/pitch/roll
+  kCockpit,   // at the pilot's eye, looking along the nose (pitched by `pitch`)
+  kChase,     // behind and above the aircraft along its heading, looking at it
+  kObserver,  // a fixed point on or above the ground, looking at the aircraft
+};
+
+struct ViewSpec {
+  std::string name;                 // its folder under --out when the scene has several views
+  ViewKind kind = ViewKind::kFixed;
+  render::Camera camera;            // fixed: all of it; the others: field of view, near, far
+  double pitch = 0.0;               // cockpit: relative to the aircraft, rad
+  double chase_distance = 35.0;     // chase: behind the aircraft, m
+  double chase_height = 10.0;       // chase: above it, m
+  Eigen::Vector3d observer = Eigen::Vector3d::Zero();  // observer: where it stands, m
+  bool show_aircraft = true;        // draw the aircraft (never from its own cockpit by default)
+};
+
+// One side of a comparison: an aircraft, its weight, its label.
+struct CompareEntry {
+  physics::AircraftSpec aircraft;
+  double mass_kg = 0;
+  std::string label;
+};
+
 struct Scene {
   std::filesystem::path file;          // the scene file itself
   int frame_count = 1;                 // frames in the scene
@@ -79,8 +107,15 @@ struct Scene {
   bool has_view = false;               // image and camera given (render needs them)
   std::optional<FlowScene> flow;       // aircraft given (probe needs it)
   std::optional<DustScene> dust;       // ground_cover given (with an aircraft: physics-driven dust)
-  bool cockpit_camera = false;         // camera.attach: cockpit (rides at the pilot's eye)
-  double camera_pitch = 0.0;           // cockpit camera pitch relative to the aircraft, rad
+  // The cameras: one from `camera` (frames straight into --out), or the
+  // `views` list (each into its own folder). `camera` above holds the image
+  // size and the first view's camera.
+  std::vector<ViewSpec> views;
+  bool views_in_folders = false;
+  // compare: two aircraft on the one trajectory (flow holds the first);
+  // empty otherwise.
+  std::vector<CompareEntry> compare;
+  std::optional<OverlayOptions> overlay;  // the briefing overlay, if asked for
 };
 
 // Largest image side and pixel count the renderer accepts; beyond this the

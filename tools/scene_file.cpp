@@ -1,5 +1,6 @@
 // Scene file parsing and validation (docs/scene-format.md).
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <variant>
@@ -29,39 +30,59 @@ void read_image(YamlMap& root, Scene& scene) {
   scene.camera.height = int(height);
 }
 
-void read_camera(YamlMap& root, Scene& scene) {
-  if (!root.has("camera")) return;
-  if (!root.has("image")) root.fail("camera", "a camera needs an image section (width, height)");
-  scene.has_view = true;
-  YamlMap cam = root.map("camera");
-  render::Camera& c = scene.camera;
-  const Eigen::Vector3d position = cam.vector3("position", Eigen::Vector3d::Zero());
-  if (!cam.has("position") && !cam.has("attach")) cam.fail("position", "required key is missing");
+ViewSpec read_view(YamlMap& cam, const Scene& scene) {
+  ViewSpec view;
+  render::Camera& c = view.camera;
   if (cam.has("attach")) {
     const std::string attach = cam.string("attach");
-    if (attach != "cockpit") cam.fail("attach", "must be cockpit (got '" + attach + "')");
-    scene.cockpit_camera = true;
+    if (attach == "cockpit") view.kind = ViewKind::kCockpit;
+    else if (attach == "chase") view.kind = ViewKind::kChase;
+    else if (attach == "observer") view.kind = ViewKind::kObserver;
+    else cam.fail("attach", "must be cockpit, chase or observer (got '" + attach + "')");
   }
+  const bool fixed = view.kind == ViewKind::kFixed;
   const bool by_target = cam.has("look_at");
-  const bool by_attitude = cam.has("heading_deg") || cam.has("pitch_deg") || cam.has("roll_deg");
+  const bool by_attitude = cam.has("heading_deg") || cam.has("roll_deg") || (fixed && cam.has("pitch_deg"));
+  if (!fixed && (by_target || cam.has("heading_deg") || cam.has("roll_deg")))
+    cam.fail(by_target ? "look_at" : cam.has("heading_deg") ? "heading_deg" : "roll_deg",
+             "an attached camera points itself (at the aircraft, or along its nose)");
+  if ((fixed || view.kind == ViewKind::kObserver) && !cam.has("position"))
+    cam.fail("position", "required key is missing");
+  if ((view.kind == ViewKind::kCockpit || view.kind == ViewKind::kChase) && cam.has("position"))
+    cam.fail("position", "a " + cam.string("attach") + " camera rides with the aircraft; remove this key");
+  const Eigen::Vector3d position = cam.has("position") ? cam.length_vector3("position") : Eigen::Vector3d::Zero();
   if (by_target && by_attitude)
     cam.fail("look_at", "give either look_at or heading_deg/pitch_deg/roll_deg, not both");
-  const int width = c.width, height = c.height;
-  if (by_target) {
+  if (fixed && by_target) {
     const Eigen::Vector3d target = cam.vector3("look_at");
     if ((target - position).norm() < 1e-9) cam.fail("look_at", "must differ from position");
     c = render::look_at(position, target);
-  } else {
+  } else if (fixed) {
     const double heading = cam.number("heading_deg", 0.0);
     const double pitch = cam.number("pitch_deg", 0.0);
     const double roll = cam.number("roll_deg", 0.0);
     cam.require_range("pitch_deg", pitch, -90.0, 90.0);
     c = render::from_attitude(position, heading * kDegree, pitch * kDegree, roll * kDegree);
-    scene.camera_pitch = pitch * kDegree;
+  } else if (view.kind == ViewKind::kCockpit) {
+    view.pitch = cam.number("pitch_deg", 0.0) * kDegree;
+    cam.require_range("pitch_deg", view.pitch / kDegree, -90.0, 90.0);
+  } else if (cam.has("pitch_deg")) {
+    cam.fail("pitch_deg", "only a cockpit or fixed camera takes pitch_deg");
   }
-  c.width = width;
-  c.height = height;
-  const double fov = cam.number("vertical_fov_deg", 50.0);
+  if (view.kind == ViewKind::kChase) {
+    view.chase_distance = cam.length_m("distance", view.chase_distance);
+    cam.require_range("distance", view.chase_distance, 1.0, 5000.0);
+    view.chase_height = cam.length_m("height", view.chase_height);
+    cam.require_range("height", view.chase_height, -100.0, 5000.0);
+  }
+  view.observer = position;
+  view.show_aircraft = cam.boolean("show_aircraft", view.kind != ViewKind::kCockpit);
+  c.width = scene.camera.width;
+  c.height = scene.camera.height;
+  // Default 100 degrees across in the cockpit (an over-nose view), else 50 up and down.
+  const double aspect = double(c.width) / double(c.height);
+  const double cockpit_vfov = 2 * std::atan(std::tan(50 * kDegree) / aspect) / kDegree;
+  const double fov = cam.number("vertical_fov_deg", view.kind == ViewKind::kCockpit ? cockpit_vfov : 50.0);
   if (!(fov > 0.0 && fov < 179.0)) cam.fail("vertical_fov_deg", "must be in (0, 179) (got " + format_number(fov) + ")");
   c.vertical_fov_rad = fov * kDegree;
   c.near_m = cam.length_m("near", 0.25);
@@ -69,7 +90,39 @@ void read_camera(YamlMap& root, Scene& scene) {
   cam.require_positive("near", c.near_m);
   if (!(c.far_m > c.near_m))
     cam.fail("far", "must be greater than near (" + format_number(c.near_m) + " m)");
-  cam.finish();
+  return view;
+}
+
+void read_camera(YamlMap& root, Scene& scene) {
+  if (!root.has("camera") && !root.has("views")) return;
+  if (root.has("camera") && root.has("views")) root.fail("views", "give either camera or views, not both");
+  const std::string key = root.has("camera") ? "camera" : "views";
+  if (!root.has("image")) root.fail(key, "a camera needs an image section (width, height)");
+  scene.has_view = true;
+  if (root.has("camera")) {
+    YamlMap cam = root.map("camera");
+    scene.views.push_back(read_view(cam, scene));
+    cam.finish();
+  } else {
+    std::vector<YamlMap> list = root.list_of_maps("views");
+    if (list.empty() || list.size() > 16) root.fail("views", "give 1 to 16 views");
+    scene.views_in_folders = true;
+    for (YamlMap& v : list) {
+      const std::string name = v.string("name");
+      const bool plain = !name.empty() && name.size() <= 64 &&
+                         std::all_of(name.begin(), name.end(), [](char ch) {
+                           return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+                         });
+      if (!plain) v.fail("name", "must be a folder name: letters, digits, _ and - (got '" + name + "')");
+      for (const ViewSpec& other : scene.views)
+        if (other.name == name) v.fail("name", "two views are called '" + name + "'");
+      ViewSpec view = read_view(v, scene);
+      view.name = name;
+      v.finish();
+      scene.views.push_back(view);
+    }
+  }
+  scene.camera = scene.views.front().camera;
 }
 
 Eigen::Vector3f direction_from(double azimuth_deg, double elevation_deg) {
@@ -336,25 +389,50 @@ void read_trajectory(YamlMap& root, YamlMap& aircraft, FlowScene& flow, const st
                        std::string(why) + " at t = " + format_number(t) + " s");
 }
 
+// The aircraft itself (preset or definition) and its weight.
+void read_aircraft_identity(YamlMap& a, physics::AircraftSpec* spec, double* mass_kg) {
+  if (a.has("preset") == a.has("definition"))
+    a.fail("preset", "give either preset (a name) or definition (inline), not both or neither");
+  if (a.has("preset")) {
+    *spec = load_aircraft_preset(a.string("preset"), default_assets_dir(), a.loc("preset"), a.name("preset"));
+  } else {
+    YamlMap d = a.map("definition");
+    *spec = read_aircraft(d);
+  }
+  *mass_kg = a.mass_kg("weight", spec->max_gross_weight_kg);
+  a.require_positive("weight", *mass_kg);
+}
+
 void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
-  if (!root.has("aircraft")) {
-    for (const char* key : {"wind", "wake", "external_flow", "ground"})
+  const bool comparing = root.has("compare");
+  if (comparing && root.has("aircraft"))
+    root.fail("compare", "give either aircraft or compare (two aircraft), not both");
+  if (!root.has("aircraft") && !comparing) {
+    for (const char* key : {"wind", "wake", "external_flow", "ground", "trajectory"})
       if (root.has(key)) root.fail(key, "needs an aircraft section");
     return;
   }
   FlowScene flow;
-  YamlMap a = root.map("aircraft");
-  if (a.has("preset") == a.has("definition"))
-    a.fail("preset", "give either preset (a name) or definition (inline), not both or neither");
-  if (a.has("preset")) {
-    flow.aircraft = load_aircraft_preset(a.string("preset"), default_assets_dir(), a.loc("preset"),
-                                         a.name("preset"));
+  std::vector<YamlMap> entries;
+  if (comparing) {
+    entries = root.list_of_maps("compare");
+    if (entries.size() != 2) root.fail("compare", "name exactly two aircraft (got " + std::to_string(entries.size()) + ")");
+    if (!root.has("trajectory")) root.fail("compare", "a comparison flies both aircraft along one trajectory: give a trajectory");
   } else {
-    YamlMap d = a.map("definition");
-    flow.aircraft = read_aircraft(d);
+    entries.push_back(root.map("aircraft"));
   }
-  flow.mass_kg = a.mass_kg("weight", flow.aircraft.max_gross_weight_kg);
-  a.require_positive("weight", flow.mass_kg);
+  YamlMap& a = entries.front();
+  read_aircraft_identity(a, &flow.aircraft, &flow.mass_kg);
+  if (comparing) {
+    // The second aircraft: who and how heavy; it flies the first's trajectory.
+    YamlMap& b = entries[1];
+    CompareEntry second;
+    read_aircraft_identity(b, &second.aircraft, &second.mass_kg);
+    second.label = b.string("label", second.aircraft.name);
+    b.finish();
+    CompareEntry first{flow.aircraft, flow.mass_kg, a.string("label", flow.aircraft.name)};
+    scene.compare = {first, second};
+  }
   const bool has_trajectory = root.has("trajectory");
   if (!has_trajectory || a.has("position")) flow.state.position = a.length_vector3("position");
   flow.state.heading = a.number("heading_deg", 0.0) * kDegree;
@@ -434,7 +512,7 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
 
 void read_ground_cover(YamlMap& root, Scene& scene) {
   if (!root.has("ground_cover")) return;
-  if (!root.has("aircraft")) root.fail("ground_cover", "needs an aircraft section");
+  if (!scene.flow) root.fail("ground_cover", "needs an aircraft section");
   YamlMap g = root.map("ground_cover");
   DustScene dust;
   physics::GroundCover& c = dust.cover;
@@ -558,7 +636,24 @@ Scene build_scene(const YAML::Node& root_node, const std::string& label,
   read_flow(root, scene, dir);
   read_ground_cover(root, scene);
   if (root.has("simulation") && !scene.dust) root.fail("simulation", "needs a ground_cover section");
-  if (scene.cockpit_camera && !scene.flow) root.fail("camera", "attach: cockpit needs an aircraft section");
+  for (const ViewSpec& v : scene.views)
+    if (v.kind != ViewKind::kFixed && !scene.flow)
+      root.fail(scene.views_in_folders ? "views" : "camera", "an attached camera needs an aircraft section");
+  if (!scene.compare.empty() && !scene.dust)
+    root.fail("compare", "a comparison flies over ground cover: give a ground_cover section");
+  if (root.has("overlay")) {
+    YamlMap o = root.map("overlay");
+    OverlayOptions opt;
+    opt.time = o.boolean("time", opt.time);
+    opt.radar_altitude = o.boolean("radar_altitude", opt.radar_altitude);
+    opt.ground_speed = o.boolean("ground_speed", opt.ground_speed);
+    opt.visibility = o.boolean("visibility", opt.visibility);
+    opt.scale = o.number("scale", opt.scale);
+    o.require_range("scale", opt.scale, 0.25, 4.0);
+    o.finish();
+    if (!scene.flow) root.fail("overlay", "needs an aircraft section (it reads the aircraft's altitude and speed)");
+    scene.overlay = opt;
+  }
   root.finish();
   return scene;
 }

@@ -7,6 +7,16 @@
 name: Bell-407
 max_gross_weight: "5250 lb"
 pilot_eye: [ "6 ft", "1.5 ft", "-6.5 ft" ]   # body frame from the wheels' contact point; right seat, unverified
+airframe:
+  # Bell 407 fuselage about 34 ft with the tail boom, cabin about 5 ft wide
+  # (public specifications; unverified split and height).
+  cabin_length: "16 ft"
+  cabin_width: "5 ft"
+  cabin_height: "5.5 ft"
+  cabin_x: "1 ft"
+  cabin_floor: "1.2 ft"
+  tail_length: "18 ft"
+  color: [0.55, 0.55, 0.58]
 rotors:
   - name: main
     radius: "17.5 ft"

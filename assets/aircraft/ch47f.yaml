@@ -8,7 +8,18 @@
 # REFERENCE.md: unverified.
 name: CH-47F
 max_gross_weight: "50000 lb"
-pilot_eye: [ "43 ft", "2 ft", "-8 ft" ]   # body frame from the wheels' contact point; right seat, unverified
+pilot_eye: [ "22 ft", "2 ft", "-8 ft" ]   # body frame from the wheels' contact point (midway between the hubs); right seat under the forward rotor, 3.5 ft behind the nose; unverified
+airframe:
+  # Fuselage 51 ft long, 12 ft 5 in wide over the side pods (public CH-47
+  # fact sheets; unverified); no tail boom (tandem rotors). Height and
+  # floor are estimates.
+  cabin_length: "51 ft"
+  cabin_width: "12.4 ft"
+  cabin_height: "9 ft"
+  cabin_x: "0 ft"
+  cabin_floor: "1.5 ft"
+  tail_length: 0
+  color: [0.13, 0.15, 0.10]
 rotors:
   - name: forward
     radius: "30 ft"

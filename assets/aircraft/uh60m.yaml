@@ -6,6 +6,17 @@
 name: UH-60M
 max_gross_weight: "22000 lb"
 pilot_eye: [ "13 ft", "2 ft", "-7.5 ft" ]   # body frame from the wheels' contact point; right seat, unverified
+airframe:
+  # Fuselage 50 ft 0.75 in long and 7 ft 9 in wide (public UH-60 data
+  # sheets); the split into a 30 ft cabin and a 20 ft tail boom, the cabin
+  # height and position are unverified estimates from three-view drawings.
+  cabin_length: "30 ft"
+  cabin_width: "7.75 ft"
+  cabin_height: "6.5 ft"
+  cabin_x: "2 ft"
+  cabin_floor: "1.5 ft"
+  tail_length: "20 ft"
+  color: [0.13, 0.15, 0.10]   # olive drab, linear
 rotors:
   - name: main
     radius: "26.83 ft"

@@ -1,4 +1,5 @@
 // Golden images (DESIGN.md, Tests): each tests/golden/NAME.yaml is rendered
+// (its last frame)
 // and compared with NAME.png under the metric, tolerance from NAME.json.
 // A failure writes the actual and diff images to the build's golden-output/
 // and prints one summary line. A missing golden writes the actual image and
@@ -61,7 +62,7 @@ render::Image render_golden_scene(const std::string& name, render::GlBackend bac
   const tools::Scene scene = tools::load_scene(kGoldenDir / (name + ".yaml"));
   tools::RenderJob job(scene, backend, BROWNOUT_TEST_SOURCE_DIR "/shaders");
   if (renderer_out) *renderer_out = job.context().renderer();
-  return job.render_frame(0);
+  return job.render_frame(scene.frame_count - 1);
 }
 
 // Compares with the golden; on failure writes actual and diff images.
@@ -94,7 +95,8 @@ TEST_P(Golden, OsmesaMatchesGolden) {
   const std::string name = GetParam();
   const tools::Scene scene = tools::load_scene(kGoldenDir / (name + ".yaml"));
   tools::RenderJob job(scene, render::GlBackend::kOsmesa, BROWNOUT_TEST_SOURCE_DIR "/shaders");
-  const render::Image actual = job.render_frame(0);
+  // The scene's last frame (a physics golden flies up to it).
+  const render::Image actual = job.render_frame(scene.frame_count - 1);
   if (g_update) {
     const fs::path sidecar = kGoldenDir / (name + ".json");
     render::write_png_atomic(kGoldenDir / (name + ".png"), actual);
@@ -114,8 +116,8 @@ TEST_P(Golden, EglMatchesTheSameGolden) {
 TEST_P(Golden, RenderingTwiceIsBitIdentical) {
   const tools::Scene scene = tools::load_scene(kGoldenDir / (GetParam() + ".yaml"));
   tools::RenderJob job(scene, render::GlBackend::kOsmesa, BROWNOUT_TEST_SOURCE_DIR "/shaders");
-  const render::Image first = job.render_frame(0);
-  const render::Image second = job.render_frame(0);
+  const render::Image first = job.render_frame(scene.frame_count - 1);
+  const render::Image second = job.render_frame(scene.frame_count - 1);
   EXPECT_TRUE(first.rgba == second.rgba);
   // And through a fresh renderer, as a second run of the program would.
   EXPECT_TRUE(first.rgba == render_golden_scene(GetParam(), render::GlBackend::kOsmesa).rgba);

@@ -78,6 +78,50 @@ TEST(Cli, VideoHasTheFramesSizeAndRate) {
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
 }
 
+std::string probe_video(const fs::path& video) {
+  const fs::path txt = video.string() + ".probe.txt";
+  const std::string probe = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                            "stream=nb_read_frames,width,height,r_frame_rate -of csv=p=0 '" +
+                            video.string() + "' > '" + txt.string() + "'";
+  if (std::system(probe.c_str()) != 0) return "ffprobe failed";
+  std::ifstream in(txt);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+TEST(Cli, SeveralViewsGoToTheirOwnFoldersAndVideos) {
+  const fs::path out = fresh_dir("views");
+  const auto r = run_brownout("render tests/data/views_small.yaml --out " + out.string() + " --video " +
+                              (out / "brief.mp4").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* view : {"cockpit", "chase", "observer"}) {
+    for (int k = 0; k < 4; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%06d.png", k);
+      EXPECT_TRUE(fs::exists(out / view / name)) << view << " " << name;
+    }
+    EXPECT_EQ(probe_video(out / (std::string("brief_") + view + ".mp4")), "96,54,10/1,4") << view;
+  }
+  // The views differ (the chase and observer cameras see the aircraft).
+  EXPECT_NE(bytes(out / "chase" / "frame_000000.png"), bytes(out / "observer" / "frame_000000.png"));
+  // Not a terminal: one plain progress line per 10%, then the split timing.
+  EXPECT_NE(r.output.find("100%: 4/4 frames"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("per frame: physics"), std::string::npos) << r.output;
+  const auto quiet = run_brownout("render tests/data/views_small.yaml --quiet --frames 0:1 --out " +
+                                  fresh_dir("views_quiet").string());
+  EXPECT_EQ(quiet.exit_code, 0);
+  EXPECT_EQ(quiet.output, "");
+}
+
+TEST(Cli, OddVideoSizeIsPaddedToEven) {
+  const fs::path out = fresh_dir("video_odd");
+  const auto r = run_brownout("render tests/data/valid_scene.yaml --quiet --width 63 --height 35 --out " +
+                              out.string() + " --video " + (out / "v.mp4").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(probe_video(out / "v.mp4"), "64,36,30/1,3");
+}
+
 TEST(Cli, EglBackendRenders) {
   const fs::path out = fresh_dir("egl");
   const auto r = run_brownout("render tests/data/valid_scene.yaml --gl egl --frames 0:1 --out " + out.string());

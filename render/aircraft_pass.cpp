@@ -1,0 +1,182 @@
+#include "render/aircraft_pass.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "render/camera_uniforms.h"
+
+namespace brownout::render {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+struct Builder {
+  AircraftMesh& mesh;
+  void triangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                const Eigen::Vector3d& na, const Eigen::Vector3d& nb, const Eigen::Vector3d& nc) {
+    for (const auto& [p, n] : {std::pair{a, na}, std::pair{b, nb}, std::pair{c, nc}}) {
+      mesh.positions.push_back(p.cast<float>());
+      mesh.normals.push_back(n.normalized().cast<float>());
+    }
+  }
+  void flat(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    triangle(a, b, c, n, n, n);
+  }
+  // Ellipsoid with semi-axes `r` at `centre`.
+  void ellipsoid(const Eigen::Vector3d& centre, const Eigen::Vector3d& r, int slices, int stacks) {
+    auto point = [&](int i, int j, Eigen::Vector3d* n) {
+      const double th = kPi * j / stacks, ph = 2 * kPi * i / slices;
+      const Eigen::Vector3d u(std::cos(th), std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph));
+      *n = u.cwiseQuotient(r);  // the normal of an ellipsoid: the gradient of sum (x/r)^2
+      return Eigen::Vector3d(centre + u.cwiseProduct(r));
+    };
+    for (int j = 0; j < stacks; ++j)
+      for (int i = 0; i < slices; ++i) {
+        Eigen::Vector3d n[4];
+        const Eigen::Vector3d p0 = point(i, j, &n[0]), p1 = point(i + 1, j, &n[1]);
+        const Eigen::Vector3d p2 = point(i + 1, j + 1, &n[2]), p3 = point(i, j + 1, &n[3]);
+        triangle(p0, p1, p2, n[0], n[1], n[2]);
+        triangle(p0, p2, p3, n[0], n[2], n[3]);
+      }
+  }
+  // A tube along `axis` (unit) from `a` (radius ra) to `b` (radius rb).
+  void tube(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double ra, double rb, int sides) {
+    const Eigen::Vector3d axis = (b - a).normalized();
+    const Eigen::Vector3d e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
+    for (int i = 0; i < sides; ++i) {
+      const double p0 = 2 * kPi * i / sides, p1 = 2 * kPi * (i + 1) / sides;
+      const Eigen::Vector3d d0 = e1 * std::cos(p0) + e2 * std::sin(p0);
+      const Eigen::Vector3d d1 = e1 * std::cos(p1) + e2 * std::sin(p1);
+      triangle(a + ra * d0, b + rb * d0, b + rb * d1, d0, d0, d1);
+      triangle(a + ra * d0, b + rb * d1, a + ra * d1, d0, d1, d1);
+    }
+  }
+};
+
+// A disc of radius r at `centre` with unit normal `n`, as triangles.
+void disc(std::vector<Eigen::Vector3f>* out, const Eigen::Vector3d& centre, const Eigen::Vector3d& n, double r) {
+  const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+  constexpr int kSegments = 48;
+  for (int i = 0; i < kSegments; ++i) {
+    const double a0 = 2 * kPi * i / kSegments, a1 = 2 * kPi * (i + 1) / kSegments;
+    out->push_back(centre.cast<float>());
+    out->push_back((centre + r * (e1 * std::cos(a0) + e2 * std::sin(a0))).cast<float>());
+    out->push_back((centre + r * (e1 * std::cos(a1) + e2 * std::sin(a1))).cast<float>());
+  }
+}
+
+GLuint upload(const Gl& gl, GLuint vao, GLuint buffer, const std::vector<float>& data, int attributes) {
+  gl.BindVertexArray(vao);
+  gl.BindBuffer(GL_ARRAY_BUFFER, buffer);
+  gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+  for (int a = 0; a < attributes; ++a) {
+    gl.EnableVertexAttribArray(GLuint(a));
+    gl.VertexAttribPointer(GLuint(a), 3, GL_FLOAT, GL_FALSE, GLsizei(attributes * 3 * sizeof(float)),
+                           reinterpret_cast<const void*>(size_t(a) * 3 * sizeof(float)));
+  }
+  gl.BindVertexArray(0);
+  return vao;
+}
+
+}  // namespace
+
+AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft) {
+  AircraftMesh mesh;
+  Builder b{mesh};
+  const physics::Airframe& f = aircraft.airframe;
+  // Body z is down: the cabin's centre is above the wheels.
+  const Eigen::Vector3d cabin(f.cabin_x, 0, -(f.cabin_floor + 0.5 * f.cabin_height));
+  const Eigen::Vector3d half(0.5 * f.cabin_length, 0.5 * f.cabin_width, 0.5 * f.cabin_height);
+  b.ellipsoid(cabin, half, 32, 16);
+  if (f.tail_length > 0) {
+    // The boom leaves the cabin's upper rear and tapers to the fin.
+    const Eigen::Vector3d root = cabin + Eigen::Vector3d(-0.35 * f.cabin_length, 0, -0.2 * f.cabin_height);
+    const Eigen::Vector3d tip = cabin + Eigen::Vector3d(-half.x() - f.tail_length, 0, -0.3 * f.cabin_height);
+    b.tube(root, tip, 0.28 * f.cabin_height, 0.08 * f.cabin_height, 10);
+    // Fin: a swept plate at the tip, both faces.
+    const double fin = 0.7 * f.cabin_height;
+    const Eigen::Vector3d top = tip + Eigen::Vector3d(-0.4 * fin, 0, -fin);
+    const Eigen::Vector3d front = tip + Eigen::Vector3d(0.6 * fin, 0, 0);
+    b.flat(tip, front, top);
+    // Tail rotor of a single-rotor helicopter: on the fin's side, about a
+    // fifth of the main rotor (UH-60: 5.5 ft against 26.8 ft).
+    if (aircraft.rotors.size() == 1)
+      disc(&mesh.disc_positions, top + Eigen::Vector3d(0.2 * fin, -0.3, 0.3 * fin), Eigen::Vector3d::UnitY(),
+           0.2 * aircraft.rotors[0].radius);
+  }
+  for (const physics::RotorSpec& r : aircraft.rotors) {
+    // Mast from the cabin roof to the hub, then the disc, normal along the
+    // shaft (tilted forward by its tilt).
+    const Eigen::Vector3d roof(r.hub_body.x(), 0, -(f.cabin_floor + f.cabin_height) + 0.3);
+    if (r.hub_body.z() < roof.z()) b.tube(roof, r.hub_body, 0.18, 0.15, 8);
+    const Eigen::Vector3d shaft(-std::sin(r.shaft_tilt_forward), 0, std::cos(r.shaft_tilt_forward));
+    disc(&mesh.disc_positions, r.hub_body, shaft, r.radius);
+  }
+  return mesh;
+}
+
+AircraftPass::AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir,
+                           const physics::AircraftSpec& aircraft)
+    : gl_(gl), program_(gl, shader_dir, "aircraft.vert", "aircraft.frag"), color_(aircraft.airframe.color) {
+  const AircraftMesh mesh = build_aircraft_mesh(aircraft);
+  std::vector<float> solid, discs;
+  for (size_t i = 0; i < mesh.positions.size(); ++i)
+    for (const auto* v : {&mesh.positions[i], &mesh.normals[i]}) solid.insert(solid.end(), v->data(), v->data() + 3);
+  for (const auto& p : mesh.disc_positions) {
+    discs.insert(discs.end(), p.data(), p.data() + 3);
+    const float up[3] = {0, 0, -1};
+    discs.insert(discs.end(), up, up + 3);
+  }
+  solid_count_ = GLsizei(mesh.positions.size());
+  disc_count_ = GLsizei(mesh.disc_positions.size());
+  gl_.GenVertexArrays(2, vao_);
+  gl_.GenBuffers(2, buffers_);
+  upload(gl_, vao_[0], buffers_[0], solid, 2);
+  upload(gl_, vao_[1], buffers_[1], discs, 2);
+  check_gl(gl_, "aircraft upload");
+}
+
+AircraftPass::~AircraftPass() {
+  gl_.DeleteBuffers(2, buffers_);
+  gl_.DeleteVertexArrays(2, vao_);
+}
+
+void AircraftPass::draw(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose) const {
+  Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
+  model.topLeftCorner<3, 3>() = pose.world_from_body().cast<float>();
+  model.topRightCorner<3, 1>() = pose.position.cast<float>();
+  program_.use();
+  set_camera_uniforms(program_, camera);
+  program_.set("u_model", model);
+  program_.set("u_lit", s.lit ? 1 : 0);
+  program_.set("u_sun_direction", s.sun_direction);
+  program_.set("u_sun_color", s.sun_color);
+  program_.set("u_ambient", s.ambient);
+  program_.set("u_horizon", s.sky_horizon);
+  program_.set("u_haze_extinction", 3.912f / s.haze_visual_range_m);
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthFunc(GL_LESS);
+  // Solid parts: colour and ray distance, depth written.
+  program_.set("u_color", color_);
+  program_.set("u_alpha", 1.0f);
+  gl_.BindVertexArray(vao_[0]);
+  gl_.DrawArrays(GL_TRIANGLES, 0, solid_count_);
+  // Discs: a dark blur over what is behind, alpha-blended into the colour
+  // only (the distance stays the terrain's), no depth written.
+  program_.set("u_color", Eigen::Vector3f(0.03f, 0.03f, 0.03f));
+  program_.set("u_alpha", 0.35f);
+  gl_.DepthMask(GL_FALSE);
+  gl_.ColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  gl_.Enablei(GL_BLEND, 0);
+  gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl_.BindVertexArray(vao_[1]);
+  gl_.DrawArrays(GL_TRIANGLES, 0, disc_count_);
+  gl_.Disablei(GL_BLEND, 0);
+  gl_.ColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl_.DepthMask(GL_TRUE);
+  gl_.BindVertexArray(0);
+  gl_.Disable(GL_DEPTH_TEST);
+}
+
+}  // namespace brownout::render

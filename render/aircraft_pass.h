@@ -1,0 +1,44 @@
+#pragma once
+// The aircraft as chase and observer views see it: the airframe's outline
+// (an ellipsoidal cabin, a tapering tail boom with a fin, a mast) lit like
+// the terrain, and each rotor as a translucent disc (what a turning rotor
+// looks like to the eye). Writes ray distance like the terrain, so dust
+// behind the aircraft is clipped; the discs leave it alone (they are
+// mostly see-through).
+
+#include <filesystem>
+
+#include "physics/aircraft_state.h"
+#include "physics/rotor.h"
+#include "render/camera.h"
+#include "render/render_settings.h"
+#include "render/shader_program.h"
+
+namespace brownout::render {
+
+// The outline's triangles in the body frame (x forward, y right, z down), m.
+struct AircraftMesh {
+  std::vector<Eigen::Vector3f> positions, normals;  // solid parts, triangles
+  std::vector<Eigen::Vector3f> disc_positions;      // rotor discs, triangles
+};
+AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft);
+
+class AircraftPass {
+ public:
+  AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir, const physics::AircraftSpec& aircraft);
+  ~AircraftPass();
+  AircraftPass(const AircraftPass&) = delete;
+  AircraftPass& operator=(const AircraftPass&) = delete;
+  // Draws into the scene target (colour, ray distance, depth).
+  void draw(const Camera& camera, const RenderSettings& settings, const physics::AircraftState& pose) const;
+
+ private:
+  const Gl& gl_;
+  ShaderProgram program_;
+  GLuint vao_[2] = {0, 0};
+  GLuint buffers_[2] = {0, 0};
+  GLsizei solid_count_ = 0, disc_count_ = 0;
+  Eigen::Vector3f color_;
+};
+
+}  // namespace brownout::render

@@ -1,17 +1,18 @@
-# The default demo: a UH-60M at 22,000 lb on a steep approach to the landing
-# pad of the default terrain over fine dust, seen from the cockpit (right
-# seat, 100 deg wide). The rotor's outwash lifts a cloud that closes over
-# the pad in the last seconds: brownout.
+# The default demo: a UH-60M at 22,000 lb flying an approach to landing on
+# the pad of the default terrain over fine dust, seen from the cockpit
+# (right seat, 100 deg across), with the briefing overlay. The rotor's
+# outwash lifts a cloud that closes over the pad as the aircraft slows
+# into the hover: brownout.
 image:
-  width: 640        # brownout frames (the eye inside hundreds of clusters)
-  height: 360       # cost about a second each at this size on 2 cores
+  width: 1280
+  height: 720
 frames:
-  count: 450        # 15 s
+  count: 660        # 22 s at 30 fps: the approach, the hover, touchdown
   fps: 30
 camera:
   attach: cockpit
   pitch_deg: -12    # looking down over the nose at the pad
-  vertical_fov_deg: 65   # 100 deg across at 16:9
+  # vertical_fov_deg left out: 100 deg across, the cockpit default
 sun:
   azimuth_deg: 140
   elevation_deg: 35
@@ -21,13 +22,21 @@ aircraft:
   preset: UH-60M
   weight: "22000 lb"
 trajectory:
-  keyframes:
-    - {t: 0, position: [0, -120, 32]}
-    - {t: 8, position: [0, -35, 11]}
-    - {t: 13, position: [0, -8, 3]}
-    - {t: 15, position: [0, -8, 1.5]}
+  manoeuvres:
+    # 25 kt at 60 ft on an 8 deg glide slope, one steady deceleration to a
+    # 8 ft hover over the pad's centre, a breath, and down at 0.8 m/s.
+    - manoeuvre: approach
+      touchdown: [0, 0, 0]
+      course_deg: 0
+      glide_slope_deg: 8
+      initial_speed: 25 kt
+      initial_height: 60 ft
+      flare_height: 8 ft
+      hover_time: 0.5
+      descent_rate: 0.8
 ground_cover:
   preset: fine_dust
 simulation:
   cluster_budget: 20000
   landing_point: [0, 0, 0]
+overlay: {}

@@ -52,9 +52,62 @@ namespace {
   vz += k * cz;
 }
 
+// Segments are summed in kLanes fixed lanes (segment i into lane i mod
+// kLanes, each lane in index order), and the lanes then in lane order: the
+// same operations in the same order whatever the vector width, so every
+// instruction set (and an unvectorised build) gives bit-identical
+// velocities, and the wake, the dust and physics-driven goldens do not
+// depend on the CPU. 16 lanes fill one AVX-512 register.
+constexpr size_t kLanes = 16;
+
+[[gnu::always_inline]] inline void add_pair(float x, float y, float z, const float* ax, const float* ay,
+                                            const float* az, const float* bx, const float* by,
+                                            const float* bz, const float* strength, const float* core,
+                                            size_t i, bool with_images, float& vx, float& vy, float& vz) {
+  // Segment and image (mirrored through z = 0, circulation reversed) in
+  // one iteration: on z = 0 their normal components are equal and opposite
+  // to the bit and cancel before they reach the sum.
+  float sx = 0.0f, sy = 0.0f, sz = 0.0f;
+  add_segment(x, y, z, ax[i], ay[i], az[i], bx[i], by[i], bz[i], strength[i], core[i], sx, sy, sz);
+  if (with_images)
+    add_segment(x, y, z, ax[i], ay[i], -az[i], bx[i], by[i], -bz[i], -strength[i], core[i], sx, sy, sz);
+  vx += sx;
+  vy += sy;
+  vz += sz;
+}
+
+template <bool kImages>
+[[gnu::always_inline]] inline void kernel_body(
+    const float* __restrict ax, const float* __restrict ay, const float* __restrict az,
+    const float* __restrict bx, const float* __restrict by, const float* __restrict bz,
+    const float* __restrict strength, const float* __restrict core, size_t n_segments,
+    const float* __restrict px, const float* __restrict py, const float* __restrict pz, size_t first,
+    size_t last, float* __restrict ux, float* __restrict uy, float* __restrict uz) {
+  const size_t full = n_segments - n_segments % kLanes;
+  for (size_t p = first; p < last; ++p) {
+    const float x = px[p], y = py[p], z = pz[p];
+    float lx[kLanes] = {}, ly[kLanes] = {}, lz[kLanes] = {};
+    for (size_t i0 = 0; i0 < full; i0 += kLanes) {
+#pragma omp simd
+      for (size_t l = 0; l < kLanes; ++l)
+        add_pair(x, y, z, ax, ay, az, bx, by, bz, strength, core, i0 + l, kImages, lx[l], ly[l], lz[l]);
+    }
+    for (size_t l = 0; full + l < n_segments; ++l)
+      add_pair(x, y, z, ax, ay, az, bx, by, bz, strength, core, full + l, kImages, lx[l], ly[l], lz[l]);
+    float vx = 0.0f, vy = 0.0f, vz = 0.0f;
+    for (size_t l = 0; l < kLanes; ++l) {
+      vx += lx[l];
+      vy += ly[l];
+      vz += lz[l];
+    }
+    ux[p] += vx;
+    uy[p] += vy;
+    uz[p] += vz;
+  }
+}
+
 // One kernel, compiled for three instruction sets; the loader picks the
-// best the CPU has (GCC function multi-versioning). Results differ between
-// them only by float rounding.
+// best the CPU has (GCC function multi-versioning).
 __attribute__((target_clones("avx512f", "avx2", "default"))) void kernel(
     const float* __restrict ax, const float* __restrict ay, const float* __restrict az,
     const float* __restrict bx, const float* __restrict by, const float* __restrict bz,
@@ -62,29 +115,31 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void kernel(
     bool with_images, const float* __restrict px, const float* __restrict py,
     const float* __restrict pz, size_t first, size_t last, float* __restrict ux,
     float* __restrict uy, float* __restrict uz) {
+  if (with_images)
+    kernel_body<true>(ax, ay, az, bx, by, bz, strength, core, n_segments, px, py, pz, first, last, ux, uy, uz);
+  else
+    kernel_body<false>(ax, ay, az, bx, by, bz, strength, core, n_segments, px, py, pz, first, last, ux, uy, uz);
+}
+
+// The same sum without multi-versioning or vectorisation hints: what the
+// lane order promises every instruction set gives (tests compare the two
+// bit for bit).
+[[gnu::noinline]] void kernel_scalar(
+    const float* ax, const float* ay, const float* az, const float* bx, const float* by, const float* bz,
+    const float* strength, const float* core, size_t n_segments, bool with_images, const float* px,
+    const float* py, const float* pz, size_t first, size_t last, float* ux, float* uy, float* uz) {
+  const size_t full = n_segments - n_segments % kLanes;
   for (size_t p = first; p < last; ++p) {
-    const float x = px[p], y = py[p], z = pz[p];
+    float lx[kLanes] = {}, ly[kLanes] = {}, lz[kLanes] = {};
+    for (size_t i = 0; i < n_segments; ++i) {
+      const size_t l = i < full ? i % kLanes : i - full;
+      add_pair(px[p], py[p], pz[p], ax, ay, az, bx, by, bz, strength, core, i, with_images, lx[l], ly[l], lz[l]);
+    }
     float vx = 0.0f, vy = 0.0f, vz = 0.0f;
-    if (with_images) {
-      // Segment and image (mirrored through z = 0, circulation reversed) in
-      // one iteration: on z = 0 their normal components are equal and
-      // opposite to the bit and cancel before they reach the sum.
-#pragma omp simd reduction(+ : vx, vy, vz)
-      for (size_t i = 0; i < n_segments; ++i) {
-        float sx = 0.0f, sy = 0.0f, sz = 0.0f;
-        add_segment(x, y, z, ax[i], ay[i], az[i], bx[i], by[i], bz[i], strength[i], core[i], sx,
-                    sy, sz);
-        add_segment(x, y, z, ax[i], ay[i], -az[i], bx[i], by[i], -bz[i], -strength[i], core[i],
-                    sx, sy, sz);
-        vx += sx;
-        vy += sy;
-        vz += sz;
-      }
-    } else {
-#pragma omp simd reduction(+ : vx, vy, vz)
-      for (size_t i = 0; i < n_segments; ++i)
-        add_segment(x, y, z, ax[i], ay[i], az[i], bx[i], by[i], bz[i], strength[i], core[i], vx,
-                    vy, vz);
+    for (size_t l = 0; l < kLanes; ++l) {
+      vx += lx[l];
+      vy += ly[l];
+      vz += lz[l];
     }
     ux[p] += vx;
     uy[p] += vy;
@@ -99,6 +154,13 @@ void add_induced_velocity(const SegmentSet& s, bool with_images, const PointSet&
   kernel(s.ax.data(), s.ay.data(), s.az.data(), s.bx.data(), s.by.data(), s.bz.data(),
          s.strength.data(), s.core.data(), s.size(), with_images, points.x.data(), points.y.data(),
          points.z.data(), first, last, u.x.data(), u.y.data(), u.z.data());
+}
+
+void add_induced_velocity_scalar(const SegmentSet& s, bool with_images, const PointSet& points,
+                                 size_t first, size_t last, PointSet& u) {
+  kernel_scalar(s.ax.data(), s.ay.data(), s.az.data(), s.bx.data(), s.by.data(), s.bz.data(),
+                s.strength.data(), s.core.data(), s.size(), with_images, points.x.data(), points.y.data(),
+                points.z.data(), first, last, u.x.data(), u.y.data(), u.z.data());
 }
 
 Eigen::Vector3d segment_velocity(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double gamma,

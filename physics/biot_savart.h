@@ -46,6 +46,12 @@ struct PointSet {
 void add_induced_velocity(const SegmentSet& segments, bool with_images, const PointSet& points,
                           size_t first, size_t last, PointSet& u);
 
+// The same sum, unvectorised and without multi-versioning: bit-identical to
+// add_induced_velocity on every CPU (the kernel's fixed lane order), which
+// the tests check.
+void add_induced_velocity_scalar(const SegmentSet& segments, bool with_images, const PointSet& points,
+                                 size_t first, size_t last, PointSet& u);
+
 // The same for one segment in double precision: the reference the tests
 // hold the kernel to. Vatistas n = 2: v = v_potential h^2 / sqrt(r_c^4 + h^4),
 // h the distance from the segment's line.

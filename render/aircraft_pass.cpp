@@ -117,23 +117,34 @@ AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft) {
 }
 
 AircraftPass::AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir,
-                           const physics::AircraftSpec& aircraft)
-    : gl_(gl), program_(gl, shader_dir, "aircraft.vert", "aircraft.frag"), color_(aircraft.airframe.color) {
+                           const physics::AircraftSpec& aircraft, const TerrainMesh* model)
+    : gl_(gl), program_(gl, shader_dir, "aircraft.vert", "aircraft.frag") {
   const AircraftMesh mesh = build_aircraft_mesh(aircraft);
+  // Interleaved position, normal, colour (9 floats a vertex).
   std::vector<float> solid, discs;
-  for (size_t i = 0; i < mesh.positions.size(); ++i)
-    for (const auto* v : {&mesh.positions[i], &mesh.normals[i]}) solid.insert(solid.end(), v->data(), v->data() + 3);
-  for (const auto& p : mesh.disc_positions) {
-    discs.insert(discs.end(), p.data(), p.data() + 3);
-    const float up[3] = {0, 0, -1};
-    discs.insert(discs.end(), up, up + 3);
+  auto vertex = [](std::vector<float>* out, const Eigen::Vector3f& p, const Eigen::Vector3f& n,
+                   const Eigen::Vector3f& c) {
+    for (const Eigen::Vector3f* v : {&p, &n, &c}) out->insert(out->end(), v->data(), v->data() + 3);
+  };
+  if (model) {
+    // Model axes (x forward, y left, z up) to the body's (x forward, y right, z down).
+    const Eigen::Vector3f flip(1, -1, -1);
+    for (std::uint32_t i : model->indices)
+      vertex(&solid, model->positions[i].cwiseProduct(flip), model->normals[i].cwiseProduct(flip), model->colors[i]);
+    solid_count_ = GLsizei(model->indices.size());
+  } else {
+    for (size_t i = 0; i < mesh.positions.size(); ++i)
+      vertex(&solid, mesh.positions[i], mesh.normals[i], aircraft.airframe.color);
+    solid_count_ = GLsizei(mesh.positions.size());
   }
-  solid_count_ = GLsizei(mesh.positions.size());
+  // A turning rotor: a dark blur.
+  for (const auto& p : mesh.disc_positions)
+    vertex(&discs, p, Eigen::Vector3f(0, 0, -1), Eigen::Vector3f(0.03f, 0.03f, 0.03f));
   disc_count_ = GLsizei(mesh.disc_positions.size());
   gl_.GenVertexArrays(2, vao_);
   gl_.GenBuffers(2, buffers_);
-  upload(gl_, vao_[0], buffers_[0], solid, 2);
-  upload(gl_, vao_[1], buffers_[1], discs, 2);
+  upload(gl_, vao_[0], buffers_[0], solid, 3);
+  upload(gl_, vao_[1], buffers_[1], discs, 3);
   check_gl(gl_, "aircraft upload");
 }
 
@@ -158,13 +169,11 @@ void AircraftPass::draw(const Camera& camera, const RenderSettings& s, const phy
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
   // Solid parts: colour and ray distance, depth written.
-  program_.set("u_color", color_);
   program_.set("u_alpha", 1.0f);
   gl_.BindVertexArray(vao_[0]);
   gl_.DrawArrays(GL_TRIANGLES, 0, solid_count_);
   // Discs: a dark blur over what is behind, alpha-blended into the colour
   // only (the distance stays the terrain's), no depth written.
-  program_.set("u_color", Eigen::Vector3f(0.03f, 0.03f, 0.03f));
   program_.set("u_alpha", 0.35f);
   gl_.DepthMask(GL_FALSE);
   gl_.ColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);

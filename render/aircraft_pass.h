@@ -13,6 +13,7 @@
 #include "render/camera.h"
 #include "render/render_settings.h"
 #include "render/shader_program.h"
+#include "render/terrain_mesh.h"
 
 namespace brownout::render {
 
@@ -25,7 +26,12 @@ AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft);
 
 class AircraftPass {
  public:
-  AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir, const physics::AircraftSpec& aircraft);
+  // `model` (may be null) replaces the built outline: a mesh read with
+  // assimp whose axes, once loaded z up, are x forward, y left, z up, with
+  // its origin at the wheels' contact point (the body origin). Its colours
+  // are its own; the rotor discs are still drawn.
+  AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir, const physics::AircraftSpec& aircraft,
+               const TerrainMesh* model = nullptr);
   ~AircraftPass();
   AircraftPass(const AircraftPass&) = delete;
   AircraftPass& operator=(const AircraftPass&) = delete;
@@ -38,7 +44,6 @@ class AircraftPass {
   GLuint vao_[2] = {0, 0};
   GLuint buffers_[2] = {0, 0};
   GLsizei solid_count_ = 0, disc_count_ = 0;
-  Eigen::Vector3f color_;
 };
 
 }  // namespace brownout::render

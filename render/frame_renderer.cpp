@@ -19,8 +19,8 @@ FrameRenderer::FrameRenderer(const GlContext& context, const std::filesystem::pa
       dust_(gl_, shader_dir),
       resolve_(gl_, shader_dir) {}
 
-int FrameRenderer::add_aircraft(const physics::AircraftSpec& aircraft) {
-  aircraft_.push_back(std::make_unique<AircraftPass>(gl_, shader_dir_, aircraft));
+int FrameRenderer::add_aircraft(const physics::AircraftSpec& aircraft, const TerrainMesh* model) {
+  aircraft_.push_back(std::make_unique<AircraftPass>(gl_, shader_dir_, aircraft, model));
   return int(aircraft_.size()) - 1;
 }
 

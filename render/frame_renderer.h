@@ -37,7 +37,8 @@ class FrameRenderer {
                 int height, const TerrainMesh* terrain);
 
   // Makes an aircraft drawable; returns its id for AircraftPose.
-  int add_aircraft(const physics::AircraftSpec& aircraft);
+  // `model`: an assimp mesh to draw instead of the built outline (may be null).
+  int add_aircraft(const physics::AircraftSpec& aircraft, const TerrainMesh* model = nullptr);
 
   // Renders one frame; camera.width/height must match the renderer's size.
   Image render(const Camera& camera, const RenderSettings& settings,

@@ -3,9 +3,9 @@
 // aerial perspective; the ray distance for the dust pass. Unlit: flat colour.
 in vec3 v_world;
 in vec3 v_normal;
+in vec3 v_color;
 uniform vec3 u_eye;
 uniform int u_lit;
-uniform vec3 u_color;
 uniform float u_alpha;
 uniform vec3 u_sun_direction;
 uniform vec3 u_sun_color;
@@ -18,13 +18,13 @@ void main() {
   float distance_m = length(v_world - u_eye);
   o_distance = distance_m;
   if (u_lit == 0) {
-    o_color = vec4(u_color, u_alpha);
+    o_color = vec4(v_color, u_alpha);
     return;
   }
   vec3 n = normalize(v_normal);
   if (dot(n, u_eye - v_world) < 0.0) n = -n;  // the fin is one plate seen from both sides
   // A little sheen so the shape reads against dark ground.
-  vec3 lit = u_color * (u_ambient + u_sun_color * max(dot(n, u_sun_direction), 0.0)) +
+  vec3 lit = v_color * (u_ambient + u_sun_color * max(dot(n, u_sun_direction), 0.0)) +
              0.04 * u_sun_color * pow(max(dot(reflect(-u_sun_direction, n), normalize(u_eye - v_world)), 0.0), 16.0);
   o_color = vec4(mix(u_horizon, lit, exp(-u_haze_extinction * distance_m)), u_alpha);
 }

@@ -38,6 +38,7 @@ RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
     sides_[1].own_scene = std::make_unique<Scene>(scene);
     sides_[1].own_scene->flow->aircraft = scene.compare[1].aircraft;
     sides_[1].own_scene->flow->mass_kg = scene.compare[1].mass_kg;
+    sides_[1].own_scene->flow->model = scene.compare[1].model;
     sides_[1].scene = sides_[1].own_scene.get();
   }
   if (scene.overlay || !scene.compare.empty()) text_ = std::make_unique<render::TextRenderer>(render::default_font_path());
@@ -121,7 +122,7 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
       std::vector<physics::Cluster> clusters;
       if (physics) clusters = side.flight->simulation().render_clusters();
       clusters.insert(clusters.end(), scene_.clusters.begin(), scene_.clusters.end());
-      if (side.scene->flow && side.aircraft_id < 0) side.aircraft_id = renderer_->add_aircraft(side.scene->flow->aircraft);
+      if (side.scene->flow && side.aircraft_id < 0) side.aircraft_id = renderer_->add_aircraft(side.scene->flow->aircraft, side.scene->flow->model.get());
       std::vector<render::AircraftPose> poses;
       if (view.show_aircraft && side.scene->flow) poses.push_back({side.aircraft_id, pose});
       render::Image image = renderer_->render(camera_at(view, k), scene_.settings, clusters, poses);

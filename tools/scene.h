@@ -48,6 +48,8 @@ struct FlowScene {
   // The terrain mesh as the physics sees it (HAT by ray cast); none: flat
   // ground at ground_height.
   std::shared_ptr<const physics::TerrainRaycast> terrain;
+  // aircraft.model: a mesh drawn instead of the built outline (none: the outline).
+  std::shared_ptr<const render::TerrainMesh> model;
 
   // Ground height under a point: the terrain's surface below it (cast from
   // 1 m above, so wheels resting on it find it), else the flat ground.
@@ -94,6 +96,7 @@ struct CompareEntry {
   physics::AircraftSpec aircraft;
   double mass_kg = 0;
   std::string label;
+  std::shared_ptr<const render::TerrainMesh> model;  // its `model`, if any
 };
 
 struct Scene {

@@ -389,6 +389,32 @@ void read_trajectory(YamlMap& root, YamlMap& aircraft, FlowScene& flow, const st
                        std::string(why) + " at t = " + format_number(t) + " s");
 }
 
+// aircraft.model: a mesh file (any assimp format), axes x forward, y left,
+// z up (y up for glTF unless model_up_axis says), origin at the wheels.
+std::shared_ptr<const render::TerrainMesh> read_aircraft_model(YamlMap& a, const std::filesystem::path& dir) {
+  if (!a.has("model")) {
+    if (a.has("model_up_axis")) a.fail("model_up_axis", "needs a model");
+    return nullptr;
+  }
+  const std::filesystem::path path = dir / a.string("model");
+  render::TerrainLoadOptions options;
+  options.up_axis = render::default_up_axis(path);
+  if (a.has("model_up_axis")) {
+    const std::string axis = a.string("model_up_axis");
+    if (axis != "z" && axis != "y") a.fail("model_up_axis", "must be z or y (got '" + axis + "')");
+    options.up_axis = axis == "y" ? render::UpAxis::kY : render::UpAxis::kZ;
+  }
+  options.default_color = Eigen::Vector3f(0.13f, 0.15f, 0.10f);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    a.fail("model", (std::filesystem::exists(path, ec) ? "not a regular file: " : "file not found: ") + path.string());
+  try {
+    return std::make_shared<const render::TerrainMesh>(render::load_terrain_mesh(path, options));
+  } catch (const InputError& e) {
+    throw InputError(a.loc("model"), a.name("model"), e.what());
+  }
+}
+
 // The aircraft itself (preset or definition) and its weight.
 void read_aircraft_identity(YamlMap& a, physics::AircraftSpec* spec, double* mass_kg) {
   if (a.has("preset") == a.has("definition"))
@@ -423,14 +449,16 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
   }
   YamlMap& a = entries.front();
   read_aircraft_identity(a, &flow.aircraft, &flow.mass_kg);
+  flow.model = read_aircraft_model(a, dir);
   if (comparing) {
     // The second aircraft: who and how heavy; it flies the first's trajectory.
     YamlMap& b = entries[1];
     CompareEntry second;
     read_aircraft_identity(b, &second.aircraft, &second.mass_kg);
+    second.model = read_aircraft_model(b, dir);
     second.label = b.string("label", second.aircraft.name);
     b.finish();
-    CompareEntry first{flow.aircraft, flow.mass_kg, a.string("label", flow.aircraft.name)};
+    CompareEntry first{flow.aircraft, flow.mass_kg, a.string("label", flow.aircraft.name), flow.model};
     scene.compare = {first, second};
   }
   const bool has_trajectory = root.has("trajectory");

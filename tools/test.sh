@@ -14,7 +14,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   # suppressed (tests/sanitizer/lsan.supp), nothing of ours.
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  export LSAN_OPTIONS="suppressions=$BROWNOUT_ROOT/tests/sanitizer/lsan.supp"
+  export LSAN_OPTIONS="suppressions=$BROWNOUT_ROOT/tests/sanitizer/lsan.supp:print_suppressions=0"
 fi
 brownout_build "$preset"
 # llvmpipe's rasteriser threads: output is identical for any count.

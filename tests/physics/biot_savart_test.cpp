@@ -107,6 +107,38 @@ TEST(BiotSavart, FloatKernelWithImagesMatchesDoubleReference) {
   EXPECT_LT(worst, 1e-5 * scale) << "kernel: " << induced_velocity_isa();
 }
 
+TEST(BiotSavart, EveryInstructionSetGivesBitIdenticalVelocities) {
+  // 1,000 + 7 segments (a ragged tail for the lanes) about a ring, points
+  // around and on the ground; the dispatched kernel (AVX-512, AVX2 or SSE2
+  // here) against the plain scalar sum in the same lane order.
+  SegmentSet s;
+  std::uint32_t seed = 7;
+  auto next = [&seed] { seed = seed * 1664525u + 1013904223u; return double(seed) / 4294967296.0 - 0.5; };
+  for (int i = 0; i < 1007; ++i) {
+    const Eigen::Vector3d a(8 * next(), 8 * next(), 4 + 3 * next());
+    s.add(a, a + Eigen::Vector3d(next(), next(), next()), 200 * next(), 0.2);
+  }
+  PointSet points, fast, slow;
+  for (int i = 0; i < 64; ++i) {
+    points.x.push_back(float(10 * next()));
+    points.y.push_back(float(10 * next()));
+    points.z.push_back(i % 4 ? float(5 + 5 * next()) : 0.0f);
+  }
+  for (bool images : {false, true}) {
+    fast = PointSet();
+    slow = PointSet();
+    fast.resize(points.size());
+    slow.resize(points.size());
+    add_induced_velocity(s, images, points, 0, points.size(), fast);
+    add_induced_velocity_scalar(s, images, points, 0, points.size(), slow);
+    for (size_t p = 0; p < points.size(); ++p) {
+      EXPECT_EQ(fast.x[p], slow.x[p]) << p << " images " << images << " (" << induced_velocity_isa() << ")";
+      EXPECT_EQ(fast.y[p], slow.y[p]) << p;
+      EXPECT_EQ(fast.z[p], slow.z[p]) << p;
+    }
+  }
+}
+
 TEST(BiotSavart, ImagesCancelNormalVelocityOnTheGroundExactly) {
   SegmentSet segments;
   segments.add({0, 0, 1}, {1, 0.5, 2}, 4.0, 0.1);

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "render/image.h"
 #include "render/png_writer.h"
 #include "run_program.h"
 
@@ -112,6 +113,25 @@ TEST(Cli, SeveralViewsGoToTheirOwnFoldersAndVideos) {
                                   fresh_dir("views_quiet").string());
   EXPECT_EQ(quiet.exit_code, 0);
   EXPECT_EQ(quiet.output, "");
+}
+
+TEST(Cli, AircraftModelIsDrawnInsteadOfTheOutline) {
+  // The model is a red box; the built outline is olive drab.
+  auto red_pixels = [](const fs::path& png) {
+    const render::Image img = render::read_png(png);
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        const std::uint8_t* p = img.pixel(x, y);
+        n += p[0] > 80 && p[0] > 3 * p[1] && p[0] > 3 * p[2];
+      }
+    return n;
+  };
+  const fs::path model = fresh_dir("model"), outline = fresh_dir("outline");
+  ASSERT_EQ(run_brownout("render tests/data/model_aircraft.yaml --quiet --out " + model.string()).exit_code, 0);
+  ASSERT_EQ(run_brownout("render tests/data/views_small.yaml --quiet --frames 0:1 --out " + outline.string()).exit_code, 0);
+  EXPECT_GT(red_pixels(model / "frame_000000.png"), 20);
+  EXPECT_EQ(red_pixels(outline / "observer" / "frame_000000.png"), 0);
 }
 
 TEST(Cli, OddVideoSizeIsPaddedToEven) {

@@ -12,11 +12,15 @@ namespace {
 // positions and velocities.
 class PathBuilder {
  public:
+  static constexpr double kMaxSeconds = 86400.0;  // a day: anything longer is a slip of units
+
   PathBuilder(const Eigen::Vector3d& p, const Eigen::Vector3d& v) : p_(p), v_(v) { emit(); }
 
   // A phase of constant acceleration a for `duration` s, knots every second.
   void phase(const Eigen::Vector3d& a, double duration) {
     if (duration <= 0) return;
+    if (!(t_ + duration <= kMaxSeconds) || !a.allFinite())
+      throw std::invalid_argument("the manoeuvres would last longer than a day (" + std::to_string(t_ + duration) + " s)");
     const int steps = std::max(1, int(std::ceil(duration - 1e-9)));
     const Eigen::Vector3d p0 = p_, v0 = v_;
     const double t0 = t_;

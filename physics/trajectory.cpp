@@ -88,6 +88,7 @@ void Trajectory::build_attitude_table(const AttitudeOptions& o) {
     return k.heading && k.pitch && k.roll;
   });
   if (all_keyed) return;
+  table_dt_ = std::max(0.02, (end() - start()) / 200000.0);
   const size_t count = size_t(std::ceil((end() - start()) / table_dt_)) + 1;
   std::vector<Kinematics> kin(count);
   for (size_t i = 0; i < count; ++i) kin[i] = kinematics(start() + double(i) * table_dt_);

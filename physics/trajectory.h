@@ -57,7 +57,8 @@ class Trajectory {
 
   std::vector<Keyframe> keys_;
   std::vector<Eigen::Vector3d> tangents_;  // dx/dt at each keyframe, m/s
-  // Derived attitude sampled every table_dt_ from start(): heading, pitch, roll.
+  // Derived attitude sampled every table_dt_ from start(): heading, pitch,
+  // roll. 0.02 s, coarser for flights over an hour (at most 200,000 samples).
   double table_dt_ = 0.02;
   std::vector<Eigen::Vector3d> table_;
 };

@@ -18,6 +18,7 @@ namespace brownout::tools {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr double kMaxFlightSeconds = 86400.0;  // trajectories span at most a day
 
 void read_image(YamlMap& root, Scene& scene) {
   if (!root.has("image")) return;
@@ -270,7 +271,7 @@ physics::Manoeuvre read_manoeuvre(YamlMap& m, const FlowScene& flow) {
   if (kind == "hover") {
     physics::Hover h;
     h.duration = m.number("duration");
-    m.require_range("duration", h.duration, 1e-3, 1e6);
+    m.require_range("duration", h.duration, 1e-3, kMaxFlightSeconds);
     m.finish();
     return h;
   }
@@ -374,6 +375,12 @@ void read_trajectory(YamlMap& root, YamlMap& aircraft, FlowScene& flow, const st
   if ((tr.has("keyframes") || tr.has("csv")) && aircraft.has("position"))
     aircraft.fail("position", "the trajectory sets where the aircraft is; remove this key");
   tr.finish();
+  // A day at most: longer is surely a unit slip (ms for s), and the checks
+  // below sample every 0.1 s.
+  const std::string source = tr.has("csv") ? "csv" : tr.has("keyframes") ? "keyframes" : "manoeuvres";
+  if (frames.back().t - frames.front().t > kMaxFlightSeconds || std::abs(frames.front().t) > kMaxFlightSeconds)
+    tr.fail(source, "the flight spans t = " + format_number(frames.front().t) + " to " +
+                        format_number(frames.back().t) + " s; at most 86400 s (a day), starting within a day of 0");
   flow.trajectory.emplace(std::move(frames), attitude);
   flow.state = flow.trajectory->state_at(flow.trajectory->start());
   // Fly it through at 10 Hz (and every keyframe): never below the ground,
@@ -385,7 +392,7 @@ void read_trajectory(YamlMap& root, YamlMap& aircraft, FlowScene& flow, const st
   std::sort(times.begin(), times.end());
   for (double t : times)
     if (const char* why = below_ground(flow, path.state_at(t)))
-      throw InputError(tr.loc(tr.has("csv") ? "csv" : tr.has("keyframes") ? "keyframes" : "manoeuvres"), key,
+      throw InputError(tr.loc(source), key,
                        std::string(why) + " at t = " + format_number(t) + " s");
 }
 

@@ -28,7 +28,6 @@ namespace brownout::tools {
 
 struct TerrainSpec {
   std::filesystem::path mesh;  // resolved against the scene file's folder
-  FileLoc mesh_loc;            // where the scene names it, for errors in the mesh
   render::TerrainLoadOptions options;
   std::shared_ptr<const render::TerrainMesh> loaded;  // read once by the parser
 };

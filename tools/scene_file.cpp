@@ -20,6 +20,32 @@ namespace {
 constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr double kMaxFlightSeconds = 86400.0;  // trajectories span at most a day
 
+// A file named by `key` must be there and be a regular file.
+void require_file(const YamlMap& m, const std::string& key, const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    m.fail(key, (std::filesystem::exists(path, ec) ? "not a regular file: " : "file not found: ") + path.string());
+}
+
+// `key`: z or y, else the default of the mesh's file type.
+render::UpAxis read_up_axis(YamlMap& m, const std::string& key, const std::filesystem::path& mesh) {
+  if (!m.has(key)) return render::default_up_axis(mesh);
+  const std::string axis = m.string(key);
+  if (axis != "z" && axis != "y") m.fail(key, "must be z or y (got '" + axis + "')");
+  return axis == "y" ? render::UpAxis::kY : render::UpAxis::kZ;
+}
+
+// Reads the mesh `key` names; its own problems are reported at the key.
+std::shared_ptr<const render::TerrainMesh> load_mesh_at(const YamlMap& m, const std::string& key,
+                                                        const std::filesystem::path& path,
+                                                        const render::TerrainLoadOptions& options) {
+  try {
+    return std::make_shared<const render::TerrainMesh>(render::load_terrain_mesh(path, options));
+  } catch (const InputError& e) {
+    throw InputError(m.loc(key), m.name(key), e.what());
+  }
+}
+
 void read_image(YamlMap& root, Scene& scene) {
   if (!root.has("image")) return;
   YamlMap image = root.map("image");
@@ -165,25 +191,12 @@ void read_terrain(YamlMap& root, Scene& scene, const std::filesystem::path& dir)
   YamlMap t = root.map("terrain");
   TerrainSpec spec;
   spec.mesh = dir / t.string("mesh");
-  spec.mesh_loc = t.loc("mesh");
-  spec.options.up_axis = render::default_up_axis(spec.mesh);
-  if (t.has("up_axis")) {
-    const std::string axis = t.string("up_axis");
-    if (axis != "z" && axis != "y") t.fail("up_axis", "must be z or y (got '" + axis + "')");
-    spec.options.up_axis = axis == "y" ? render::UpAxis::kY : render::UpAxis::kZ;
-  }
+  spec.options.up_axis = read_up_axis(t, "up_axis", spec.mesh);
   spec.options.default_color = t.color("color", spec.options.default_color);
   t.finish();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(spec.mesh, ec))
-    t.fail("mesh", (std::filesystem::exists(spec.mesh, ec) ? "not a regular file: " : "file not found: ") +
-                       spec.mesh.string());
+  require_file(t, "mesh", spec.mesh);
   // Read once here: the physics casts rays against it, the renderer draws it.
-  try {
-    spec.loaded = std::make_shared<const render::TerrainMesh>(render::load_terrain_mesh(spec.mesh, spec.options));
-  } catch (const InputError& e) {
-    throw InputError(spec.mesh_loc, "terrain.mesh", e.what());
-  }
+  spec.loaded = load_mesh_at(t, "mesh", spec.mesh, spec.options);
   scene.terrain = spec;
 }
 
@@ -308,15 +321,13 @@ void read_trajectory(YamlMap& root, YamlMap& aircraft, FlowScene& flow, const st
   std::vector<physics::Keyframe> frames;
   const int sources = int(tr.has("csv")) + int(tr.has("keyframes")) + int(tr.has("manoeuvres"));
   if (sources != 1) tr.fail("keyframes", "give one of keyframes, csv or manoeuvres");
-  std::string key = tr.name(tr.has("csv") ? "csv" : tr.has("keyframes") ? "keyframes" : "manoeuvres");
+  const std::string source = tr.has("csv") ? "csv" : tr.has("keyframes") ? "keyframes" : "manoeuvres";
   physics::AttitudeOptions attitude;
   attitude.trim_pitch = trim_pitch;
   if (heading_given) attitude.initial_heading = flow.state.heading;
   if (tr.has("csv")) {
     const std::filesystem::path csv = dir / tr.string("csv");
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(csv, ec))
-      tr.fail("csv", (std::filesystem::exists(csv, ec) ? "not a regular file: " : "file not found: ") + csv.string());
+    require_file(tr, "csv", csv);
     try {
       frames = read_trajectory_csv(csv);
     } catch (const InputError& err) {
@@ -377,7 +388,6 @@ void read_trajectory(YamlMap& root, YamlMap& aircraft, FlowScene& flow, const st
   tr.finish();
   // A day at most: longer is surely a unit slip (ms for s), and the checks
   // below sample every 0.1 s.
-  const std::string source = tr.has("csv") ? "csv" : tr.has("keyframes") ? "keyframes" : "manoeuvres";
   if (frames.back().t - frames.front().t > kMaxFlightSeconds || std::abs(frames.front().t) > kMaxFlightSeconds)
     tr.fail(source, "the flight spans t = " + format_number(frames.front().t) + " to " +
                         format_number(frames.back().t) + " s; at most 86400 s (a day), starting within a day of 0");
@@ -392,7 +402,7 @@ void read_trajectory(YamlMap& root, YamlMap& aircraft, FlowScene& flow, const st
   std::sort(times.begin(), times.end());
   for (double t : times)
     if (const char* why = below_ground(flow, path.state_at(t)))
-      throw InputError(tr.loc(source), key,
+      throw InputError(tr.loc(source), tr.name(source),
                        std::string(why) + " at t = " + format_number(t) + " s");
 }
 
@@ -405,21 +415,10 @@ std::shared_ptr<const render::TerrainMesh> read_aircraft_model(YamlMap& a, const
   }
   const std::filesystem::path path = dir / a.string("model");
   render::TerrainLoadOptions options;
-  options.up_axis = render::default_up_axis(path);
-  if (a.has("model_up_axis")) {
-    const std::string axis = a.string("model_up_axis");
-    if (axis != "z" && axis != "y") a.fail("model_up_axis", "must be z or y (got '" + axis + "')");
-    options.up_axis = axis == "y" ? render::UpAxis::kY : render::UpAxis::kZ;
-  }
+  options.up_axis = read_up_axis(a, "model_up_axis", path);
   options.default_color = Eigen::Vector3f(0.13f, 0.15f, 0.10f);
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    a.fail("model", (std::filesystem::exists(path, ec) ? "not a regular file: " : "file not found: ") + path.string());
-  try {
-    return std::make_shared<const render::TerrainMesh>(render::load_terrain_mesh(path, options));
-  } catch (const InputError& e) {
-    throw InputError(a.loc("model"), a.name("model"), e.what());
-  }
+  require_file(a, "model", path);
+  return load_mesh_at(a, "model", path, options);
 }
 
 // The aircraft itself (preset or definition) and its weight.
@@ -529,10 +528,7 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
   if (root.has("external_flow")) {
     YamlMap e = root.map("external_flow");
     const std::filesystem::path table = dir / e.string("table");
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(table, ec))
-      e.fail("table", (std::filesystem::exists(table, ec) ? "not a regular file: " : "file not found: ") +
-                          table.string());
+    require_file(e, "table", table);
     try {
       flow.external = read_wind_table(table);
     } catch (const InputError& err) {
@@ -629,6 +625,8 @@ void read_ground_cover(YamlMap& root, Scene& scene) {
     r.finish();
   }
   g.finish();
+  // The landing point defaults to the ground under the origin.
+  const Eigen::Vector3d origin_on_ground(0, 0, scene.flow->ground_below({0, 0, 1e6}));
   if (root.has("simulation")) {
     YamlMap s = root.map("simulation");
     const long budget = s.integer("cluster_budget", long(dust.options.cluster_budget));
@@ -636,14 +634,14 @@ void read_ground_cover(YamlMap& root, Scene& scene) {
       s.fail("cluster_budget", "must be 1 to 10,000,000 (got " + std::to_string(budget) + "; about " +
                                    std::to_string(std::max(budget, 0L) / 10'000'000 + 1) + " GB at 100 bytes a cluster)");
     dust.options.cluster_budget = size_t(budget);
-    dust.landing_point = s.length_vector3("landing_point", Eigen::Vector3d(0, 0, scene.flow->ground_below({0, 0, 1e6})));
+    dust.landing_point = s.length_vector3("landing_point", origin_on_ground);
     dust.options.active_radius = s.number("active_radius", dust.options.active_radius);
     s.require_range("active_radius", dust.options.active_radius, 1.0, 20.0);
     dust.options.recycle_radius = s.number("recycle_radius", dust.options.recycle_radius);
     s.require_range("recycle_radius", dust.options.recycle_radius, 2.0, 100.0);
     s.finish();
   } else {
-    dust.landing_point = {0, 0, scene.flow->ground_below({0, 0, 1e6})};
+    dust.landing_point = origin_on_ground;
   }
   scene.dust = std::move(dust);
 }

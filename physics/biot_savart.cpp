@@ -76,6 +76,20 @@ constexpr size_t kLanes = 16;
   vz += sz;
 }
 
+// The lanes summed in lane order, added to the point's velocity.
+[[gnu::always_inline]] inline void add_lanes(const float* lx, const float* ly, const float* lz, float& ux,
+                                             float& uy, float& uz) {
+  float vx = 0.0f, vy = 0.0f, vz = 0.0f;
+  for (size_t l = 0; l < kLanes; ++l) {
+    vx += lx[l];
+    vy += ly[l];
+    vz += lz[l];
+  }
+  ux += vx;
+  uy += vy;
+  uz += vz;
+}
+
 template <bool kImages>
 [[gnu::always_inline]] inline void kernel_body(
     const float* __restrict ax, const float* __restrict ay, const float* __restrict az,
@@ -94,15 +108,7 @@ template <bool kImages>
     }
     for (size_t l = 0; full + l < n_segments; ++l)
       add_pair(x, y, z, ax, ay, az, bx, by, bz, strength, core, full + l, kImages, lx[l], ly[l], lz[l]);
-    float vx = 0.0f, vy = 0.0f, vz = 0.0f;
-    for (size_t l = 0; l < kLanes; ++l) {
-      vx += lx[l];
-      vy += ly[l];
-      vz += lz[l];
-    }
-    ux[p] += vx;
-    uy[p] += vy;
-    uz[p] += vz;
+    add_lanes(lx, ly, lz, ux[p], uy[p], uz[p]);
   }
 }
 
@@ -135,15 +141,7 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void kernel(
       const size_t l = i < full ? i % kLanes : i - full;
       add_pair(px[p], py[p], pz[p], ax, ay, az, bx, by, bz, strength, core, i, with_images, lx[l], ly[l], lz[l]);
     }
-    float vx = 0.0f, vy = 0.0f, vz = 0.0f;
-    for (size_t l = 0; l < kLanes; ++l) {
-      vx += lx[l];
-      vy += ly[l];
-      vz += lz[l];
-    }
-    ux[p] += vx;
-    uy[p] += vy;
-    uz[p] += vz;
+    add_lanes(lx, ly, lz, ux[p], uy[p], uz[p]);
   }
 }
 

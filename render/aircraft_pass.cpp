@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "render/camera_uniforms.h"
+#include "render/surface_lighting.h"
 
 namespace brownout::render {
 namespace {
@@ -160,12 +161,7 @@ void AircraftPass::draw(const Camera& camera, const RenderSettings& s, const phy
   program_.use();
   set_camera_uniforms(program_, camera);
   program_.set("u_model", model);
-  program_.set("u_lit", s.lit ? 1 : 0);
-  program_.set("u_sun_direction", s.sun_direction);
-  program_.set("u_sun_color", s.sun_color);
-  program_.set("u_ambient", s.ambient);
-  program_.set("u_horizon", s.sky_horizon);
-  program_.set("u_haze_extinction", 3.912f / s.haze_visual_range_m);
+  set_surface_lighting_uniforms(program_, s);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
   // Solid parts: colour and ray distance, depth written.

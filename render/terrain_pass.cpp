@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "render/camera_uniforms.h"
+#include "render/surface_lighting.h"
 
 namespace brownout::render {
 
@@ -43,12 +44,7 @@ TerrainPass::~TerrainPass() {
 void TerrainPass::draw(const Camera& camera, const RenderSettings& s) const {
   program_.use();
   set_camera_uniforms(program_, camera);
-  program_.set("u_lit", s.lit ? 1 : 0);
-  program_.set("u_sun_direction", s.sun_direction);
-  program_.set("u_sun_color", s.sun_color);
-  program_.set("u_ambient", s.ambient);
-  program_.set("u_horizon", s.sky_horizon);
-  program_.set("u_haze_extinction", 3.912f / s.haze_visual_range_m);
+  set_surface_lighting_uniforms(program_, s);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
   gl_.BindVertexArray(vao_);

@@ -41,6 +41,9 @@ RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
     sides_[1].own_scene->flow->model = scene.compare[1].model;
     sides_[1].scene = sides_[1].own_scene.get();
   }
+  for (Side& side : sides_)
+    if (side.scene->flow)
+      side.aircraft_id = renderer_->add_aircraft(side.scene->flow->aircraft, side.scene->flow->model.get());
   if (scene.overlay || !scene.compare.empty()) text_ = std::make_unique<render::TextRenderer>(render::default_font_path());
 }
 
@@ -112,41 +115,46 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
   next_frame_ = std::max(next_frame_, k + 1);
   const auto t1 = Clock::now();
 
-  std::vector<render::Image> images(scene_.views.size());
+  // What every view draws of each side: its clusters (and the scene's own),
+  // and the overlay's values.
   const physics::AircraftState pose = pose_at(k);
+  std::vector<std::vector<physics::Cluster>> clusters(sides_.size());
+  std::vector<OverlayValues> overlay(sides_.size());
+  for (size_t i = 0; i < sides_.size(); ++i) {
+    if (physics) clusters[i] = sides_[i].flight->simulation().render_clusters();
+    clusters[i].insert(clusters[i].end(), scene_.clusters.begin(), scene_.clusters.end());
+    if (scene_.overlay) {
+      overlay[i].t = k / scene_.fps;
+      overlay[i].radar_altitude = pose.position.z() - scene_.flow->ground_below(pose.position);
+      overlay[i].ground_speed = pose.velocity.head<2>().norm();
+      if (physics) {
+        overlay[i].visibility = sides_[i].metrics.ground_visible_fraction;
+        overlay[i].landing_transmittance = sides_[i].metrics.landing_transmittance;
+      }
+    }
+  }
+  std::vector<render::Image> images(scene_.views.size());
   for (size_t v = 0; v < scene_.views.size(); ++v) {
     if (!wanted.empty() && !wanted[v]) continue;
     const ViewSpec& view = scene_.views[v];
+    const render::Camera camera = camera_at(view, k);
     std::vector<render::Image> panels;
-    for (Side& side : sides_) {
-      std::vector<physics::Cluster> clusters;
-      if (physics) clusters = side.flight->simulation().render_clusters();
-      clusters.insert(clusters.end(), scene_.clusters.begin(), scene_.clusters.end());
-      if (side.scene->flow && side.aircraft_id < 0) side.aircraft_id = renderer_->add_aircraft(side.scene->flow->aircraft, side.scene->flow->model.get());
+    for (size_t i = 0; i < sides_.size(); ++i) {
       std::vector<render::AircraftPose> poses;
-      if (view.show_aircraft && side.scene->flow) poses.push_back({side.aircraft_id, pose});
-      render::Image image = renderer_->render(camera_at(view, k), scene_.settings, clusters, poses);
-      if (scene_.overlay) {
-        OverlayValues values;
-        values.t = k / scene_.fps;
-        values.radar_altitude = pose.position.z() - scene_.flow->ground_below(pose.position);
-        values.ground_speed = pose.velocity.head<2>().norm();
-        if (physics) {
-          values.visibility = side.metrics.ground_visible_fraction;
-          values.landing_transmittance = side.metrics.landing_transmittance;
-        }
-        draw_overlay(image, *text_, *scene_.overlay, values);
-      }
-      panels.push_back(std::move(image));
+      if (view.show_aircraft && sides_[i].aircraft_id >= 0) poses.push_back({sides_[i].aircraft_id, pose});
+      panels.push_back(renderer_->render(camera, scene_.settings, clusters[i], poses));
+      if (scene_.overlay) draw_overlay(panels.back(), *text_, *scene_.overlay, overlay[i]);
     }
     if (sides_.size() == 1) {
       images[v] = std::move(panels[0]);
     } else {
-      ComparisonSeries a{scene_.compare[0].label, sides_[0].transmittance};
-      ComparisonSeries b{scene_.compare[1].label, sides_[1].transmittance};
-      if (!physics) a.transmittance = b.transmittance = std::vector<double>(size_t(k) + 1, 1.0);
-      a.transmittance.resize(size_t(k) + 1, a.transmittance.empty() ? 1.0 : a.transmittance.back());
-      b.transmittance.resize(size_t(k) + 1, b.transmittance.empty() ? 1.0 : b.transmittance.back());
+      // A comparison always has dust physics (the parser requires ground
+      // cover): one transmittance per frame simulated, frame 0 first.
+      auto upto_k = [k](const std::vector<double>& t) {
+        return std::vector<double>(t.begin(), t.begin() + k + 1);
+      };
+      const ComparisonSeries a{scene_.compare[0].label, upto_k(sides_[0].transmittance)};
+      const ComparisonSeries b{scene_.compare[1].label, upto_k(sides_[1].transmittance)};
       images[v] = compose_comparison(panels[0], panels[1], a, b, scene_.fps, scene_.frame_count, *text_);
     }
   }

@@ -39,6 +39,16 @@ Eigen::Vector3d Camera::pixel_ray(double px, double py) const {
   return (forward + r * (ndc_x * t * aspect()) + u * (ndc_y * t)).normalized();
 }
 
+bool Camera::sees(const Eigen::Vector3d& point) const {
+  const Eigen::Vector3d d = point - position;
+  const double depth = d.dot(forward);
+  if (depth <= 0) return false;
+  const Eigen::Vector3d r = right();
+  const Eigen::Vector3d u = r.cross(forward);
+  const double t = std::tan(0.5 * vertical_fov_rad);
+  return std::abs(d.dot(r)) <= depth * t * aspect() && std::abs(d.dot(u)) <= depth * t;
+}
+
 Camera look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
   Camera c;
   c.position = eye;

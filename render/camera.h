@@ -25,6 +25,8 @@ struct Camera {
   // Unit world direction of the ray through pixel centre (px, py), py = 0
   // the top row, matching the PNG.
   Eigen::Vector3d pixel_ray(double px, double py) const;
+  // Whether a world point is in front of the eye and inside the frame.
+  bool sees(const Eigen::Vector3d& point) const;
 };
 
 // Camera at `eye` looking at `target`, with world z as the up hint (or y

@@ -26,6 +26,7 @@ brownout_test(physics_tests
   physics/trajectory_test.cpp
   physics/wall_jet_test.cpp)
 brownout_test(render_tests
+  render/camera_test.cpp
   render/dust_pass_test.cpp
   render/image_compare_test.cpp
   render/multiresolution_dust_test.cpp
@@ -36,6 +37,7 @@ add_executable(golden_tests golden/golden_test.cpp)
 target_link_libraries(golden_tests PRIVATE brownout_io brownout_test_support GTest::gtest)
 gtest_discover_tests(golden_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
 brownout_test(tools_tests
+  tools/briefing_overlay_test.cpp
   tools/scene_file_test.cpp
   tools/cluster_csv_test.cpp
   tools/bad_input_test.cpp

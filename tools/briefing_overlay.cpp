@@ -8,8 +8,7 @@
 
 namespace brownout::tools {
 
-void draw_overlay(render::Image& image, const render::TextRenderer& text, const OverlayOptions& o,
-                  const OverlayValues& v) {
+std::vector<std::string> overlay_lines(const OverlayOptions& o, const OverlayValues& v) {
   std::vector<std::string> lines;
   char buf[96];
   if (o.time) {
@@ -30,9 +29,18 @@ void draw_overlay(render::Image& image, const render::TextRenderer& text, const 
     lines.push_back(buf);
   }
   if (o.visibility && v.landing_transmittance) {
-    std::snprintf(buf, sizeof buf, "LZ T %4.2f", *v.landing_transmittance);
+    if (v.landing_in_view)
+      std::snprintf(buf, sizeof buf, "LZ T %4.2f", *v.landing_transmittance);
+    else
+      std::snprintf(buf, sizeof buf, "LZ OUT OF VIEW");
     lines.push_back(buf);
   }
+  return lines;
+}
+
+void draw_overlay(render::Image& image, const render::TextRenderer& text, const OverlayOptions& o,
+                  const OverlayValues& v) {
+  const std::vector<std::string> lines = overlay_lines(o, v);
   if (lines.empty()) return;
   const double h = std::max(8.0, o.scale * image.height / 24.0);
   const int line = int(std::lround(1.25 * h)), pad = int(std::lround(0.4 * h));

@@ -4,6 +4,8 @@
 // TrueType font so PNGs and the MP4 agree. Text height scales with the image.
 
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "render/image.h"
 #include "render/text_renderer.h"
@@ -21,7 +23,15 @@ struct OverlayValues {
   double ground_speed = 0;           // m/s
   std::optional<double> visibility;  // fraction of the lower field of view with the ground visible
   std::optional<double> landing_transmittance;  // eye to the landing point
+  // Whether the landing point is inside this view's frame. A transmittance
+  // to a point the viewer cannot see (straight below the cockpit, in the
+  // clear core under the rotor, while the dust blinds the windscreen) would
+  // read as good visibility: out of view the overlay says so instead.
+  bool landing_in_view = true;
 };
+
+// The overlay's lines of text, top to bottom.
+std::vector<std::string> overlay_lines(const OverlayOptions& options, const OverlayValues& values);
 
 void draw_overlay(render::Image& image, const render::TextRenderer& text, const OverlayOptions& options,
                   const OverlayValues& values);

@@ -143,7 +143,11 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
       std::vector<render::AircraftPose> poses;
       if (view.show_aircraft && sides_[i].aircraft_id >= 0) poses.push_back({sides_[i].aircraft_id, pose});
       panels.push_back(renderer_->render(camera, scene_.settings, clusters[i], poses));
-      if (scene_.overlay) draw_overlay(panels.back(), *text_, *scene_.overlay, overlay[i]);
+      if (scene_.overlay) {
+        OverlayValues values = overlay[i];
+        if (scene_.dust) values.landing_in_view = camera.sees(scene_.dust->landing_point);
+        draw_overlay(panels.back(), *text_, *scene_.overlay, values);
+      }
     }
     if (sides_.size() == 1) {
       images[v] = std::move(panels[0]);

@@ -4,6 +4,7 @@ add_library(brownout_render
   aircraft_pass.cpp
   atomic_file.cpp
   camera.cpp
+  cluster_lighting.cpp
   dust_pass.cpp
   frame_renderer.cpp
   framebuffer.cpp

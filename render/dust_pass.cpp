@@ -5,6 +5,7 @@
 
 #include "physics/obscuration.h"
 #include "render/camera_uniforms.h"
+#include "render/cluster_lighting.h"
 
 namespace brownout::render {
 namespace {
@@ -81,12 +82,11 @@ DustPass::DustPass(const Gl& gl, const std::filesystem::path& shader_dir,
   gl_.BindVertexArray(vao_);
   gl_.GenBuffers(1, &instance_buffer_);
   gl_.BindBuffer(GL_ARRAY_BUFFER, instance_buffer_);
-  for (GLuint a = 0; a < 2; ++a) {
+  for (GLuint a = 0; a < 4; ++a) {
     gl_.EnableVertexAttribArray(a);
-    gl_.VertexAttribPointer(a, 4, GL_FLOAT, GL_FALSE, 8 * sizeof(float),
-                            reinterpret_cast<const void*>(size_t(a) * 4 * sizeof(float)));
     gl_.VertexAttribDivisor(a, 1);
   }
+  point_attributes(0);
   gl_.BindVertexArray(0);
   gl_.GenQueries(1, &query_);
   check_gl(gl_, "dust pass set-up");
@@ -99,6 +99,15 @@ DustPass::~DustPass() {
   gl_.DeleteVertexArrays(1, &vao_);
 }
 
+void DustPass::point_attributes(size_t first) const {
+  // Per instance: centre and sigma, colour and tau(0), the sun's weights
+  // per scattering order, the sky's weight (cluster_lighting.h).
+  const int sizes[4] = {4, 4, 4, 1}, offsets[4] = {0, 4, 8, 12};
+  for (GLuint a = 0; a < 4; ++a)
+    gl_.VertexAttribPointer(a, sizes[a], GL_FLOAT, GL_FALSE, kInstanceFloats * sizeof(float),
+                            reinterpret_cast<const void*>((first * kInstanceFloats + size_t(offsets[a])) * sizeof(float)));
+}
+
 DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
                                std::span<const physics::Cluster> clusters, bool levels) {
   // Keep only clusters whose central optical depth can reach epsilon and
@@ -106,8 +115,15 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
   // whether a ray they are drawn for can see their eye-side tail.
   DustDrawStats stats;
   for (auto& v : scratch_) v.clear();
+  // Lit: the light reaching each cluster through the others.
+  const std::vector<ClusterLight> light =
+      s.lit ? light_clusters(clusters, s.sun_direction.cast<double>(), camera.position,
+                             LightingGrid{s.lighting_cells, s.epsilon})
+            : std::vector<ClusterLight>(clusters.size());
+  size_t index = 0;
   const double pixels_per_radian = 0.5 * camera.height / std::tan(0.5 * camera.vertical_fov_rad);
   for (const physics::Cluster& c : clusters) {
+    const ClusterLight& l = light[index++];
     const double tau0 = physics::central_optical_depth(c);
     if (!(tau0 > s.epsilon)) {
       ++stats.skipped;
@@ -134,20 +150,22 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
                     cone2 > std::pow(kTailSigmas * c.sigma, 2);
     }
     const int level = levels ? dust_level(c.sigma, tau0, std::sqrt(L2), pixels_per_radian) : 0;
-    const float v[8] = {float(c.position.x()), float(c.position.y()), float(c.position.z()),
-                        float(c.sigma),        c.color.x(),           c.color.y(),
-                        c.color.z(),           float(tau0)};
+    const float v[kInstanceFloats] = {float(c.position.x()), float(c.position.y()), float(c.position.z()),
+                                      float(c.sigma),        c.color.x(),           c.color.y(),
+                                      c.color.z(),           float(tau0),           l.sun[0],
+                                      l.sun[1],              l.sun[2],              l.sun[3],
+                                      l.sky};
     auto& target = scratch_[size_t(2 * level + (eye_outside ? 0 : 1))];
-    target.insert(target.end(), v, v + 8);
+    target.insert(target.end(), v, v + kInstanceFloats);
     ++stats.drawn;
     ++stats.per_level[size_t(level)];
   }
   instances_.clear();
   for (int l = 0; l < kDustLevels; ++l) {
     Group& g = groups_[size_t(l)];
-    g.first = instances_.size() / 8;
-    g.outside = scratch_[size_t(2 * l)].size() / 8;
-    g.near = scratch_[size_t(2 * l + 1)].size() / 8;
+    g.first = instances_.size() / kInstanceFloats;
+    g.outside = scratch_[size_t(2 * l)].size() / kInstanceFloats;
+    g.near = scratch_[size_t(2 * l + 1)].size() / kInstanceFloats;
     instances_.insert(instances_.end(), scratch_[size_t(2 * l)].begin(), scratch_[size_t(2 * l)].end());
     instances_.insert(instances_.end(), scratch_[size_t(2 * l + 1)].begin(), scratch_[size_t(2 * l + 1)].end());
   }
@@ -316,14 +334,12 @@ unsigned long long DustPass::draw_instances(const ShaderProgram& program, const 
   program.set("u_sun_color", s.sun_color);
   program.set("u_ambient", s.ambient);
   program.set("u_phase_g", s.phase_g);
+  program.set("u_octave_eccentricity", float(kOctaveEccentricity));
   program.set("u_distance", 0);
   const LevelMapping m = level_mapping(camera.width, camera.height, level);
   program.set("u_target_bounds", m.bounds);
   program.set("u_ndc_to_target", m.ndc_to_target);
-  // Point the per-instance attributes at this group's first instance.
-  for (GLuint a = 0; a < 2; ++a)
-    gl_.VertexAttribPointer(a, 4, GL_FLOAT, GL_FALSE, 8 * sizeof(float),
-                            reinterpret_cast<const void*>((first * 8 + a * 4) * sizeof(float)));
+  point_attributes(first);
   if (count_fragments) gl_.BeginQuery(GL_SAMPLES_PASSED, query_);
   gl_.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 8, GLsizei(count));
   unsigned long long samples = 0;

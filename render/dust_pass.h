@@ -74,6 +74,9 @@ class DustPass {
   // Draws level l's groups with the bound target spanning that level.
   unsigned long long draw_level(int level, const Camera& camera, const RenderSettings& settings,
                                 bool count_fragments);
+  // Points the instance attributes at instance `first` of the bound buffer.
+  void point_attributes(size_t first) const;
+  static constexpr size_t kInstanceFloats = 13;
   // Coarse targets for a frame size (made on first use, remade on a change).
   void ensure_levels(int width, int height, int top);
 

@@ -8,6 +8,8 @@
 // fragment a normalize and a cross product (see optical_depth.glsl).
 layout(location = 0) in vec4 a_center_sigma;  // centroid (m, world), sigma (m)
 layout(location = 1) in vec4 a_color_tau;     // albedo or dust colour, tau(0)
+layout(location = 2) in vec4 a_sun;           // the sun's weight per scattering order 0-3
+layout(location = 3) in float a_sky;          // the sky's weight (render/cluster_lighting.h)
 
 uniform mat4 u_view_projection;
 uniform vec3 u_eye;
@@ -24,6 +26,7 @@ uniform vec3 u_sun_direction;
 uniform vec3 u_sun_color;
 uniform vec3 u_ambient;
 uniform float u_phase_g;  // Henyey-Greenstein asymmetry
+uniform float u_octave_eccentricity;  // c: order i scatters with asymmetry c^i g
 // Where the target lies in the frame's NDC: the full-resolution target
 // spans [-1, 1]; a coarse level (dust_pass.cpp) covers a border cell more on
 // each side. gl_Position = ndc * scale + offset maps frame NDC to the
@@ -59,13 +62,20 @@ void main() {
 
   v_sigma_terms = vec2(-0.5 * LOG2E / (sigma * sigma), 1.0 / sigma);
 
-  // Radiance: albedo x (ambient + sun x 4 pi p_HG), 4 pi p = 1 when isotropic.
+  // Radiance: albedo x (ambient x sky weight + sun x sum over scattering
+  // orders of 4 pi p_HG(c^i g) x the order's weight), 4 pi p = 1 when
+  // isotropic (render/cluster_lighting.h).
   vec3 radiance = a_color_tau.rgb;
   if (u_lit != 0) {
     float g = u_phase_g;
     float cos_theta = dot(w, u_sun_direction);
-    float phase4pi = (1.0 - g * g) / pow(1.0 + g * g - 2.0 * g * cos_theta, 1.5);
-    radiance = a_color_tau.rgb * (u_ambient + u_sun_color * phase4pi);
+    float sun = 0.0;
+    for (int i = 0; i < 4; ++i) {
+      float phase4pi = (1.0 - g * g) / pow(1.0 + g * g - 2.0 * g * cos_theta, 1.5);
+      sun += phase4pi * a_sun[i];
+      g *= u_octave_eccentricity;
+    }
+    radiance = a_color_tau.rgb * (u_ambient * a_sky + u_sun_color * sun);
   }
   v_radiance_tau = vec4(radiance, tau0);
 

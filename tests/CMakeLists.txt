@@ -27,6 +27,7 @@ brownout_test(physics_tests
   physics/wall_jet_test.cpp)
 brownout_test(render_tests
   render/camera_test.cpp
+  render/cluster_lighting_test.cpp
   render/dust_pass_test.cpp
   render/image_compare_test.cpp
   render/multiresolution_dust_test.cpp

@@ -1,0 +1,78 @@
+#pragma once
+// Light reaching each dust cluster through the others (docs/model.md,
+// Rendering, step 4: lighting): the sun's and the sky's transmittance, and
+// multiple scattering by the octave approximation of Wrenninge, Kulla &
+// Lundqvist ("Oz: the great and volumetric", SIGGRAPH 2013 talk).
+//
+// Single scattering alone (albedo x (ambient + sun x phase)) leaves a thick
+// cloud lit everywhere as if it were thin: no self-shadowing, and from the
+// sun's side darker than the ground, because mineral dust scatters forward
+// (g ~ 0.7) and little comes back. Real dust has a single-scattering albedo
+// near 0.9: light scattered many times inside a thick cloud comes out in
+// every direction, so its sunlit side is bright like a cumulus and its
+// underside dark. The octave series sums scattering orders i = 0..3 as
+// single scattering with the optical depth scaled by a^i (light that has
+// scattered penetrates further), the contribution by b^i and the phase
+// function's asymmetry by c^i (each scattering blurs the direction):
+//   L = albedo [ sky sum_i w_i b^i exp(-a^i tau_up)
+//              + sun sum_i w_i b^i p(c^i g) <exp(-a^i tau_sun)> ],
+// with a = b = c = 1/2 (b <= a keeps the energy bounded). The orders past
+// the first only arise where the cloud is thick: w_0 = 1 and, for i >= 1,
+// w_i = 1 - exp(-tau_env), tau_env the optical depth of the whole line
+// through the cluster along the sun (thin dust, tau_env -> 0, stays single
+// scattering). <.> averages over the cluster along the sun's axis (3-point
+// Gauss-Hermite), so a thick cluster's sunlit half counts as well as its
+// centre. The optical depths come from a voxel grid of the clusters'
+// extinction (exact cell integrals of each Gaussian) marched towards the
+// sun and the zenith; the exact transmittance the metrics and the unlit
+// frames use does not depend on any of this.
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "physics/cluster.h"
+
+namespace brownout::render {
+
+// The octave series' constants (Wrenninge et al. 2013).
+// Orders summed: up to 10, so that a^o tau stays small for the last even
+// deep in the demo's cloud (tau ~ 10), where a series cut at 4 leaves the
+// inside black; orders 3 and up share one phase function (c^3 g < 0.07 is
+// all but isotropic) and one slot.
+inline constexpr int kScatteringOrders = 10;
+inline constexpr int kPhaseSlots = 4;
+inline constexpr double kOctaveAttenuation = 0.5;    // a
+inline constexpr double kOctaveContribution = 0.5;   // b
+inline constexpr double kOctaveEccentricity = 0.5;   // c
+
+struct ClusterLight {
+  // Sun weights w_i b^i exp(-a^i tau_sun) per scattering order, orders 3
+  // and up summed in the last slot.
+  std::array<float, kPhaseSlots> sun{1, 0, 0, 0};
+  // Sky weight: sum_i w_i b^i exp(-a^i tau_up).
+  float sky = 1;
+};
+
+struct LightingGrid {
+  int cells = 32;          // cells along the cloud's longest side (convergence: tests/render); 0: single scattering, unshadowed
+  double epsilon = 1e-3;   // clusters with tau(0) below this are left out of the grid
+};
+
+// The light at each cluster (same order as `clusters`) seen from `eye`;
+// `sun` unit, towards the sun.
+std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clusters,
+                                         const Eigen::Vector3d& sun, const Eigen::Vector3d& eye,
+                                         const LightingGrid& grid = {});
+
+// Optical depth from `from` to infinity along unit `direction` through all
+// clusters, by the grid (what light_clusters uses) and exactly (the
+// reference for its convergence test).
+double grid_optical_depth(std::span<const physics::Cluster> clusters, const Eigen::Vector3d& from,
+                          const Eigen::Vector3d& direction, const LightingGrid& grid = {});
+double exact_optical_depth(std::span<const physics::Cluster> clusters, const Eigen::Vector3d& from,
+                           const Eigen::Vector3d& direction);
+
+}  // namespace brownout::render

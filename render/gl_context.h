@@ -29,6 +29,10 @@ class GlContext {
   // GL_RENDERER and GL_VERSION of the live context, for golden sidecars.
   std::string renderer() const;
   std::string version() const;
+  // Makes this context the calling thread's current one again: a host with
+  // several renderers (the C API) switches between them. Throws SystemError
+  // when the backend refuses.
+  virtual void make_current() const = 0;
 
  protected:
   explicit GlContext(GlBackend backend) : backend_(backend) {}

@@ -69,6 +69,11 @@ class EglContext final : public GlContext {
     }
     gl_ = load_gl(&egl_proc);
   }
+  void make_current() const override {
+    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+      throw SystemError("EGL: eglMakeCurrent failed (" + egl_error_text() + ")");
+  }
+
   ~EglContext() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);

@@ -41,19 +41,27 @@ class OsmesaContext final : public GlContext {
     // The default framebuffer is never drawn to (everything goes to FBOs),
     // but OSMesa needs a buffer to make the context current.
     buffer_.assign(kBufferSide * kBufferSide, 0);
-    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kBufferSide,
-                           kBufferSide)) {
+    try {
+      make_current();
+    } catch (...) {
       OSMesaDestroyContext(context_);
-      throw SystemError("OSMesaMakeCurrent failed");
+      throw;
     }
     gl_ = load_gl(&osmesa_proc);
   }
   ~OsmesaContext() override { OSMesaDestroyContext(context_); }
 
+  void make_current() const override {
+    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kBufferSide, kBufferSide))
+      throw SystemError("OSMesaMakeCurrent failed");
+  }
+
  private:
   static constexpr int kBufferSide = 4;
   OSMesaContext context_ = nullptr;
-  std::vector<unsigned int> buffer_;
+  // The default framebuffer's memory, handed over again by each
+  // make_current (OSMesa wants it writable; nothing is drawn into it).
+  mutable std::vector<unsigned int> buffer_;
 };
 
 }  // namespace

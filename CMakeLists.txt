@@ -35,8 +35,9 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
-# The program looks for shaders/ and assets/ here unless told otherwise.
-set(BROWNOUT_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+# Install layout (bin/, lib/, include/, share/): the program and the library
+# find their data relative to it (tools/data_dirs.h).
+include(GNUInstallDirs)
 
 add_subdirectory(physics)
 add_subdirectory(render)

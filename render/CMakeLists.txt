@@ -26,6 +26,3 @@ target_include_directories(brownout_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(brownout_render
   PUBLIC brownout_physics Eigen3::Eigen
   PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::STB assimp::assimp)
-# Where the program finds shaders/ unless --shaders or BROWNOUT_SHADER_DIR say otherwise.
-target_compile_definitions(brownout_render PUBLIC
-  BROWNOUT_DEFAULT_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

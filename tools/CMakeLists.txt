@@ -7,6 +7,7 @@ add_library(brownout_io
   cli_args.cpp
   cluster_csv.cpp
   csv_table.cpp
+  data_dirs.cpp
   flight_job.cpp
   output_folder.cpp
   plot_canvas.cpp
@@ -19,7 +20,14 @@ add_library(brownout_io
 )
 target_include_directories(brownout_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(brownout_io PUBLIC brownout_render brownout_physics yaml-cpp Threads::Threads PRIVATE PkgConfig::STB)
-target_compile_definitions(brownout_io PUBLIC BROWNOUT_DEFAULT_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+# Where tools/data_dirs.cpp finds shaders/ and assets/: PREFIX/share/brownout
+# at the same place relative to the installed program (bin/) and library
+# (lib/) under any prefix, else the source tree.
+file(RELATIVE_PATH data_from_bindir "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_DATADIR}/brownout")
+file(RELATIVE_PATH data_from_libdir "/${CMAKE_INSTALL_LIBDIR}" "/${CMAKE_INSTALL_DATADIR}/brownout")
+set_source_files_properties(data_dirs.cpp PROPERTIES COMPILE_DEFINITIONS
+  "BROWNOUT_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}\";BROWNOUT_DATA_FROM_BINDIR=\"${data_from_bindir}\";BROWNOUT_DATA_FROM_LIBDIR=\"${data_from_libdir}\"")
+target_link_libraries(brownout_io PRIVATE ${CMAKE_DL_LIBS})
 
 # The command-line program, at build/brownout.
 add_executable(brownout

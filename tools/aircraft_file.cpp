@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <numbers>
 
 #include "tools/value_limits.h"
@@ -108,11 +107,6 @@ physics::AircraftSpec read_aircraft(YamlMap& m) {
     m.fail("rotors", "thrust_share values must be >= 0 and sum to 1 (sum " + format_number(sum) + ")");
   m.finish();
   return a;
-}
-
-std::filesystem::path default_assets_dir() {
-  const char* env = std::getenv("BROWNOUT_ASSET_DIR");
-  return (env && *env) ? std::filesystem::path(env) : std::filesystem::path(BROWNOUT_DEFAULT_ASSET_DIR);
 }
 
 physics::AircraftSpec load_aircraft_preset(const std::string& name,

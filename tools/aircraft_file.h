@@ -20,7 +20,4 @@ physics::AircraftSpec load_aircraft_preset(const std::string& name,
                                            const std::filesystem::path& assets_dir,
                                            const FileLoc& where, const std::string& key);
 
-// The assets folder of the source tree (or $BROWNOUT_ASSET_DIR).
-std::filesystem::path default_assets_dir();
-
 }  // namespace brownout::tools

@@ -10,6 +10,7 @@
 #include "physics/simulation.h"
 #include "physics/trajectory.h"
 #include "tools/aircraft_file.h"
+#include "tools/data_dirs.h"
 
 int main(int argc, char** argv) {
   using namespace brownout;

@@ -3,20 +3,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 
 #include "physics/error.h"
 #include "tools/briefing_overlay.h"
 #include "tools/comparison_frame.h"
+#include "tools/data_dirs.h"
 
 namespace brownout::tools {
 
 std::filesystem::path resolve_shader_dir(const std::string& requested) {
-  std::filesystem::path dir = requested;
-  if (dir.empty()) {
-    const char* env = std::getenv("BROWNOUT_SHADER_DIR");
-    dir = (env && *env) ? env : BROWNOUT_DEFAULT_SHADER_DIR;
-  }
+  const std::filesystem::path dir = requested.empty() ? default_shader_dir() : std::filesystem::path(requested);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(dir / "dust.frag", ec))
     throw InputError("shaders: " + dir.string() +

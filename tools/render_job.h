@@ -15,9 +15,9 @@
 
 namespace brownout::tools {
 
-// Where shaders are found: `requested` if given, else $BROWNOUT_SHADER_DIR,
-// else the source tree the program was built from. Throws InputError when
-// the folder has no shaders.
+// Where shaders are found: `requested` if given, else default_shader_dir()
+// ($BROWNOUT_SHADER_DIR, the installed shaders, the source tree's). Throws
+// InputError when the folder has no shaders.
 std::filesystem::path resolve_shader_dir(const std::string& requested);
 
 class RenderJob {

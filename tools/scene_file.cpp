@@ -11,6 +11,7 @@
 #include "tools/aircraft_file.h"
 #include "tools/cluster_csv.h"
 #include "tools/comparison_frame.h"
+#include "tools/data_dirs.h"
 #include "tools/trajectory_csv.h"
 #include "tools/value_limits.h"
 #include "tools/wind_table.h"

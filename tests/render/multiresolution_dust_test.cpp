@@ -13,6 +13,7 @@
 #include "render_test_support.h"
 #include "tools/aircraft_file.h"
 #include "tools/cluster_csv.h"
+#include "tools/data_dirs.h"
 #include "tools/scene.h"
 
 namespace brownout::render {

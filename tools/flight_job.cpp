@@ -6,14 +6,19 @@
 
 namespace brownout::tools {
 
-FlightJob::FlightJob(const Scene& scene) : scene_(scene) {
+physics::SimulationOptions simulation_options(const Scene& scene) {
   const FlowScene& f = *scene.flow;
   physics::SimulationOptions o = scene.dust->options;
   o.air = f.air;
   o.wind = f.wind;
   if (f.wake_given) o.wake = f.wake;
   o.external = f.external.get();
-  sim_ = std::make_unique<physics::Simulation>(f.aircraft, f.mass_kg, scene.dust->cover, o);
+  return o;
+}
+
+FlightJob::FlightJob(const Scene& scene) : scene_(scene) {
+  const FlowScene& f = *scene.flow;
+  sim_ = std::make_unique<physics::Simulation>(f.aircraft, f.mass_kg, scene.dust->cover, simulation_options(scene));
 }
 
 void FlightJob::advance_to(double t) {

@@ -10,6 +10,11 @@
 
 namespace brownout::tools {
 
+// The simulation options of a scene with flow and dust sections: the dust
+// section's, with the flow's air, wind, wake (when the scene sets it) and
+// external flow (which points into the scene).
+physics::SimulationOptions simulation_options(const Scene& scene);
+
 class FlightJob {
  public:
   static constexpr double kHostRate = 60.0;  // update calls per second, as an image generator's frame rate

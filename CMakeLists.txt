@@ -1,4 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
+# The one place the version is set: the program's --version, the C API's
+# brownout_version(), the package's version file and brownout.pc read it.
 project(brownout LANGUAGES C CXX VERSION 0.1.0)
 
 # Release by default: the renderer and the wake are hot loops.
@@ -42,6 +44,7 @@ include(GNUInstallDirs)
 add_subdirectory(physics)
 add_subdirectory(render)
 add_subdirectory(tools)
+add_subdirectory(capi)
 
 if(BROWNOUT_BENCHMARKS)
   add_subdirectory(bench)

@@ -45,3 +45,8 @@ brownout_test(tools_tests
   tools/png_write_queue_test.cpp
   tools/write_failure_test.cpp)
 add_dependencies(tools_tests brownout)
+
+# The C API through libbrownout itself: error paths, and what it hands out
+# against the C++ core.
+brownout_test(capi_tests capi/capi_test.cpp)
+target_link_libraries(capi_tests PRIVATE brownout_c)

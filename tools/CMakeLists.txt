@@ -40,6 +40,7 @@ add_executable(brownout
   metrics_plot.cpp
 )
 target_link_libraries(brownout PRIVATE brownout_io PkgConfig::STB)
+target_link_libraries(brownout PRIVATE brownout_version)  # --version (capi/)
 set_target_properties(brownout PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # Generator of the default landing-zone terrain (assets/terrain/).

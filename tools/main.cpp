@@ -5,15 +5,18 @@
 #include <cstring>
 #include <iostream>
 
+#include "brownout_version.h"
 #include "physics/error.h"
 #include "render/interrupt_cleanup.h"
 #include "tools/commands.h"
+#include "tools/data_dirs.h"
 
 namespace {
 
 const char* kHelp = R"(brownout: a physics-based helicopter brownout simulator and renderer
 
 usage: brownout COMMAND [options]     (brownout COMMAND --help for each)
+       brownout --version            the version, and where shaders and assets are read from
 
 commands:
   render SCENE --out DIR   render a scene's frames to PNG
@@ -39,6 +42,11 @@ int main(int argc, char** argv) {
     if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
       std::cout << kHelp;
       return argc < 2 ? 2 : 0;
+    }
+    if (!std::strcmp(argv[1], "--version")) {
+      std::cout << "brownout " BROWNOUT_VERSION_STRING "\nshaders: " << tools::default_shader_dir().string()
+                << "\nassets: " << tools::default_assets_dir().string() << "\n";
+      return 0;
     }
     const std::string command = argv[1];
     int code = -1;

@@ -45,6 +45,7 @@ add_subdirectory(physics)
 add_subdirectory(render)
 add_subdirectory(tools)
 add_subdirectory(capi)
+include(cmake/install.cmake)
 
 if(BROWNOUT_BENCHMARKS)
   add_subdirectory(bench)

@@ -30,5 +30,6 @@ if(BROWNOUT_SANITIZE)
   set_source_files_properties(biot_savart.cpp PROPERTIES
     COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-ffp-contract=off;-fno-sanitize=undefined")
 endif()
-target_include_directories(brownout_physics PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(brownout_physics PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/brownout>)
 target_link_libraries(brownout_physics PUBLIC Eigen3::Eigen)

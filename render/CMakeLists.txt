@@ -22,7 +22,8 @@ add_library(brownout_render
   text_renderer.cpp
   video_writer.cpp
 )
-target_include_directories(brownout_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(brownout_render PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/brownout>)
 target_link_libraries(brownout_render
   PUBLIC brownout_physics Eigen3::Eigen
   PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::STB assimp::assimp)

@@ -50,3 +50,15 @@ add_dependencies(tools_tests brownout)
 # against the C++ core.
 brownout_test(capi_tests capi/capi_test.cpp)
 target_link_libraries(capi_tests PRIVATE brownout_c)
+
+# The install: into a folder of the build tree, then only what was
+# installed (tests/install/install_test.cmake). Needs the whole build.
+add_test(NAME install.package COMMAND ${CMAKE_COMMAND}
+  -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+  -DWORK_DIR=${PROJECT_BINARY_DIR}/install-test -DVERSION=${PROJECT_VERSION}
+  -DGENERATOR=${CMAKE_GENERATOR} -DC_COMPILER=${CMAKE_C_COMPILER}
+  -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DSANITIZE=${BROWNOUT_SANITIZE}
+  -DBINDIR=${CMAKE_INSTALL_BINDIR} -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+  -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR} -DDATADIR=${CMAKE_INSTALL_DATADIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(install.package PROPERTIES TIMEOUT 300 ENVIRONMENT "LP_NUM_THREADS=2")

@@ -37,9 +37,12 @@ target_include_directories(brownout_c PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(brownout_c PRIVATE brownout_io)
-# Only the brownout_* functions are exported: the C++ inside (and that of
-# the static libraries) stays private, so it cannot clash with a host's.
-target_link_options(brownout_c PRIVATE "LINKER:--exclude-libs,ALL" "LINKER:--no-undefined")
+# Only the brownout_* functions are exported (brownout.map): the C++ inside,
+# the static libraries' and the standard library's templates, stays
+# private, so it cannot clash with a host's.
+target_link_options(brownout_c PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/brownout.map"
+  "LINKER:--exclude-libs,ALL" "LINKER:--no-undefined")
+set_target_properties(brownout_c PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/brownout.map)
 
 # The version header alone, for the program's --version.
 add_library(brownout_version INTERFACE)

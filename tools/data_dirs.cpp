@@ -20,12 +20,11 @@ std::filesystem::path loaded_from(bool* is_program) {
       dladdr(reinterpret_cast<void*>(&installed_data_dir), &info) && info.dli_fname
           ? std::filesystem::path(info.dli_fname)
           : std::filesystem::path();
-  if (module.empty() || !module.is_absolute() || std::filesystem::equivalent(module, program, ec)) {
-    *is_program = true;
-    return program;
-  }
-  *is_program = false;
-  return module;
+  // A name that no longer resolves (a relative argv[0] after a change of
+  // folder) can only be the program's.
+  *is_program = module.empty() || std::filesystem::equivalent(module, program, ec) || ec;
+  if (*is_program) return program;
+  return std::filesystem::absolute(module, ec);
 }
 
 std::filesystem::path from_environment(const char* name) {

@@ -60,6 +60,16 @@ foreach(file
   endif()
 endforeach()
 
+# The library exports the C API and nothing else (capi/brownout.map).
+find_program(NM nm REQUIRED)
+run(symbols ${NM} -D --defined-only "${prefix}/${CMAKE_INSTALL_LIBDIR}/libbrownout.so")
+string(REGEX MATCHALL "[^\n]+" symbols "${symbols}")
+foreach(line IN LISTS symbols)
+  if(NOT line MATCHES " brownout_[a-z_]+$")
+    message(FATAL_ERROR "libbrownout.so exports more than the C API: ${line}")
+  endif()
+endforeach()
+
 # 2. The installed program reads its data from the prefix and renders a
 # frame of an installed scene with it.
 set(data "${prefix}/${CMAKE_INSTALL_DATADIR}/brownout")

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -50,6 +52,41 @@ TEST(CApi, StatusNamesAndVersion) {
                "BROWNOUT_ERROR_BUFFER_TOO_SMALL");
   EXPECT_STREQ(brownout_status_name(static_cast<brownout_status>(99)), "unknown brownout_status");
   EXPECT_STREQ(brownout_version(), BROWNOUT_VERSION_STRING);
+}
+
+TEST(CApi, DataFolderOfTheBuildTreeIsTheSourceTree) {
+  const char* dir = nullptr;
+  ASSERT_EQ(brownout_data_dir(&dir), BROWNOUT_OK);
+  EXPECT_EQ(std::filesystem::path(dir), std::filesystem::path(BROWNOUT_TEST_SOURCE_DIR));
+}
+
+TEST(CApi, PresetsMakeAModelThatFlies) {
+  brownout_description d{};
+  d.aircraft_preset = "ch-47f";  // any case
+  d.ground_cover_preset = "desert_sand";
+  d.wind_speed_m_s = 5;
+  brownout_model* model = nullptr;
+  ASSERT_EQ(brownout_model_from_description(&d, &model), BROWNOUT_OK) << brownout_last_error();
+  brownout_state* state = nullptr;
+  ASSERT_EQ(brownout_state_create(model, &state), BROWNOUT_OK) << brownout_last_error();
+  const brownout_pose pose = hover_pose(20);
+  EXPECT_EQ(brownout_update(state, &pose, 20, 1.0 / 60), BROWNOUT_OK) << brownout_last_error();
+  EXPECT_EQ(brownout_state_destroy(state), BROWNOUT_OK);
+  EXPECT_EQ(brownout_model_destroy(model), BROWNOUT_OK);
+}
+
+// A renderer that cannot find its shaders is the machine's problem (an
+// installation without its data), reported, not thrown.
+TEST(CApi, MissingShadersAreASystemError) {
+  brownout_model* model = nullptr;
+  ASSERT_EQ(brownout_model_from_scene(kScene.c_str(), &model), BROWNOUT_OK);
+  ASSERT_EQ(setenv("BROWNOUT_SHADER_DIR", "/nonexistent/shaders", 1), 0);
+  brownout_renderer* renderer = nullptr;
+  EXPECT_EQ(brownout_renderer_create(model, 64, 36, nullptr, &renderer), BROWNOUT_ERROR_SYSTEM);
+  expect_message({"brownout_renderer_create", "/nonexistent/shaders", "BROWNOUT_SHADER_DIR"});
+  EXPECT_EQ(renderer, nullptr);
+  unsetenv("BROWNOUT_SHADER_DIR");
+  EXPECT_EQ(brownout_model_destroy(model), BROWNOUT_OK);
 }
 
 TEST(CApi, MissingSceneFileIsBadInput) {

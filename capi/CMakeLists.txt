@@ -41,8 +41,14 @@ target_link_libraries(brownout_c PRIVATE brownout_io)
 # the static libraries' and the standard library's templates, stays
 # private, so it cannot clash with a host's.
 target_link_options(brownout_c PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/brownout.map"
-  "LINKER:--exclude-libs,ALL" "LINKER:--no-undefined")
+  "LINKER:--exclude-libs,ALL")
 set_target_properties(brownout_c PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/brownout.map)
+# Every symbol resolved when the library is linked, not when a host loads
+# it; except under the sanitizers, whose runtime clang leaves to the
+# executable.
+if(NOT BROWNOUT_SANITIZE AND NOT BROWNOUT_FUZZ)
+  target_link_options(brownout_c PRIVATE "LINKER:--no-undefined")
+endif()
 
 # The version header alone, for the program's --version.
 add_library(brownout_version INTERFACE)

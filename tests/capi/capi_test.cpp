@@ -362,4 +362,25 @@ TEST(CApi, RenderedFrameIsTheRenderersAndRenderersDoNotInterfere) {
   EXPECT_EQ(a, expected.rgba);
 }
 
+// The EGL backend (the one Mesa >= 25.1 leaves) draws through the same
+// llvmpipe: the same frame as OSMesa, also with the two renderers in turn.
+TEST(CApi, EglRendererDrawsTheOsmesaFrame) {
+  brownout_model* model = nullptr;
+  ASSERT_EQ(brownout_model_from_scene(kScene.c_str(), &model), BROWNOUT_OK);
+  brownout_renderer* osmesa = nullptr;
+  brownout_renderer* egl = nullptr;
+  ASSERT_EQ(brownout_renderer_create(model, 64, 36, "osmesa", &osmesa), BROWNOUT_OK);
+  ASSERT_EQ(brownout_renderer_create(model, 64, 36, "egl", &egl), BROWNOUT_OK) << brownout_last_error();
+  const brownout_camera camera{{0, -40, 4}, {0, 0, 5}, 50 * M_PI / 180};
+  const brownout_pose pose = hover_pose(6);
+  std::vector<unsigned char> a(64 * 36 * 4), b(a.size());
+  ASSERT_EQ(brownout_render(egl, nullptr, &pose, &camera, b.data(), b.size()), BROWNOUT_OK)
+      << brownout_last_error();
+  ASSERT_EQ(brownout_render(osmesa, nullptr, &pose, &camera, a.data(), a.size()), BROWNOUT_OK);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(brownout_renderer_destroy(egl), BROWNOUT_OK);
+  EXPECT_EQ(brownout_renderer_destroy(osmesa), BROWNOUT_OK);
+  EXPECT_EQ(brownout_model_destroy(model), BROWNOUT_OK);
+}
+
 }  // namespace

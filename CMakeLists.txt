@@ -1,4 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
+# The one place the version is set: the program's --version, the C API's
+# brownout_version(), the package's version file and brownout.pc read it.
 project(brownout LANGUAGES C CXX VERSION 0.1.0)
 
 # Release by default: the renderer and the wake are hot loops.
@@ -35,12 +37,15 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
-# The program looks for shaders/ and assets/ here unless told otherwise.
-set(BROWNOUT_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+# Install layout (bin/, lib/, include/, share/): the program and the library
+# find their data relative to it (tools/data_dirs.h).
+include(GNUInstallDirs)
 
 add_subdirectory(physics)
 add_subdirectory(render)
 add_subdirectory(tools)
+add_subdirectory(capi)
+include(cmake/install.cmake)
 
 if(BROWNOUT_BENCHMARKS)
   add_subdirectory(bench)

@@ -4,6 +4,7 @@ add_library(brownout_physics
   obscuration.cpp
   free_wake.cpp
   ground_cover.cpp
+  ground_cover_map.cpp
   cluster_transport.cpp
   entrainment.cpp
   simulation.cpp

@@ -1,34 +1,12 @@
 #include "physics/entrainment.h"
 
 #include <cmath>
+#include <numeric>
 
 namespace brownout::physics {
 
-bool CoverRegion::contains(const Eigen::Vector2d& p) const {
-  switch (kind) {
-    case Kind::kEverywhere:
-      return true;
-    case Kind::kCircle:
-      return (p - centre).norm() <= radius;
-    case Kind::kPolygon: {
-      // Even-odd rule.
-      bool inside = false;
-      for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-        const Eigen::Vector2d& a = polygon[i];
-        const Eigen::Vector2d& b = polygon[j];
-        if ((a.y() > p.y()) != (b.y() > p.y()) &&
-            p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
-          inside = !inside;
-      }
-      return inside;
-    }
-  }
-  return false;
-}
-
-GroundCells::GroundCells(double cell_size, double loading, std::vector<double> fractions,
-                         CoverRegion region)
-    : size_(cell_size), loading_(loading), fractions_(std::move(fractions)), region_(std::move(region)) {}
+GroundCells::GroundCells(double cell_size, const GroundCoverMap* map)
+    : size_(cell_size), map_(map), initial_(map->covers().size(), 0.0) {}
 
 std::int64_t GroundCells::key(const Eigen::Vector2d& p) const {
   const std::int64_t i = std::int64_t(std::floor(p.x() / size_));
@@ -42,11 +20,17 @@ Eigen::Vector2d GroundCells::centre_of(const Eigen::Vector2d& p) const {
 
 GroundCell& GroundCells::at(const Eigen::Vector2d& p) {
   auto [it, created] = cells_.try_emplace(key(p));
-  if (created && region_.contains(centre_of(p))) {
-    // Loose material only inside the cover's region, split by size.
-    for (size_t b = 0; b < fractions_.size(); ++b) {
-      it->second.mass[b] = loading_ * cell_area() * fractions_[b];
-      initial_ += it->second.mass[b];
+  if (created) {
+    // The cover under the cell's centre, its loose material split by size.
+    GroundCell& cell = it->second;
+    cell.cover = map_->cover_at(centre_of(p));
+    if (cell.cover != GroundCoverMap::kBare) {
+      const GroundCover& c = map_->covers()[size_t(cell.cover)];
+      const std::vector<SizeBin> bins = c.bins();
+      for (size_t b = 0; b < bins.size(); ++b) {
+        cell.mass[b] = c.surface_loading * cell_area() * bins[b].fraction;
+        initial_[size_t(cell.cover)] += cell.mass[b];
+      }
     }
   }
   return it->second;
@@ -64,18 +48,32 @@ std::vector<Eigen::Vector2d> GroundCells::centres_near(const Eigen::Vector2d& p,
   return out;
 }
 
-double GroundCells::ground_mass() const {
-  double m = 0;
+double GroundCells::initial_mass() const { return std::accumulate(initial_.begin(), initial_.end(), 0.0); }
+
+std::vector<double> GroundCells::ground_mass_by_cover() const {
+  std::vector<double> m(initial_.size(), 0.0);
   for (const auto& [k, c] : cells_)
-    for (double v : c.mass) m += v;
+    if (c.cover != GroundCoverMap::kBare)
+      for (double v : c.mass) m[size_t(c.cover)] += v;
   return m;
 }
 
-double GroundCells::pending_mass() const {
-  double m = 0;
+std::vector<double> GroundCells::pending_mass_by_cover() const {
+  std::vector<double> m(initial_.size(), 0.0);
   for (const auto& [k, c] : cells_)
-    for (double v : c.pending) m += v;
+    if (c.cover != GroundCoverMap::kBare)
+      for (double v : c.pending) m[size_t(c.cover)] += v;
   return m;
+}
+
+double GroundCells::ground_mass() const {
+  const std::vector<double> m = ground_mass_by_cover();
+  return std::accumulate(m.begin(), m.end(), 0.0);
+}
+
+double GroundCells::pending_mass() const {
+  const std::vector<double> m = pending_mass_by_cover();
+  return std::accumulate(m.begin(), m.end(), 0.0);
 }
 
 }  // namespace brownout::physics

@@ -1,8 +1,9 @@
 #pragma once
-// Entrainment: a fixed world grid of ground cells, each with a finite
-// loading of loose material, lifted where the threshold criterion passes
-// (docs/model.md, Entrainment). Cells are created the first time the aircraft
-// comes near them, so the ground is unbounded and its initial mass is known.
+// Entrainment: a fixed world grid of ground cells, each holding the cover
+// under its centre and a finite loading of that cover's loose material, per
+// size bin, lifted where the threshold criterion passes (docs/model.md,
+// Entrainment). Cells are created the first time the aircraft comes near
+// them, so the ground is unbounded and its initial mass is known.
 
 #include <cstdint>
 #include <unordered_map>
@@ -11,31 +12,25 @@
 #include <Eigen/Dense>
 
 #include "physics/ground_cover.h"
+#include "physics/ground_cover_map.h"
 
 namespace brownout::physics {
-
-// Where the cover lies: everywhere, inside a circle, or inside a polygon.
-struct CoverRegion {
-  enum class Kind { kEverywhere, kCircle, kPolygon } kind = Kind::kEverywhere;
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // circle centre, m
-  double radius = 0.0;                               // circle radius, m
-  std::vector<Eigen::Vector2d> polygon;              // vertices, m
-  bool contains(const Eigen::Vector2d& p) const;
-};
 
 // Up to this many particle sizes per cover.
 inline constexpr int kMaxSizeBins = 8;
 
 struct GroundCell {
-  double mass[kMaxSizeBins] = {};     // loose material left, per size bin, kg
+  int cover = GroundCoverMap::kBare;  // index into the map's covers, or bare
+  double mass[kMaxSizeBins] = {};     // loose material left, per size bin of its cover, kg
   double pending[kMaxSizeBins] = {};  // lifted, not yet released as a cluster, kg
   double since_emit = 0.0;            // s since this cell last released its clusters
 };
 
 class GroundCells {
  public:
-  // `fractions`: each size bin's share of `loading` (kg/m^2).
-  GroundCells(double cell_size, double loading, std::vector<double> fractions, CoverRegion region);
+  // `map` (not owned, outliving the cells) says which cover each cell holds;
+  // a cell starts with its cover's surface loading, split by size bin.
+  GroundCells(double cell_size, const GroundCoverMap* map);
 
   // The cell containing p (created, with its initial loading, on first use).
   GroundCell& at(const Eigen::Vector2d& p);
@@ -45,17 +40,20 @@ class GroundCells {
   // Every cell centre within `radius` of p (creating them).
   std::vector<Eigen::Vector2d> centres_near(const Eigen::Vector2d& p, double radius) const;
 
-  double initial_mass() const { return initial_; }  // of every cell created so far, kg
-  double ground_mass() const;                        // left on the ground, kg
-  double pending_mass() const;                       // lifted, waiting to be released, kg
+  double initial_mass() const;  // of every cell created so far, kg
+  double ground_mass() const;   // left on the ground, kg
+  double pending_mass() const;  // lifted, waiting to be released, kg
+  // The same per cover of the map (its index), kg.
+  const std::vector<double>& initial_mass_by_cover() const { return initial_; }
+  std::vector<double> ground_mass_by_cover() const;
+  std::vector<double> pending_mass_by_cover() const;
 
  private:
   std::int64_t key(const Eigen::Vector2d& p) const;
-  double size_, loading_;
-  std::vector<double> fractions_;
-  CoverRegion region_;
+  double size_;
+  const GroundCoverMap* map_;
   std::unordered_map<std::int64_t, GroundCell> cells_;
-  double initial_ = 0.0;
+  std::vector<double> initial_;  // per cover, kg
 };
 
 }  // namespace brownout::physics

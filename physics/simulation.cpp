@@ -17,43 +17,50 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
-Simulation::Simulation(AircraftSpec aircraft, double mass_kg, GroundCover cover,
+Simulation::Simulation(AircraftSpec aircraft, double mass_kg, GroundCoverMap covers,
                        SimulationOptions options)
     : aircraft_(std::move(aircraft)),
-      cover_(std::move(cover)),
+      covers_(std::move(covers)),
       options_(std::move(options)),
-      cells_(1.0, 0.0, {}, {}) {
+      cells_(1.0, &covers_) {
   require(!aircraft_.rotors.empty(), "aircraft: no rotors");
   require(mass_kg > 0 && std::isfinite(mass_kg), "mass must be > 0 kg");
-  require(cover_.diameter > 0, "ground cover diameter must be > 0");
-  {
-    const std::vector<SizeBin> bins = cover_.bins();
-    require(bins.size() <= size_t(kMaxSizeBins), "ground cover: at most 8 size bins");
+  for (const GroundCover& cover : covers_.covers()) {
+    const std::string name = "ground cover " + cover.name + ": ";
+    require(cover.diameter > 0, name + "diameter must be > 0");
+    const std::vector<SizeBin> bins = cover.bins();
+    require(bins.size() <= size_t(kMaxSizeBins), name + "at most 8 size bins");
     double sum = 0;
     for (const SizeBin& b : bins) {
-      require(b.diameter > 0 && b.fraction >= 0, "ground cover size bins: diameter > 0, fraction >= 0");
+      require(b.diameter > 0 && b.fraction >= 0, name + "size bins: diameter > 0, fraction >= 0");
       sum += b.fraction;
     }
-    require(std::abs(sum - 1.0) < 1e-6, "ground cover size bin fractions must sum to 1");
+    require(std::abs(sum - 1.0) < 1e-6, name + "size bin fractions must sum to 1");
+    require(cover.particle_density > 0, name + "particle density must be > 0");
+    require(cover.friction > 0, name + "friction coefficient must be > 0");
+    require(cover.surface_loading >= 0, name + "surface loading must be >= 0");
+    require(cover.roughness > 0 && cover.displacement_height > 0,
+            name + "roughness and displacement height must be > 0");
   }
-  require(cover_.particle_density > 0, "ground cover particle density must be > 0");
-  require(cover_.friction > 0, "ground cover friction coefficient must be > 0");
-  require(cover_.surface_loading >= 0, "ground cover surface loading must be >= 0");
-  require(cover_.roughness > 0 && cover_.displacement_height > 0,
-          "ground cover roughness and displacement height must be > 0");
   require(options_.cluster_budget >= 1 && options_.cluster_budget <= 10'000'000,
           "cluster budget must be 1 to 10,000,000 (about 100 bytes each)");
   reference_radius_ = aircraft_.rotors[0].radius;
   for (const auto& r : aircraft_.rotors) reference_radius_ = std::max(reference_radius_, r.radius);
   const double cell = options_.cell_size > 0 ? options_.cell_size : 0.5 * reference_radius_;
-  std::vector<double> fractions;
-  for (const SizeBin& b : cover_.bins()) {
-    fractions.push_back(b.fraction);
-    const double vt = terminal_speed(b.diameter, cover_.particle_density, options_.air);
-    bins_.push_back({b.diameter, vt, response_time(b.diameter, cover_.particle_density, vt, options_.air),
-                     cover_.with_diameter(b.diameter)});
+  // Each cover's sizes settle and respond at their own speeds.
+  for (size_t c = 0; c < covers_.covers().size(); ++c) {
+    const GroundCover& cover = covers_.covers()[c];
+    first_bin_.push_back(bins_.size());
+    for (const SizeBin& b : cover.bins()) {
+      const double vt = terminal_speed(b.diameter, cover.particle_density, options_.air);
+      bins_.push_back({int(c), b.diameter, vt,
+                       response_time(b.diameter, cover.particle_density, vt, options_.air),
+                       cover.with_diameter(b.diameter)});
+    }
   }
-  cells_ = GroundCells(cell, cover_.surface_loading, fractions, options_.region);
+  deposited_.assign(covers_.covers().size(), 0.0);
+  removed_.assign(covers_.covers().size(), 0.0);
+  cells_ = GroundCells(cell, &covers_);
   wake_ = std::make_unique<FreeWake>(aircraft_, mass_kg, options_.air, options_.wake, options_.wind,
                                      options_.external);
   // The flow grid covers the lifting region and a margin.
@@ -113,18 +120,23 @@ void Simulation::update(const AircraftState& next, double hat, double dt) {
 void Simulation::entrain(double dt) {
   const double ground_z = wake_->ground_height();
   const Eigen::Vector2d hub = wake_->hub(0).head<2>();
-  const double h = cover_.displacement_height;
   for (const Eigen::Vector2d& c : cells_.centres_near(hub, options_.active_radius * reference_radius_)) {
     GroundCell& cell = cells_.at(c);
+    if (cell.cover == GroundCoverMap::kBare) continue;
+    const GroundCover& cover = covers_.covers()[size_t(cell.cover)];
+    const size_t first = first_bin_[size_t(cell.cover)];
+    const size_t count = cover.bins().size();
     cell.since_emit += dt;
-    // U at the displacement height, u* by the log law, the flux law per size.
+    // U at the cell's cover's displacement height, u* by the log law over
+    // its roughness, the flux law per size.
+    const double h = cover.displacement_height;
     const Eigen::Vector3d p(c.x(), c.y(), ground_z + h);
     const double u = air_velocity(p).head<2>().norm();
-    const double u_star = friction_velocity(u, h, cover_.roughness);
+    const double u_star = friction_velocity(u, h, cover.roughness);
     bool any_pending = false;
-    for (size_t b = 0; b < bins_.size(); ++b) {
+    for (size_t b = 0; b < count; ++b) {
       if (cell.mass[b] > 0) {
-        const double flux = vertical_dust_flux(bins_[b].cover, options_.air, u_star);
+        const double flux = vertical_dust_flux(bins_[first + b].at_size, options_.air, u_star);
         const double lifted = std::min(cell.mass[b], flux * cells_.cell_area() * dt);
         cell.mass[b] -= lifted;
         cell.pending[b] += lifted;
@@ -134,12 +146,12 @@ void Simulation::entrain(double dt) {
     // Release what was lifted as one cluster per size now and then (a
     // cluster per cell per step would exhaust any budget).
     if (!any_pending || cell.since_emit < options_.emission_interval) continue;
-    for (size_t b = 0; b < bins_.size(); ++b) {
+    for (size_t b = 0; b < count; ++b) {
       if (!(cell.pending[b] > 0)) continue;
       DustCluster d;
-      d.diameter = bins_[b].diameter;
-      d.density = cover_.particle_density;
-      d.bin = int(b);
+      d.diameter = bins_[first + b].diameter;
+      d.density = cover.particle_density;
+      d.bin = int(first + b);
       d.mass = cell.pending[b];
       d.sigma = 0.5 * cells_.cell_size();
       d.position = {c.x(), c.y(), ground_z + std::max(h, 0.5 * d.sigma)};
@@ -151,7 +163,7 @@ void Simulation::entrain(double dt) {
               return (a.position.head<2>() - hub).squaredNorm() <
                      (o.position.head<2>() - hub).squaredNorm();
             });
-        removed_ += far->mass;
+        remove_cluster_mass(*far);
         *far = dust_.back();
         dust_.pop_back();
       }
@@ -175,7 +187,7 @@ void Simulation::transport(double dt) {
     if (d.sigma < options_.max_sigma) diffuse_cluster(d, k, dt);
     // A centroid that reaches the ground deposits: none is ever below it.
     if (d.position.z() <= ground_z) {
-      deposited_ += d.mass;
+      deposited_[size_t(source_cover(d))] += d.mass;
       dust_[i] = dust_.back();
       dust_.pop_back();
       continue;
@@ -189,7 +201,7 @@ void Simulation::recycle() {
   const double r2 = std::pow(options_.recycle_radius * reference_radius_, 2);
   for (size_t i = 0; i < dust_.size();) {
     if ((dust_[i].position.head<2>() - hub).squaredNorm() > r2) {
-      removed_ += dust_[i].mass;
+      remove_cluster_mass(dust_[i]);
       dust_[i] = dust_.back();
       dust_.pop_back();
       continue;
@@ -198,15 +210,38 @@ void Simulation::recycle() {
   }
 }
 
+std::vector<MassBudget> Simulation::mass_budget_by_cover() const {
+  const size_t n = covers_.covers().size();
+  std::vector<MassBudget> out(n);
+  const std::vector<double> ground = cells_.ground_mass_by_cover();
+  const std::vector<double> pending = cells_.pending_mass_by_cover();
+  const std::vector<double> airborne = airborne_mass_by_cover();
+  for (size_t c = 0; c < n; ++c) {
+    out[c].initial = cells_.initial_mass_by_cover()[c];
+    out[c].ground = ground[c];
+    out[c].airborne = pending[c] + airborne[c];
+    out[c].deposited = deposited_[c];
+    out[c].removed = removed_[c];
+  }
+  return out;
+}
+
 MassBudget Simulation::mass_budget() const {
-  MassBudget b;
-  b.initial = cells_.initial_mass();
-  b.ground = cells_.ground_mass();
-  b.airborne = cells_.pending_mass();
-  for (const DustCluster& d : dust_) b.airborne += d.mass;
-  b.deposited = deposited_;
-  b.removed = removed_;
-  return b;
+  MassBudget total;
+  for (const MassBudget& b : mass_budget_by_cover()) {
+    total.initial += b.initial;
+    total.ground += b.ground;
+    total.airborne += b.airborne;
+    total.deposited += b.deposited;
+    total.removed += b.removed;
+  }
+  return total;
+}
+
+std::vector<double> Simulation::airborne_mass_by_cover() const {
+  std::vector<double> m(covers_.covers().size(), 0.0);
+  for (const DustCluster& d : dust_) m[size_t(source_cover(d))] += d.mass;
+  return m;
 }
 
 VisibilityMetrics Simulation::metrics(const Eigen::Vector3d& eye_body,
@@ -247,7 +282,7 @@ std::vector<Cluster> Simulation::render_clusters() const {
     c.sigma = d.sigma;
     c.count = d.count();
     c.diameter = d.diameter;
-    c.color = cover_.albedo;
+    c.color = covers_.covers()[size_t(source_cover(d))].albedo;
     out.push_back(c);
   }
   return out;

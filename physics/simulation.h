@@ -24,6 +24,7 @@
 #include "physics/entrainment.h"
 #include "physics/free_wake.h"
 #include "physics/ground_cover.h"
+#include "physics/ground_cover_map.h"
 #include "physics/velocity_grid.h"
 #include "physics/visibility.h"
 
@@ -34,7 +35,6 @@ struct SimulationOptions {
   Wind wind;
   WakeOptions wake;                        // the wake's own defaults
   const ExternalFlow* external = nullptr;  // not owned
-  CoverRegion region;                      // where the ground cover lies
   size_t cluster_budget = 20000;           // clusters at most
   double cell_size = 0.0;                  // ground cell side, m; 0: R / 2
   double active_radius = 5.0;              // cells within this many R of the hub can lift
@@ -63,7 +63,8 @@ struct StageTimes {
   double transport = 0;  // clusters: drag, diffusion, deposition, recycling
 };
 
-// Airborne + ground + deposited + removed = initial, at every step.
+// Airborne + ground + deposited + removed = initial, at every step, in all
+// and for each cover.
 struct MassBudget {
   double initial = 0;    // loose material in every ground cell created, kg
   double ground = 0;     // still on the ground, kg
@@ -75,8 +76,14 @@ struct MassBudget {
 class Simulation {
  public:
   // init. Throws std::invalid_argument for non-physical inputs (the message
-  // names the value).
-  Simulation(AircraftSpec aircraft, double mass_kg, GroundCover cover, SimulationOptions options);
+  // names the value and the cover).
+  Simulation(AircraftSpec aircraft, double mass_kg, GroundCoverMap covers, SimulationOptions options);
+  // One cover everywhere.
+  Simulation(AircraftSpec aircraft, double mass_kg, GroundCover cover, SimulationOptions options)
+      : Simulation(std::move(aircraft), mass_kg, GroundCoverMap(std::move(cover)), std::move(options)) {}
+  // The ground cells point at the cover map held here: not copied or moved.
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
 
   // update: the aircraft state at the end of this frame, its height above
   // terrain, and the frame's duration dt (> 0, s).
@@ -84,17 +91,25 @@ class Simulation {
 
   // clusters: what to draw this frame.
   std::vector<ClusterView> clusters() const;
-  // The same as the renderer's clusters (with the cover's albedo).
+  // The same as the renderer's clusters (each with its source cover's albedo).
   std::vector<Cluster> render_clusters() const;
 
   MassBudget mass_budget() const;
+  // Per cover of the map (its index in covers().covers()).
+  std::vector<MassBudget> mass_budget_by_cover() const;
+  // Mass in the clusters by the cover each was lifted from, kg (sums to
+  // VisibilityMetrics::airborne_mass).
+  std::vector<double> airborne_mass_by_cover() const;
+  // The cover a cluster was lifted from (index into covers().covers()).
+  int source_cover(const DustCluster& d) const { return bins_[size_t(d.bin)].cover; }
   const StageTimes& stage_times() const { return times_; }
   // Visibility from the pilot's eye (body-frame offset) towards the landing
   // point, and the cloud's size.
   VisibilityMetrics metrics(const Eigen::Vector3d& eye_body, const Eigen::Vector3d& landing_point) const;
   double time() const { return time_; }
   const FreeWake& wake() const { return *wake_; }
-  const GroundCover& cover() const { return cover_; }
+  const GroundCoverMap& covers() const { return covers_; }
+  const GroundCells& ground() const { return cells_; }
   const std::vector<DustCluster>& dust() const { return dust_; }
   const VelocityGrid& flow_grid() const { return grid_; }
   const VelocityGridSpec& flow_grid_spec() const { return grid_spec_; }
@@ -107,7 +122,7 @@ class Simulation {
   Eigen::Vector3d air_velocity(const Eigen::Vector3d& p) const;
 
   AircraftSpec aircraft_;
-  GroundCover cover_;
+  GroundCoverMap covers_;
   SimulationOptions options_;
   std::unique_ptr<FreeWake> wake_;
   GroundCells cells_;
@@ -117,12 +132,17 @@ class Simulation {
   AircraftState state_;
   bool started_ = false;
   double time_ = 0, since_grid_ = 1e9;
+  // Every size bin of every cover, in cover order; a cluster's `bin` indexes
+  // here, so it keeps its size, density and colour whatever cover it flies over.
   struct Bin {
+    int cover;  // index into covers_
     double diameter, terminal, tau;
-    GroundCover cover;  // the cover at this size, for its threshold and flux
+    GroundCover at_size;  // the cover at this size, for its threshold and flux
   };
   std::vector<Bin> bins_;
-  double deposited_ = 0, removed_ = 0;
+  std::vector<size_t> first_bin_;  // per cover, its first entry in bins_
+  std::vector<double> deposited_, removed_;  // per cover, kg
+  void remove_cluster_mass(const DustCluster& d) { removed_[size_t(source_cover(d))] += d.mass; }
   double reference_radius_ = 1;
   StageTimes times_;
 };

@@ -56,12 +56,12 @@ TerrainRaycast::TerrainRaycast(std::span<const Eigen::Vector3f> positions,
   }
 }
 
-std::optional<double> TerrainRaycast::cast(double x, double y, double top) const {
+std::optional<TerrainRaycast::Hit> TerrainRaycast::cast(double x, double y, double top) const {
   if (!(x >= lo_.x() && x <= hi_.x() && y >= lo_.y() && y <= hi_.y())) return std::nullopt;
   const int cx = std::clamp(int((x - lo_.x()) / cell_), 0, nx_ - 1);
   const int cy = std::clamp(int((y - lo_.y()) / cell_), 0, ny_ - 1);
   const size_t c = size_t(cy) * nx_ + cx;
-  std::optional<double> best;
+  std::optional<Hit> best;
   for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
     const Eigen::Vector3d *v = &tri_[3 * size_t(items_[k])];
     // Barycentric coordinates of (x, y) in the triangle's projection; a
@@ -74,17 +74,24 @@ std::optional<double> TerrainRaycast::cast(double x, double y, double top) const
     constexpr double kEdge = -1e-9;
     if (l0 < kEdge || l1 < kEdge || l2 < kEdge) continue;
     const double z = l0 * v[0].z() + l1 * v[1].z() + l2 * v[2].z();
-    if (z <= top && (!best || z > *best)) best = z;
+    if (z <= top && (!best || z > best->z)) best = Hit{z, size_t(items_[k])};
   }
   return best;
 }
 
 std::optional<double> TerrainRaycast::height_below(const Eigen::Vector3d& from) const {
-  return cast(from.x(), from.y(), from.z());
+  const std::optional<Hit> hit = cast(from.x(), from.y(), from.z());
+  return hit ? std::optional<double>(hit->z) : std::nullopt;
 }
 
 std::optional<double> TerrainRaycast::height_at(double x, double y) const {
-  return cast(x, y, std::numeric_limits<double>::infinity());
+  const std::optional<Hit> hit = cast(x, y, std::numeric_limits<double>::infinity());
+  return hit ? std::optional<double>(hit->z) : std::nullopt;
+}
+
+std::optional<size_t> TerrainRaycast::triangle_at(double x, double y) const {
+  const std::optional<Hit> hit = cast(x, y, std::numeric_limits<double>::infinity());
+  return hit ? std::optional<size_t>(hit->triangle) : std::nullopt;
 }
 
 }  // namespace brownout::physics

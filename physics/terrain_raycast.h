@@ -26,12 +26,21 @@ class TerrainRaycast {
   std::optional<double> height_below(const Eigen::Vector3d& from) const;
   // Height z of the highest surface at (x, y); none off the mesh.
   std::optional<double> height_at(double x, double y) const;
+  // The triangle (its number in the index list, 0-based) whose surface is
+  // highest at (x, y); none off the mesh. Where two triangles share the
+  // edge the point lies on, one of them.
+  std::optional<size_t> triangle_at(double x, double y) const;
+  size_t triangle_count() const { return tri_.size() / 3; }
   // x, y extent of the mesh.
   Eigen::Vector2d min_xy() const { return lo_; }
   Eigen::Vector2d max_xy() const { return hi_; }
 
  private:
-  std::optional<double> cast(double x, double y, double top) const;
+  struct Hit {
+    double z;
+    size_t triangle;
+  };
+  std::optional<Hit> cast(double x, double y, double top) const;
 
   std::vector<Eigen::Vector3d> tri_;      // 3 vertices per triangle
   Eigen::Vector2d lo_, hi_;

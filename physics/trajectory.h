@@ -46,6 +46,12 @@ class Trajectory {
   double start() const { return keys_.front().t; }
   double end() const { return keys_.back().t; }
   const std::vector<Keyframe>& keyframes() const { return keys_; }
+  // The same flight moved by `offset` (world, m): timing and attitude unchanged.
+  Trajectory shifted(const Eigen::Vector3d& offset) const {
+    Trajectory moved = *this;
+    for (Keyframe& k : moved.keys_) k.position += offset;
+    return moved;
+  }
 
  private:
   struct Kinematics {

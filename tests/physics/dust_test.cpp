@@ -291,7 +291,11 @@ TEST(Entrainment, CoverRegionsHoldMaterialOnlyInside) {
   EXPECT_TRUE(circle.contains({6, 6}));
   EXPECT_FALSE(circle.contains({0, 0}));
   // Cells outside the region start empty; the initial mass counts only inside.
-  GroundCells cells(2.0, 4.0, {0.25, 0.75}, polygon);
+  GroundCover cover;
+  cover.surface_loading = 4.0;
+  cover.size_bins = {{10e-6, 0.25}, {20e-6, 0.75}};
+  const GroundCoverMap map(cover, polygon);
+  GroundCells cells(2.0, &map);
   EXPECT_DOUBLE_EQ(cells.at({1, 1}).mass[0], 4.0);
   EXPECT_DOUBLE_EQ(cells.at({1, 1}).mass[1], 12.0);
   EXPECT_DOUBLE_EQ(cells.at({30, 30}).mass[0] + cells.at({30, 30}).mass[1], 0.0);

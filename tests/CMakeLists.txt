@@ -20,6 +20,7 @@ brownout_test(physics_tests
   physics/attitude_test.cpp
   physics/biot_savart_test.cpp
   physics/dust_test.cpp
+  physics/ground_cover_map_test.cpp
   physics/free_wake_test.cpp
   physics/obscuration_test.cpp
   physics/outwash_test.cpp

@@ -20,7 +20,8 @@ struct Image {
 // y-up: flip before writing).
 Image image_from_gl_rows(int width, int height, const std::vector<std::uint8_t>& bottom_up);
 
-// Reads a PNG; throws InputError naming the file when it cannot.
-Image read_png(const std::filesystem::path& path);
+// Reads a PNG; throws InputError naming the file when it cannot, or when it
+// holds more than `max_pixels` pixels (0: no cap; checked before decoding).
+Image read_png(const std::filesystem::path& path, long long max_pixels = 0);
 
 }  // namespace brownout::render

@@ -31,7 +31,7 @@ Image image_from_gl_rows(int width, int height, const std::vector<std::uint8_t>&
   return image;
 }
 
-Image read_png(const std::filesystem::path& path) {
+Image read_png(const std::filesystem::path& path, long long max_pixels) {
   if (const std::string why = unreadable_reason(path); !why.empty())
     throw InputError({path.string(), 0}, "", why == "not a regular file" ? "not a readable image file" : why);
   // stb decodes many formats: a PNG is what is asked for, by its signature.
@@ -45,6 +45,9 @@ Image read_png(const std::filesystem::path& path) {
       throw InputError({path.string(), 0}, "", "not a PNG file (no PNG signature)");
   }
   int w = 0, h = 0, n = 0;
+  if (max_pixels > 0 && stbi_info(path.c_str(), &w, &h, &n) && (long long)w * h > max_pixels)
+    throw InputError({path.string(), 0}, "", "image of " + std::to_string(w) + "x" + std::to_string(h) +
+                                                 " pixels; at most " + std::to_string(max_pixels) + " are read");
   unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 4);
   if (data == nullptr)
     throw InputError({path.string(), 0}, "", std::string("cannot decode PNG (") +

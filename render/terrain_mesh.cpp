@@ -71,13 +71,29 @@ TerrainMesh load_terrain_mesh(const std::filesystem::path& path, const TerrainLo
     if (!(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
     // Colour: vertex colours, else the material's diffuse, else the default.
     Eigen::Vector3f material_color = options.default_color;
+    bool colored = am->mColors[0] != nullptr;
+    std::string material_name;
     if (scene->mMaterials && am->mMaterialIndex < scene->mNumMaterials) {
+      const aiMaterial* material = scene->mMaterials[am->mMaterialIndex];
       aiColor4D diffuse;
-      if (scene->mMaterials[am->mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) ==
-              AI_SUCCESS &&
+      if (material->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) == AI_SUCCESS &&
           !(diffuse.r == 0 && diffuse.g == 0 && diffuse.b == 0) &&
-          !(diffuse.r == 1 && diffuse.g == 1 && diffuse.b == 1))  // assimp's "no colour" default
+          !(diffuse.r == 1 && diffuse.g == 1 && diffuse.b == 1)) {  // assimp's "no colour" default
         material_color = {diffuse.r, diffuse.g, diffuse.b};
+        // assimp's OBJ reader gives a material without Kd 0.6 grey: drawn
+        // as such, but not a colour of the file's own.
+        colored = colored || !(diffuse.r == 0.6f && diffuse.g == 0.6f && diffuse.b == 0.6f);
+      }
+      material_name = material->GetName().C_Str();
+    }
+    // Materials by name, each once (a format may split one over several meshes).
+    const auto named = std::find(mesh.material_names.begin(), mesh.material_names.end(), material_name);
+    const int material = int(named - mesh.material_names.begin());
+    if (named == mesh.material_names.end()) {
+      mesh.material_names.push_back(material_name);
+      mesh.material_colored.push_back(colored);
+    } else {
+      mesh.material_colored[size_t(material)] = mesh.material_colored[size_t(material)] && colored;
     }
     const auto base = std::uint32_t(mesh.positions.size());
     for (unsigned v = 0; v < am->mNumVertices; ++v) {
@@ -104,6 +120,7 @@ TerrainMesh load_terrain_mesh(const std::filesystem::path& path, const TerrainLo
       const aiFace& face = am->mFaces[f];
       if (face.mNumIndices != 3) continue;
       for (int k = 0; k < 3; ++k) mesh.indices.push_back(base + face.mIndices[k]);
+      mesh.triangle_material.push_back(material);
     }
   }
   if (mesh.triangle_count() == 0) throw InputError(loc, "", "mesh has no triangles");
@@ -119,6 +136,12 @@ TerrainMesh load_terrain_mesh(const std::filesystem::path& path, const TerrainLo
     throw InputError(loc, "", "all " + std::to_string(mesh.triangle_count()) +
                                   " triangles are degenerate (no area)");
   return mesh;
+}
+
+void TerrainMesh::paint_material(int m, const Eigen::Vector3f& color) {
+  for (size_t t = 0; t < triangle_count(); ++t)
+    if (triangle_material[t] == m)
+      for (int k = 0; k < 3; ++k) colors[indices[3 * t + k]] = color;
 }
 
 }  // namespace brownout::render

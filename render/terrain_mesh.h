@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -29,8 +30,18 @@ struct TerrainMesh {
   std::vector<Eigen::Vector3f> normals;    // unit
   std::vector<Eigen::Vector3f> colors;     // linear albedo 0..1
   std::vector<std::uint32_t> indices;      // triangles
+  // The file's materials by name (OBJ usemtl, glTF materials, PLY material
+  // elements with a face material_index; assimp's own name where the file
+  // gives none), each once, and the material of every triangle.
+  std::vector<std::string> material_names;
+  std::vector<int> triangle_material;      // index into material_names, one per triangle
+  // Per material: whether the file gave it a colour (vertex colours or a
+  // diffuse colour); without one its vertices carry the default colour.
+  std::vector<bool> material_colored;
 
   size_t triangle_count() const { return indices.size() / 3; }
+  // Sets the colour of every vertex of the triangles of material m.
+  void paint_material(int m, const Eigen::Vector3f& color);
 };
 
 struct TerrainLoadOptions {

@@ -8,6 +8,7 @@ add_library(brownout_io
   cluster_csv.cpp
   csv_table.cpp
   flight_job.cpp
+  ground_cover_file.cpp
   output_folder.cpp
   plot_canvas.cpp
   png_write_queue.cpp

@@ -13,7 +13,7 @@ FlightJob::FlightJob(const Scene& scene) : scene_(scene) {
   o.wind = f.wind;
   if (f.wake_given) o.wake = f.wake;
   o.external = f.external.get();
-  sim_ = std::make_unique<physics::Simulation>(f.aircraft, f.mass_kg, scene.dust->cover, o);
+  sim_ = std::make_unique<physics::Simulation>(f.aircraft, f.mass_kg, scene.dust->covers, o);
 }
 
 void FlightJob::advance_to(double t) {

@@ -65,7 +65,9 @@ struct FlowScene {
 
 // The dust part: ground cover and the simulation's settings.
 struct DustScene {
-  physics::GroundCover cover;
+  // Which cover lies where: one everywhere or in a region, or per terrain
+  // material or mask colour.
+  physics::GroundCoverMap covers;
   physics::SimulationOptions options;      // wake/wind/external filled from the FlowScene when run
   Eigen::Vector3d landing_point = Eigen::Vector3d::Zero();  // for the visibility metrics, m
 };
@@ -96,6 +98,9 @@ struct CompareEntry {
   double mass_kg = 0;
   std::string label;
   std::shared_ptr<const render::TerrainMesh> model;  // its `model`, if any
+  // The second entry's `offset`: it flies the trajectory moved this far
+  // (and its landing point with it), m; zero for the first.
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
 };
 
 struct Scene {

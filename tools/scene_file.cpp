@@ -11,6 +11,7 @@
 #include "tools/aircraft_file.h"
 #include "tools/cluster_csv.h"
 #include "tools/comparison_frame.h"
+#include "tools/ground_cover_file.h"
 #include "tools/trajectory_csv.h"
 #include "tools/value_limits.h"
 #include "tools/wind_table.h"
@@ -503,6 +504,11 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
     read_aircraft_identity(b, &second.aircraft, &second.mass_kg);
     second.model = read_aircraft_model(b, dir);
     second.label = b.string("label", second.aircraft.name);
+    if (b.has("offset")) {
+      second.offset = b.length_vector3("offset");
+      require_coordinates(b, "offset", second.offset);
+      if (second.offset.z() != 0.0) b.fail("offset", "moves the flight sideways: its z must be 0 (heights are kept)");
+    }
     b.finish();
     CompareEntry first{flow.aircraft, flow.mass_kg, a.string("label", flow.aircraft.name), flow.model};
     scene.compare = {first, second};
@@ -594,106 +600,31 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
     e.finish();
   }
   if (has_trajectory) read_trajectory(root, a, flow, dir, tilt, heading_given);
+  // The second aircraft of a comparison flown elsewhere: over the ground
+  // and on the mesh all the way, like the first.
+  if (comparing && scene.compare[1].offset != Eigen::Vector3d::Zero()) {
+    FlowScene moved = flow;
+    moved.trajectory = flow.trajectory->shifted(scene.compare[1].offset);
+    const physics::Trajectory& path = *moved.trajectory;
+    for (double t = path.start(); t <= path.end() + 1e-9; t += 0.1)
+      if (const char* why = below_ground(moved, path.state_at(t)))
+        entries[1].fail("offset", std::string(why) + " at t = " + format_number(t) + " s on the moved flight");
+  }
   a.finish();
   scene.flow = std::move(flow);
 }
 
-void read_ground_cover(YamlMap& root, Scene& scene) {
+void read_ground_cover(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
   if (!root.has("ground_cover")) return;
   if (!scene.flow) root.fail("ground_cover", "needs an aircraft section");
   YamlMap g = root.map("ground_cover");
   DustScene dust;
-  physics::GroundCover& c = dust.cover;
-  const std::string preset = g.string("preset", "fine_dust");
-  if (!physics::ground_cover_preset(preset, &c))
-    g.fail("preset", "unknown ground cover '" + preset + "' (known: " +
-                         physics::ground_cover_preset_names() + ")");
-  c.diameter = g.length_m("diameter", c.diameter);
-  g.require_positive("diameter", c.diameter);
-  if (c.diameter > 0.01) g.fail("diameter", "must be at most 1 cm (got " + format_number(c.diameter) + " m)");
-  c.particle_density = g.number("particle_density", c.particle_density);
-  g.require_positive("particle_density", c.particle_density);
-  // Snow's 100 kg/m^3 to osmium's 22,590.
-  g.require_range("particle_density", c.particle_density, 10.0, 25000.0);
-  c.friction = g.number("friction", c.friction);
-  g.require_positive("friction", c.friction);
-  g.require_range("friction", c.friction, 0.0, 10.0);
-  c.displacement_height = g.length_m("displacement_height", c.displacement_height);
-  g.require_positive("displacement_height", c.displacement_height);
-  g.require_range("displacement_height", c.displacement_height, 0.0, 100.0);
-  c.roughness = g.length_m("roughness", c.roughness);
-  g.require_positive("roughness", c.roughness);
-  g.require_range("roughness", c.roughness, 0.0, 10.0);
-  c.surface_loading = g.number("surface_loading", c.surface_loading);
-  if (!(c.surface_loading >= 0))
-    g.fail("surface_loading", "must be >= 0 kg/m^2 (got " + format_number(c.surface_loading) + ")");
-  // 10 t/m^2: a loose layer about 4 m deep.
-  if (c.surface_loading > 1e4)
-    g.fail("surface_loading", "must be at most 10000 kg/m^2 (got " + format_number(c.surface_loading) + ")");
-  c.vertical_flux_ratio = g.number("vertical_flux_ratio", c.vertical_flux_ratio);
-  g.require_range("vertical_flux_ratio", c.vertical_flux_ratio, 0.0, 1.0);
-  if (g.has("threshold")) {
-    const std::string t = g.string("threshold");
-    if (t != "equation1" && t != "shao_lu") g.fail("threshold", "must be equation1 or shao_lu (got '" + t + "')");
-    c.threshold = t == "shao_lu" ? physics::ThresholdModel::kShaoLu : physics::ThresholdModel::kEquation1;
-  }
-  c.albedo = g.color("albedo", c.albedo);
-  if (g.has("size_bins")) {
-    std::vector<YamlMap> bins = g.list_of_maps("size_bins");
-    if (bins.empty() || bins.size() > size_t(physics::kMaxSizeBins))
-      g.fail("size_bins", "give 1 to " + std::to_string(physics::kMaxSizeBins) + " bins");
-    double sum = 0;
-    for (YamlMap& b : bins) {
-      const double d = b.length_m("diameter");
-      b.require_positive("diameter", d);
-      if (d > 0.01) b.fail("diameter", "must be at most 1 cm (got " + format_number(d) + " m)");
-      const double f = b.number("fraction");
-      b.require_range("fraction", f, 0.0, 1.0);
-      b.finish();
-      c.size_bins.push_back({d, f});
-      sum += f;
-    }
-    if (std::abs(sum - 1.0) > 1e-6)
-      g.fail("size_bins", "fractions must sum to 1 (sum " + format_number(sum) + ")");
-  }
-  if (g.has("region")) {
-    YamlMap r = g.map("region");
-    physics::CoverRegion& region = dust.options.region;
-    if (r.has("radius")) {
-      region.kind = physics::CoverRegion::Kind::kCircle;
-      const Eigen::Vector3d centre = r.length_vector3("centre", Eigen::Vector3d::Zero());
-      require_coordinates(r, "centre", centre);
-      region.centre = centre.head<2>();
-      region.radius = r.length_m("radius");
-      r.require_positive("radius", region.radius);
-      r.require_range("radius", region.radius, 0.0, kMaxCoordinate);
-    } else if (r.has("polygon")) {
-      region.kind = physics::CoverRegion::Kind::kPolygon;
-      region.polygon = r.length_pairs("polygon", 3);
-      for (const Eigen::Vector2d& p : region.polygon) require_coordinates(r, "polygon", {p.x(), p.y(), 0.0});
-    } else {
-      r.fail("radius", "give centre and radius, or polygon");
-    }
-    // The landing site must lie on the terrain the scene flies over.
-    if (scene.terrain) {
-      const render::TerrainMesh& mesh = *scene.terrain->loaded;
-      Eigen::Vector2f lo(1e30f, 1e30f), hi(-1e30f, -1e30f);
-      for (const auto& p : mesh.positions) {
-        lo = lo.cwiseMin(p.head<2>());
-        hi = hi.cwiseMax(p.head<2>());
-      }
-      std::vector<Eigen::Vector2d> corners = region.polygon;
-      if (region.kind == physics::CoverRegion::Kind::kCircle) corners = {region.centre};
-      for (const Eigen::Vector2d& c : corners)
-        if (c.x() < lo.x() || c.y() < lo.y() || c.x() > hi.x() || c.y() > hi.y())
-          r.fail(region.kind == physics::CoverRegion::Kind::kCircle ? "centre" : "polygon",
-                 "the landing site (" + format_number(c.x()) + ", " + format_number(c.y()) +
-                     ") is outside the terrain (x " + format_number(lo.x()) + " to " + format_number(hi.x()) +
-                     ", y " + format_number(lo.y()) + " to " + format_number(hi.y()) + ")");
-    }
-    r.finish();
-  }
-  g.finish();
+  std::shared_ptr<const render::TerrainMesh> painted;
+  dust.covers = read_cover_map(g, scene.terrain ? scene.terrain->mesh : std::filesystem::path(),
+                               scene.terrain ? scene.terrain->loaded.get() : nullptr, scene.flow->terrain,
+                               dir, &painted);
+  // The terrain shows each material's cover where the file gives it no colour.
+  if (painted) scene.terrain->loaded = painted;
   // The landing point defaults to the ground under the origin.
   const Eigen::Vector3d origin_on_ground(0, 0, scene.flow->ground_below({0, 0, 1e6}));
   if (root.has("simulation")) {
@@ -737,7 +668,7 @@ Scene build_scene(const YAML::Node& root_node, const std::string& label,
   read_terrain(root, scene, dir);
   read_dust(root, scene, dir);
   read_flow(root, scene, dir);
-  read_ground_cover(root, scene);
+  read_ground_cover(root, scene, dir);
   // Frames far past the flight only re-simulate a parked aircraft (frame
   // 9,999,999 at 30 fps would re-run 333,333 s of physics).
   if (root.has("frames")) {

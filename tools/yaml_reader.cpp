@@ -174,6 +174,22 @@ void YamlMap::fail(const std::string& key, const std::string& what) const {
 
 bool YamlMap::has(const std::string& key) const { return bool(node_[key]); }
 
+bool YamlMap::is_map(const std::string& key) const {
+  const YAML::Node n = node_[key];
+  return n && n.IsMap();
+}
+
+std::vector<std::string> YamlMap::keys() const {
+  std::vector<std::string> out;
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar())
+      throw InputError({file_, line_of(kv.first)}, path_.empty() ? "document" : path_,
+                       "keys must be plain names, not lists or mappings");
+    out.push_back(kv.first.Scalar());
+  }
+  return out;
+}
+
 std::optional<YAML::Node> YamlMap::find_required(const std::string& key, bool has_fallback) {
   std::optional<YAML::Node> n = find(key);
   if (!n && !has_fallback) fail(key, "required key is missing");

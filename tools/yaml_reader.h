@@ -40,6 +40,10 @@ class YamlMap {
   static YAML::Node parse_text(const std::string& text, const std::string& label);
 
   bool has(const std::string& key) const;
+  // Whether the key holds a mapping (a section) rather than a value.
+  bool is_map(const std::string& key) const;
+  // The keys of this mapping in file order (each must be a plain name).
+  std::vector<std::string> keys() const;
   // Each getter throws InputError when the key is missing (no default given),
   // of the wrong type, or not finite.
   double number(const std::string& key, std::optional<double> fallback = std::nullopt);

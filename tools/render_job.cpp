@@ -39,6 +39,15 @@ RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
     sides_[1].own_scene->flow->aircraft = scene.compare[1].aircraft;
     sides_[1].own_scene->flow->mass_kg = scene.compare[1].mass_kg;
     sides_[1].own_scene->flow->model = scene.compare[1].model;
+    // With an offset it lands elsewhere: the same flight moved, and the
+    // landing point its metrics look at with it.
+    const Eigen::Vector3d offset = scene.compare[1].offset;
+    if (offset != Eigen::Vector3d::Zero()) {
+      Scene& moved = *sides_[1].own_scene;
+      moved.flow->trajectory = scene.flow->trajectory->shifted(offset);
+      moved.flow->state = moved.flow->trajectory->state_at(moved.flow->trajectory->start());
+      if (moved.dust) moved.dust->landing_point += offset;
+    }
     sides_[1].scene = sides_[1].own_scene.get();
   }
   for (Side& side : sides_)
@@ -54,14 +63,15 @@ int RenderJob::output_height() const {
 
 RenderJob::~RenderJob() = default;
 
-physics::AircraftState RenderJob::pose_at(int k) const {
-  return scene_.flow ? scene_.flow->state_at(k / scene_.fps) : physics::AircraftState{};
+physics::AircraftState RenderJob::pose_at(int k, size_t side) const {
+  const Scene& scene = *sides_[side].scene;
+  return scene.flow ? scene.flow->state_at(k / scene_.fps) : physics::AircraftState{};
 }
 
-render::Camera RenderJob::camera_at(const ViewSpec& view, int k) const {
+render::Camera RenderJob::camera_at(const ViewSpec& view, int k, size_t side) const {
   render::Camera cam = view.camera;
   if (view.kind != ViewKind::kFixed && scene_.flow) {
-    const physics::AircraftState s = pose_at(k);
+    const physics::AircraftState s = pose_at(k, side);
     // What the outside cameras look at: the middle of the airframe.
     const physics::Airframe& f = scene_.flow->aircraft.airframe;
     const Eigen::Vector3d centre = s.position + s.world_from_body() *
@@ -117,10 +127,10 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
 
   // What every view draws of each side: its clusters (and the scene's own),
   // and the overlay's values.
-  const physics::AircraftState pose = pose_at(k);
   std::vector<std::vector<physics::Cluster>> clusters(sides_.size());
   std::vector<OverlayValues> overlay(sides_.size());
   for (size_t i = 0; i < sides_.size(); ++i) {
+    const physics::AircraftState pose = pose_at(k, i);
     if (physics) clusters[i] = sides_[i].flight->simulation().render_clusters();
     clusters[i].insert(clusters[i].end(), scene_.clusters.begin(), scene_.clusters.end());
     if (scene_.overlay) {
@@ -137,11 +147,12 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
   for (size_t v = 0; v < scene_.views.size(); ++v) {
     if (!wanted.empty() && !wanted[v]) continue;
     const ViewSpec& view = scene_.views[v];
-    const render::Camera camera = camera_at(view, k);
     std::vector<render::Image> panels;
     for (size_t i = 0; i < sides_.size(); ++i) {
+      // Each panel follows its own aircraft (a fixed camera is the same for both).
+      const render::Camera camera = camera_at(view, k, i);
       std::vector<render::AircraftPose> poses;
-      if (view.show_aircraft && sides_[i].aircraft_id >= 0) poses.push_back({sides_[i].aircraft_id, pose});
+      if (view.show_aircraft && sides_[i].aircraft_id >= 0) poses.push_back({sides_[i].aircraft_id, pose_at(k, i)});
       panels.push_back(renderer_->render(camera, scene_.settings, clusters[i], poses));
       if (scene_.overlay) {
         OverlayValues values = overlay[i];

@@ -33,10 +33,11 @@ class RenderJob {
   std::vector<render::Image> render_views(int k, const std::vector<bool>& wanted = {});
   // The first view's frame k.
   render::Image render_frame(int k) { return render_views(k).front(); }
-  // The camera of a view at frame k.
-  render::Camera camera_at(const ViewSpec& view, int k) const;
-  // The aircraft's pose at frame k (the trajectory's, or the hover).
-  physics::AircraftState pose_at(int k) const;
+  // The camera of a view at frame k (riding with side `side`'s aircraft).
+  render::Camera camera_at(const ViewSpec& view, int k, size_t side = 0) const;
+  // Side `side`'s aircraft pose at frame k (the trajectory's, or the hover;
+  // a comparison's second side flies it moved by its offset).
+  physics::AircraftState pose_at(int k, size_t side = 0) const;
   // Size of the frames render_views returns: the image, or the comparison
   // frame (two panels and the strip).
   int output_width() const;

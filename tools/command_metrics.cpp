@@ -1,4 +1,6 @@
 // brownout metrics SCENE --out metrics.csv [--plot metrics.png]
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -21,13 +23,29 @@ visibility metrics: t_s, radar_altitude_m, landing_transmittance (pilot's
 eye to the landing point), horizon_transmittance (along the heading),
 ground_visible_fraction (rays of the lower field of view reaching the
 ground with T > 0.5), airborne_mass_kg, cluster_count, cloud_height_m (95th
-percentile), cloud_radius_m (95th percentile from the landing point).
+percentile), cloud_radius_m (95th percentile from the landing point), then
+per ground cover airborne_kg_COVER: the airborne mass lifted from it.
 
 options:
   --out F.csv      output CSV
   --plot P.png     also draw them against time: landing T blue, horizon T
                    green, visible fraction red, airborne mass (scaled) grey
 )";
+
+// A CSV column name for each cover: its name with anything but letters,
+// digits, '_' and '-' made '_' (a material name may hold commas), unique.
+std::vector<std::string> cover_columns(const physics::GroundCoverMap& covers) {
+  std::vector<std::string> out;
+  for (const physics::GroundCover& c : covers.covers()) {
+    std::string name = "airborne_kg_";
+    for (const char ch : c.name)
+      name += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-') ? ch : '_';
+    const std::string base = name;
+    for (int k = 2; std::find(out.begin(), out.end(), name) != out.end(); ++k) name = base + "_" + std::to_string(k);
+    out.push_back(name);
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -51,7 +69,9 @@ int command_metrics(int argc, char** argv) {
   std::vector<MetricsRow> rows;
   std::ostringstream csv;
   csv << "t_s,radar_altitude_m,landing_transmittance,horizon_transmittance,"
-         "ground_visible_fraction,airborne_mass_kg,cluster_count,cloud_height_m,cloud_radius_m\n";
+         "ground_visible_fraction,airborne_mass_kg,cluster_count,cloud_height_m,cloud_radius_m";
+  for (const std::string& column : cover_columns(scene.dust->covers)) csv << ',' << column;
+  csv << '\n';
   char line[400];
   for (int k = 0; k < scene.frame_count; ++k) {
     const double t = k / scene.fps;
@@ -62,7 +82,13 @@ int command_metrics(int argc, char** argv) {
     std::snprintf(line, sizeof line, "%.6f,%.4f,%.6f,%.6f,%.6f,%.6g,%zu,%.4f,%.4f\n", t, alt,
                   m.landing_transmittance, m.horizon_transmittance, m.ground_visible_fraction,
                   m.airborne_mass, m.cluster_count, m.cloud_height, m.cloud_radius);
-    csv << line;
+    std::string row = line;
+    row.pop_back();  // the newline: the per-cover columns follow
+    for (const double kg : job.simulation().airborne_mass_by_cover()) {
+      std::snprintf(line, sizeof line, ",%.6g", kg);
+      row += line;
+    }
+    csv << row << '\n';
   }
   write_text_atomic(*args.option("--out"), csv.str());
   if (const auto p = args.option("--plot")) render::write_png_atomic(*p, plot_metrics(rows));

@@ -4,7 +4,15 @@
 // output differs between standard libraries). Writes binary PLY with linear
 // vertex albedo, z up, x east, y north, metres.
 //
+// With --materials, the same ground as OBJ (OUT.obj and its OUT.mtl) in
+// three named materials, a mixed landing zone: `pad`, a desert-pavement pad
+// of 35 m radius at the origin; `sand`, a strip of desert sand 20 m wide
+// from x = -70 to -50 m (a dry wash west of the pad); `field`, fine dust
+// everywhere else. Material boundaries follow triangle edges, so the flat
+// ground within 60 m of the origin is meshed at 2 m.
+//
 // usage: make_terrain OUT.ply [--seed N] [--size M] [--spacing M]
+//        make_terrain OUT.obj --materials [--seed N] [--size M] [--spacing M]
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -58,16 +66,130 @@ double dune_height(double x, double y, std::uint32_t seed) {
   return amplitude * shaped + ripples;
 }
 
+// The mixed landing zone's layout (see the top): which material a triangle
+// with this centroid is.
+enum Material { kPad, kField, kSand };
+const char* const kMaterialNames[] = {"pad", "field", "sand"};
+// Linear albedos of the covers each stands for (physics/ground_cover.cpp's
+// presets desert_pavement, fine_dust, desert_sand).
+const double kMaterialColors[3][3] = {{0.35, 0.28, 0.22}, {0.55, 0.45, 0.33}, {0.58, 0.46, 0.28}};
+constexpr double kPadRadius = 35.0, kSandWest = -70.0, kSandEast = -50.0, kFineHalfWidth = 60.0, kFineSpacing = 2.0;
+
+Material material_at(double x, double y) {
+  if (std::hypot(x, y) < kPadRadius) return kPad;
+  if (x > kSandWest && x < kSandEast) return kSand;
+  return kField;
+}
+
+// Grid lines along one axis: every `spacing` m from -half to half, and with
+// `fine` every 2 m within 60 m of the origin.
+std::vector<double> grid_lines(double half, double spacing, bool fine) {
+  std::vector<double> lines;
+  const int n = int(std::lround(2 * half / spacing));
+  for (int i = 0; i <= n; ++i) {
+    const double v = -half + i * spacing;
+    if (!fine || std::abs(v) > kFineHalfWidth + 1e-9) lines.push_back(v);
+  }
+  if (fine)
+    for (double v = -kFineHalfWidth; v <= kFineHalfWidth + 1e-9; v += kFineSpacing) lines.push_back(v);
+  std::sort(lines.begin(), lines.end());
+  return lines;
+}
+
+// Writes the checked stdio stream's end: 0, or 3 with the reason printed
+// and the partial file removed.
+int close_checked(FILE* out, const char* path) {
+  const bool failed = std::ferror(out) != 0;
+  const int err = errno;
+  if (std::fclose(out) != 0 || failed) {
+    std::fprintf(stderr, "make_terrain: %s: cannot write (%s)\n", path, std::strerror(failed ? err : errno));
+    std::remove(path);
+    return 3;
+  }
+  return 0;
+}
+
+// The mixed landing zone as OBJ + MTL (see the top).
+int write_materials(const std::string& obj_path, std::uint32_t seed, double size, double spacing) {
+  const double half = 0.5 * size;
+  const double pad_radius = 60.0, blend = 80.0;  // the flat ground, then a blend into the dunes
+  const std::vector<double> lines = grid_lines(half, spacing, true);
+  const int n = int(lines.size());
+  std::string mtl_path = obj_path.substr(0, obj_path.size() - 4) + ".mtl";
+  const std::string mtl_name = mtl_path.substr(mtl_path.find_last_of('/') + 1);
+  FILE* mtl = std::fopen(mtl_path.c_str(), "w");
+  if (!mtl) {
+    std::fprintf(stderr, "make_terrain: %s: cannot create (%s)\n", mtl_path.c_str(), std::strerror(errno));
+    return 3;
+  }
+  std::fprintf(mtl, "# brownout mixed landing zone: linear albedo of each cover\n");
+  for (int m = 0; m < 3; ++m)
+    std::fprintf(mtl, "newmtl %s\nKd %.3f %.3f %.3f\n", kMaterialNames[m], kMaterialColors[m][0],
+                 kMaterialColors[m][1], kMaterialColors[m][2]);
+  if (const int rc = close_checked(mtl, mtl_path.c_str())) return rc;
+  FILE* out = std::fopen(obj_path.c_str(), "w");
+  if (!out) {
+    std::fprintf(stderr, "make_terrain: %s: cannot create (%s)\n", obj_path.c_str(), std::strerror(errno));
+    return 3;
+  }
+  std::fprintf(out, "# brownout mixed landing zone, seed %u: pad, field, sand (make_terrain --materials)\nmtllib %s\n",
+               seed, mtl_name.c_str());
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = lines[i], y = lines[j];
+      const double w = std::clamp((std::hypot(x, y) - pad_radius) / blend, 0.0, 1.0);
+      const double z = w * w * (3.0 - 2.0 * w) * dune_height(x, y, seed);
+      std::fprintf(out, "v %.3f %.3f %.3f\n", x, y, z);
+    }
+  // Faces by material, counter-clockwise from above; OBJ indices are 1-based.
+  long faces = 0;
+  for (int m = 0; m < 3; ++m) {
+    std::fprintf(out, "usemtl %s\n", kMaterialNames[m]);
+    for (int j = 0; j + 1 < n; ++j)
+      for (int i = 0; i + 1 < n; ++i) {
+        const long a = long(j) * n + i + 1, b = a + 1, c = a + n, d = c + 1;
+        // Each triangle takes the material under its centroid.
+        const double x0 = lines[i], x1 = lines[i + 1], y0 = lines[j], y1 = lines[j + 1];
+        const double t1x = (x0 + x1 + x1) / 3, t1y = (y0 + y0 + y1) / 3;  // a, b, d
+        const double t2x = (x0 + x1 + x0) / 3, t2y = (y0 + y1 + y1) / 3;  // a, d, c
+        if (material_at(t1x, t1y) == m) {
+          std::fprintf(out, "f %ld %ld %ld\n", a, b, d);
+          ++faces;
+        }
+        if (material_at(t2x, t2y) == m) {
+          std::fprintf(out, "f %ld %ld %ld\n", a, d, c);
+          ++faces;
+        }
+      }
+  }
+  if (const int rc = close_checked(out, obj_path.c_str())) return rc;
+  std::printf("wrote %s and %s: %d x %d vertices, %ld triangles in materials pad, field, sand\n", obj_path.c_str(),
+              mtl_path.c_str(), n, n, faces);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: make_terrain OUT.ply [--seed N] [--size M] [--spacing M]\n");
+    std::fprintf(stderr,
+                 "usage: make_terrain OUT.ply [--seed N] [--size M] [--spacing M]\n"
+                 "       make_terrain OUT.obj --materials [--seed N] [--size M] [--spacing M]\n");
     return 2;
   }
   std::uint32_t seed = 20261213;
   double size = 2000.0, spacing = 10.0;
-  for (int i = 2; i + 1 < argc; i += 2) {
+  bool materials = false;
+  for (int i = 2; i < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--materials")) {
+      materials = true;
+      --i;  // a flag: no value
+      continue;
+    }
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "make_terrain: %s needs a value\n", argv[i]);
+      return 2;
+    }
     if (!std::strcmp(argv[i], "--seed")) seed = std::uint32_t(std::stoul(argv[i + 1]));
     else if (!std::strcmp(argv[i], "--size")) size = std::stod(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--spacing")) spacing = std::stod(argv[i + 1]);
@@ -76,6 +198,13 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  const std::string path = argv[1];
+  const bool obj = path.size() > 4 && path.compare(path.size() - 4, 4, ".obj") == 0;
+  if (materials != obj) {
+    std::fprintf(stderr, "make_terrain: --materials writes OBJ (OUT.obj), the plain terrain PLY (OUT.ply)\n");
+    return 2;
+  }
+  if (materials) return write_materials(path, seed, size, spacing);
   const int n = int(std::lround(size / spacing)) + 1;
   const double half = 0.5 * size;
   const double pad_radius = 60.0, blend = 80.0;  // flat pad, then a blend into the dunes

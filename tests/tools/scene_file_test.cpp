@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "physics/entrainment.h"
 #include "physics/error.h"
 #include "tools/scene.h"
 
@@ -76,6 +77,77 @@ TEST(SceneFile, KeysGivenTwiceAreErrorsAtTheSecond) {
             "s.yaml:3: frames: given twice in one mapping (first at line 2)");
   // In a list item as well, with an alias that refers back (visited once).
   EXPECT_NE(error_of("a: &x {k: 1}\nb: [*x, *x, {k: 1, k: 2}]\n").find("b[2].k: given twice"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace brownout::tools
+
+namespace brownout::tools {
+namespace {
+
+// tests/data/two_materials.obj: pad west of x = 0, field east of it.
+TEST(GroundCoverFromTerrain, MaterialsMapCellsInsideEachAndAtTheBoundaryWithinOneCell) {
+  const Scene s = load_scene(kData / "two_materials.yaml");
+  ASSERT_TRUE(s.dust.has_value());
+  const physics::GroundCoverMap& map = s.dust->covers;
+  ASSERT_EQ(map.covers().size(), 2u);
+  const physics::GroundCover& pad = map.covers()[size_t(map.cover_at({-20, 10}))];
+  const physics::GroundCover& field = map.covers()[size_t(map.cover_at({20, -10}))];
+  EXPECT_EQ(pad.name, "desert_pavement");
+  EXPECT_EQ(field.name, "field");  // an inline cover takes its key's name
+  EXPECT_EQ(field.surface_loading, 2.0);
+  EXPECT_EQ(map.cover_at({80, 0}), physics::GroundCoverMap::kBare);  // off the mesh
+  // Cells of the UH-60M's size (R / 2 = 4.09 m) across the boundary at
+  // x = 0, every 1 cm: a cell takes the material under its centre, so the
+  // cells switch from pad to field within one cell of x = 0.
+  physics::GroundCells cells(4.09, &map);
+  double last_pad = -1e9, first_field = 1e9;
+  for (double x = -10; x <= 10; x += 0.01) {
+    const int c = cells.at({x, 3.3}).cover;
+    const bool on_pad = &map.covers()[size_t(c)] == &pad;
+    if (on_pad) last_pad = std::max(last_pad, x);
+    if (!on_pad) first_field = std::min(first_field, x);
+    if (x < -4.09) {
+      EXPECT_TRUE(on_pad) << x;
+    }
+    if (x > 4.09) {
+      EXPECT_FALSE(on_pad) << x;
+    }
+  }
+  EXPECT_LT(last_pad, first_field);
+  EXPECT_LE(std::abs(first_field), 4.09);
+  // The terrain shows each: pad in its own colour, field (no colour in the
+  // file) in its cover's albedo.
+  const render::TerrainMesh& mesh = *s.terrain->loaded;
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const Eigen::Vector3f c = mesh.colors[mesh.indices[3 * t]];
+    if (mesh.material_names[size_t(mesh.triangle_material[t])] == "pad")
+      EXPECT_TRUE(c.isApprox(Eigen::Vector3f(0.35f, 0.28f, 0.22f))) << c.transpose();
+    else
+      EXPECT_TRUE(c.isApprox(field.albedo)) << c.transpose();
+  }
+}
+
+TEST(GroundCoverFromTerrain, MaskPixelsMapCoversWithRowZeroNorth) {
+  const Scene s = load_scene(kData / "cover_mask.yaml");
+  const physics::GroundCoverMap& map = s.dust->covers;
+  ASSERT_EQ(map.covers().size(), 2u);
+  auto name_at = [&](double x, double y) { return map.covers()[size_t(map.cover_at({x, y}))].name; };
+  EXPECT_EQ(name_at(-25, 25), "desert_pavement");  // north-west pixel
+  EXPECT_EQ(name_at(25, 25), "fine_dust");
+  EXPECT_EQ(name_at(-25, -25), "fine_dust");
+  EXPECT_EQ(name_at(25, -25), "fine_dust");
+}
+
+TEST(GroundCoverFromTerrain, TheMixedLandingZoneHasItsThreeMaterials) {
+  const Scene s = load_scene(BROWNOUT_TEST_SOURCE_DIR "/scenes/mixed_landing_zone.yaml");
+  const physics::GroundCoverMap& map = s.dust->covers;
+  auto name_at = [&](double x, double y) { return map.covers()[size_t(map.cover_at({x, y}))].name; };
+  EXPECT_EQ(name_at(0, 0), "desert_pavement");
+  EXPECT_EQ(name_at(34, 0), "desert_pavement");
+  EXPECT_EQ(name_at(37, 0), "fine_dust");
+  EXPECT_EQ(name_at(65, 0), "fine_dust");
+  EXPECT_EQ(name_at(-60, 300), "desert_sand");
 }
 
 }  // namespace

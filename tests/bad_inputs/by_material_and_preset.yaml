@@ -1,0 +1,8 @@
+aircraft:
+  preset: UH-60M
+  position: [0, 0, 20]
+terrain:
+  mesh: ../data/two_materials.obj
+ground_cover:
+  preset: fine_dust
+  by_material: {pad: desert_pavement, default: fine_dust}

@@ -75,10 +75,29 @@ const char* const kMaterialNames[] = {"pad", "field", "sand"};
 const double kMaterialColors[3][3] = {{0.35, 0.28, 0.22}, {0.55, 0.45, 0.33}, {0.58, 0.46, 0.28}};
 constexpr double kPadRadius = 35.0, kSandWest = -70.0, kSandEast = -50.0, kFineHalfWidth = 60.0, kFineSpacing = 2.0;
 
-Material material_at(double x, double y) {
-  if (std::hypot(x, y) < kPadRadius) return kPad;
-  if (x > kSandWest && x < kSandEast) return kSand;
-  return kField;
+// A triangle's material from its vertices (after snap_to_pad_edge): the
+// pad if none lies outside the pad's circle, else sand or field by its
+// centroid (the strip's edges are grid lines).
+Material material_of(const double (&x)[3], const double (&y)[3]) {
+  bool outside = false;
+  for (int k = 0; k < 3; ++k) outside |= std::hypot(x[k], y[k]) > kPadRadius + 1e-6;
+  if (!outside) return kPad;
+  const double cx = (x[0] + x[1] + x[2]) / 3;
+  return cx > kSandWest && cx < kSandEast ? kSand : kField;
+}
+
+// Vertices within 1.5 m of the pad's circle are moved onto it, so the pad's
+// edge runs along triangle edges instead of a staircase of grid squares: a
+// square's diagonal is 2.83 m, so no triangle then has one vertex inside
+// the band and another beyond it on the far side. (Where two neighbours on
+// one ray meet on the circle a triangle loses its area; it draws nothing
+// and stops no ray.)
+void snap_to_pad_edge(double* x, double* y) {
+  const double r = std::hypot(*x, *y);
+  if (r > 0 && std::abs(r - kPadRadius) < 0.75 * kFineSpacing) {
+    *x *= kPadRadius / r;
+    *y *= kPadRadius / r;
+  }
 }
 
 // Grid lines along one axis: every `spacing` m from -half to half, and with
@@ -134,9 +153,13 @@ int write_materials(const std::string& obj_path, std::uint32_t seed, double size
   }
   std::fprintf(out, "# brownout mixed landing zone, seed %u: pad, field, sand (make_terrain --materials)\nmtllib %s\n",
                seed, mtl_name.c_str());
+  std::vector<double> vx(size_t(n) * n), vy(size_t(n) * n);
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      const double x = lines[i], y = lines[j];
+      double x = lines[i], y = lines[j];
+      snap_to_pad_edge(&x, &y);
+      vx[size_t(j) * n + i] = x;
+      vy[size_t(j) * n + i] = y;
       const double w = std::clamp((std::hypot(x, y) - pad_radius) / blend, 0.0, 1.0);
       const double z = w * w * (3.0 - 2.0 * w) * dune_height(x, y, seed);
       std::fprintf(out, "v %.3f %.3f %.3f\n", x, y, z);
@@ -148,16 +171,12 @@ int write_materials(const std::string& obj_path, std::uint32_t seed, double size
     for (int j = 0; j + 1 < n; ++j)
       for (int i = 0; i + 1 < n; ++i) {
         const long a = long(j) * n + i + 1, b = a + 1, c = a + n, d = c + 1;
-        // Each triangle takes the material under its centroid.
-        const double x0 = lines[i], x1 = lines[i + 1], y0 = lines[j], y1 = lines[j + 1];
-        const double t1x = (x0 + x1 + x1) / 3, t1y = (y0 + y0 + y1) / 3;  // a, b, d
-        const double t2x = (x0 + x1 + x0) / 3, t2y = (y0 + y1 + y1) / 3;  // a, d, c
-        if (material_at(t1x, t1y) == m) {
-          std::fprintf(out, "f %ld %ld %ld\n", a, b, d);
-          ++faces;
-        }
-        if (material_at(t2x, t2y) == m) {
-          std::fprintf(out, "f %ld %ld %ld\n", a, d, c);
+        const long triangles[2][3] = {{a, b, d}, {a, d, c}};
+        for (const auto& t : triangles) {
+          const double x[3] = {vx[t[0] - 1], vx[t[1] - 1], vx[t[2] - 1]};
+          const double y[3] = {vy[t[0] - 1], vy[t[1] - 1], vy[t[2] - 1]};
+          if (material_of(x, y) != m) continue;
+          std::fprintf(out, "f %ld %ld %ld\n", t[0], t[1], t[2]);
           ++faces;
         }
       }

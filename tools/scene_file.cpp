@@ -507,7 +507,8 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
     if (b.has("offset")) {
       second.offset = b.length_vector3("offset");
       require_coordinates(b, "offset", second.offset);
-      if (second.offset.z() != 0.0) b.fail("offset", "moves the flight sideways: its z must be 0 (heights are kept)");
+      if (second.offset.z() != 0.0)
+        b.fail("offset", "moves the flight sideways: its z must be 0 (the terrain sets the height)");
     }
     b.finish();
     CompareEntry first{flow.aircraft, flow.mass_kg, a.string("label", flow.aircraft.name), flow.model};
@@ -603,6 +604,11 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
   // The second aircraft of a comparison flown elsewhere: over the ground
   // and on the mesh all the way, like the first.
   if (comparing && scene.compare[1].offset != Eigen::Vector3d::Zero()) {
+    // Raised or lowered by the terrain's height difference where the flight
+    // ends, so the moved one lands on the ground there too.
+    Eigen::Vector3d& offset = scene.compare[1].offset;
+    const Eigen::Vector3d end = flow.trajectory->state_at(flow.trajectory->end()).position;
+    offset.z() = flow.ground_below(end + offset) - flow.ground_below(end);
     FlowScene moved = flow;
     moved.trajectory = flow.trajectory->shifted(scene.compare[1].offset);
     const physics::Trajectory& path = *moved.trajectory;

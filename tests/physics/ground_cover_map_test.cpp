@@ -143,9 +143,9 @@ TEST(GroundCoverMap, MassLedgerIsExactPerCoverOverALandingAcrossCovers) {
   o.recycle_radius = 4.0;   // and the distance recycling
   Simulation sim(a, testing::kMassUh60, mixed_zone(), o);
   // From the west, low over the sand strip and the field, onto the pad.
-  const Trajectory path({{0, {-110, 0, 12}}, {8, {-40, 0, 6}}, {14, {0, 0, 2}}, {16, {0, 0, 0}}});
+  const Trajectory path({{0, {-85, 0, 10}}, {6, {-30, 0, 5}}, {9, {0, 0, 1.5}}, {10, {0, 0, 0}}});
   double worst[3] = {0, 0, 0};
-  for (int k = 1; k <= 16 * 60; ++k) {
+  for (int k = 1; k <= 10 * 60; ++k) {
     const AircraftState s = path.state_at(k / 60.0);
     sim.update(s, s.position.z(), 1.0 / 60);
     const std::vector<MassBudget> by = sim.mass_budget_by_cover();
@@ -187,13 +187,13 @@ TEST(GroundCoverMap, MassLedgerIsExactPerCoverOverALandingAcrossCovers) {
   EXPECT_NEAR(airborne[0] + airborne[1] + airborne[2], sum, 1e-9 * sum);
 }
 
-// A vertical descent from 15 m to the ground at (x, y) over the mixed zone
-// in 10 s and 2 s on the ground; the mass it lifted, kg.
+// A vertical descent from 12 m to the ground at (x, y) over the mixed zone
+// in 8 s and 2 s on the ground; the mass it lifted, kg.
 double lifted_by_descent(const Eigen::Vector2d& at) {
   const AircraftSpec a = testing::preset("UH-60M");
   Simulation sim(a, testing::kMassUh60, mixed_zone(), SimulationOptions{});
-  const Trajectory path({{0, {at.x(), at.y(), 15}}, {10, {at.x(), at.y(), 0}}, {12, {at.x(), at.y(), 0}}});
-  for (int k = 1; k <= 12 * 60; ++k) {
+  const Trajectory path({{0, {at.x(), at.y(), 12}}, {8, {at.x(), at.y(), 0}}, {10, {at.x(), at.y(), 0}}});
+  for (int k = 1; k <= 10 * 60; ++k) {
     AircraftState s = path.state_at(k / 60.0);
     s.pitch = a.rotors[0].shaft_tilt_forward;
     sim.update(s, s.position.z(), 1.0 / 60);

@@ -213,3 +213,36 @@ TEST(Cli, DiffExitCodes) {
 
 }  // namespace
 }  // namespace brownout
+
+namespace brownout {
+namespace {
+
+// One column of airborne mass per cover, named after it; together they are
+// the airborne mass.
+TEST(Cli, MetricsGiveAirborneMassByCover) {
+  const fs::path out = testing::fresh_dir("cli-out", "metrics_by_cover");
+  const auto r = run_brownout("metrics tests/data/two_materials_metrics.yaml --out " + (out / "m.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream csv(testing::file_bytes(out / "m.csv"));
+  std::string header, line, last;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",cloud_radius_m,airborne_kg_desert_pavement,airborne_kg_field"), std::string::npos)
+      << header;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, 61);
+  std::vector<double> v;
+  std::stringstream cells(last);
+  for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+  ASSERT_EQ(v.size(), 11u);
+  const double airborne = v[5], pavement = v[9], field = v[10];
+  EXPECT_GT(field, 0.0);
+  EXPECT_GT(field, pavement);  // the fine dust lifts, the pavement hardly
+  EXPECT_NEAR(pavement + field, airborne, 1e-5 * airborne);  // %.6g in the CSV
+}
+
+}  // namespace
+}  // namespace brownout

@@ -187,13 +187,13 @@ TEST(GroundCoverMap, MassLedgerIsExactPerCoverOverALandingAcrossCovers) {
   EXPECT_NEAR(airborne[0] + airborne[1] + airborne[2], sum, 1e-9 * sum);
 }
 
-// A vertical descent from 12 m to the ground at (x, y) over the mixed zone
-// in 8 s and 2 s on the ground; the mass it lifted, kg.
+// A vertical descent from 10 m to the ground at (x, y) over the mixed zone
+// in 6 s and 1 s on the ground; the mass it lifted, kg.
 double lifted_by_descent(const Eigen::Vector2d& at) {
   const AircraftSpec a = testing::preset("UH-60M");
   Simulation sim(a, testing::kMassUh60, mixed_zone(), SimulationOptions{});
-  const Trajectory path({{0, {at.x(), at.y(), 12}}, {8, {at.x(), at.y(), 0}}, {10, {at.x(), at.y(), 0}}});
-  for (int k = 1; k <= 10 * 60; ++k) {
+  const Trajectory path({{0, {at.x(), at.y(), 10}}, {6, {at.x(), at.y(), 0}}, {7, {at.x(), at.y(), 0}}});
+  for (int k = 1; k <= 7 * 60; ++k) {
     AircraftState s = path.state_at(k / 60.0);
     s.pitch = a.rotors[0].shaft_tilt_forward;
     sim.update(s, s.position.z(), 1.0 / 60);

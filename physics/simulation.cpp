@@ -58,6 +58,7 @@ Simulation::Simulation(AircraftSpec aircraft, double mass_kg, GroundCoverMap cov
                        cover.with_diameter(b.diameter)});
     }
   }
+  first_bin_.push_back(bins_.size());  // past the last cover's: a cover's count is the difference
   deposited_.assign(covers_.covers().size(), 0.0);
   removed_.assign(covers_.covers().size(), 0.0);
   cells_ = GroundCells(cell, &covers_);
@@ -125,7 +126,7 @@ void Simulation::entrain(double dt) {
     if (cell.cover == GroundCoverMap::kBare) continue;
     const GroundCover& cover = covers_.covers()[size_t(cell.cover)];
     const size_t first = first_bin_[size_t(cell.cover)];
-    const size_t count = cover.bins().size();
+    const size_t count = first_bin_[size_t(cell.cover) + 1] - first;
     cell.since_emit += dt;
     // U at the cell's cover's displacement height, u* by the log law over
     // its roughness, the flux law per size.

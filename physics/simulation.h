@@ -140,7 +140,7 @@ class Simulation {
     GroundCover at_size;  // the cover at this size, for its threshold and flux
   };
   std::vector<Bin> bins_;
-  std::vector<size_t> first_bin_;  // per cover, its first entry in bins_
+  std::vector<size_t> first_bin_;  // per cover, its first entry in bins_; then bins_.size()
   std::vector<double> deposited_, removed_;  // per cover, kg
   void remove_cluster_mass(const DustCluster& d) { removed_[size_t(source_cover(d))] += d.mass; }
   double reference_radius_ = 1;

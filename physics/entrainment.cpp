@@ -36,7 +36,8 @@ GroundCell& GroundCells::at(const Eigen::Vector2d& p) {
   return it->second;
 }
 
-std::vector<Eigen::Vector2d> GroundCells::centres_near(const Eigen::Vector2d& p, double radius) const {
+std::vector<Eigen::Vector2d> GroundCells::centres_near(const Eigen::Vector2d& p,
+                                                       double radius) const {
   std::vector<Eigen::Vector2d> out;
   const int n = int(std::ceil(radius / size_)) + 1;
   const Eigen::Vector2d c = centre_of(p);
@@ -48,7 +49,9 @@ std::vector<Eigen::Vector2d> GroundCells::centres_near(const Eigen::Vector2d& p,
   return out;
 }
 
-double GroundCells::initial_mass() const { return std::accumulate(initial_.begin(), initial_.end(), 0.0); }
+double GroundCells::initial_mass() const {
+  return std::accumulate(initial_.begin(), initial_.end(), 0.0);
+}
 
 std::vector<double> GroundCells::ground_mass_by_cover() const {
   std::vector<double> m(initial_.size(), 0.0);

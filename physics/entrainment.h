@@ -5,11 +5,10 @@
 // Entrainment). Cells are created the first time the aircraft comes near
 // them, so the ground is unbounded and its initial mass is known.
 
+#include <Eigen/Dense>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "physics/ground_cover.h"
 #include "physics/ground_cover_map.h"

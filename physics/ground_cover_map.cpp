@@ -33,8 +33,7 @@ GroundCoverMap::GroundCoverMap(GroundCover everywhere)
     : covers_{std::move(everywhere)}, lookup_([](const Eigen::Vector2d&) { return 0; }) {}
 
 GroundCoverMap::GroundCoverMap(GroundCover cover, CoverRegion region)
-    : covers_{std::move(cover)},
-      lookup_([region = std::move(region)](const Eigen::Vector2d& p) {
+    : covers_{std::move(cover)}, lookup_([region = std::move(region)](const Eigen::Vector2d& p) {
         return region.contains(p) ? 0 : kBare;
       }) {}
 
@@ -55,7 +54,8 @@ int GroundCoverMap::cover_at(const Eigen::Vector2d& xy) const {
 }
 
 GroundCoverMap::Lookup GroundCoverMap::by_triangle(std::shared_ptr<const TerrainRaycast> terrain,
-                                                   std::vector<int> cover_of_triangle, int off_mesh) {
+                                                   std::vector<int> cover_of_triangle,
+                                                   int off_mesh) {
   if (!terrain || cover_of_triangle.size() != terrain->triangle_count())
     throw std::invalid_argument("ground cover map: one cover per triangle of the terrain");
   return [terrain = std::move(terrain), covers = std::move(cover_of_triangle),
@@ -66,16 +66,20 @@ GroundCoverMap::Lookup GroundCoverMap::by_triangle(std::shared_ptr<const Terrain
 }
 
 GroundCoverMap::Lookup GroundCoverMap::by_raster(CoverRaster raster) {
-  if (raster.width < 1 || raster.height < 1 || raster.cover.size() != size_t(raster.width) * raster.height ||
+  if (raster.width < 1 || raster.height < 1 ||
+      raster.cover.size() != size_t(raster.width) * raster.height ||
       !(raster.max.x() > raster.min.x() && raster.max.y() > raster.min.y()))
-    throw std::invalid_argument("ground cover map: a raster needs width x height covers over an extent");
+    throw std::invalid_argument(
+        "ground cover map: a raster needs width x height covers over an extent");
   return [r = std::move(raster)](const Eigen::Vector2d& p) {
     if (!(p.x() >= r.min.x() && p.x() <= r.max.x() && p.y() >= r.min.y() && p.y() <= r.max.y()))
       return kBare;
     // The pixel whose square holds the point; the north and east edges
     // belong to the last row and column.
-    const int i = std::min(int((p.x() - r.min.x()) / (r.max.x() - r.min.x()) * r.width), r.width - 1);
-    const int j = std::min(int((p.y() - r.min.y()) / (r.max.y() - r.min.y()) * r.height), r.height - 1);
+    const int i =
+        std::min(int((p.x() - r.min.x()) / (r.max.x() - r.min.x()) * r.width), r.width - 1);
+    const int j =
+        std::min(int((p.y() - r.min.y()) / (r.max.y() - r.min.y()) * r.height), r.height - 1);
     return int(r.cover[size_t(j) * r.width + i]);
   };
 }

@@ -8,12 +8,11 @@
 // over the terrain (a cover per pixel). Physics never sees the files: the
 // host hands over triangles and their covers, or the decoded raster.
 
+#include <Eigen/Dense>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "physics/ground_cover.h"
 #include "physics/terrain_raycast.h"

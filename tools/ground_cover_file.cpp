@@ -19,9 +19,10 @@ using physics::GroundCoverMap;
 
 // The keys of one cover; with by_material or mask none of them may stand
 // beside the map at the top of the section.
-const char* const kCoverKeys[] = {"preset", "diameter", "particle_density", "friction",
-                                  "displacement_height", "roughness", "surface_loading",
-                                  "vertical_flux_ratio", "threshold", "albedo", "size_bins", "region"};
+const char* const kCoverKeys[] = {
+    "preset",    "diameter",        "particle_density",    "friction",  "displacement_height",
+    "roughness", "surface_loading", "vertical_flux_ratio", "threshold", "albedo",
+    "size_bins", "region"};
 
 // "'a', 'b', 'c'" for messages.
 std::string quoted_list(const std::vector<std::string>& names) {
@@ -38,7 +39,8 @@ int read_mapped_cover(YamlMap& m, const std::string& key, std::vector<GroundCove
   if (m.is_map(key)) {
     YamlMap inline_cover = m.map(key);
     GroundCover c = read_cover(inline_cover);
-    if (inline_cover.has("region")) inline_cover.fail("region", "a mapped cover lies where its material or colour is");
+    if (inline_cover.has("region"))
+      inline_cover.fail("region", "a mapped cover lies where its material or colour is");
     inline_cover.finish();
     c.name = key;
     covers.push_back(c);
@@ -49,8 +51,8 @@ int read_mapped_cover(YamlMap& m, const std::string& key, std::vector<GroundCove
   if (const auto found = by_preset.find(name); found != by_preset.end()) return found->second;
   GroundCover c;
   if (!physics::ground_cover_preset(name, &c))
-    m.fail(key, "unknown ground cover '" + name + "' (known: " + physics::ground_cover_preset_names() +
-                    ", bare, or a mapping of cover keys)");
+    m.fail(key, "unknown ground cover '" + name + "' (known: " +
+                    physics::ground_cover_preset_names() + ", bare, or a mapping of cover keys)");
   covers.push_back(c);
   by_preset[name] = int(covers.size()) - 1;
   return by_preset[name];
@@ -72,17 +74,19 @@ GroundCoverMap read_by_material(YamlMap& g, const std::filesystem::path& mesh_pa
   for (const std::string& key : keys) {
     const auto named = std::find(mesh.material_names.begin(), mesh.material_names.end(), key);
     if (named == mesh.material_names.end() && key != "default")
-      bm.fail(key, "the mesh " + mesh_path.string() + " has no material '" + key + "' (its materials: " +
-                       quoted_list(mesh.material_names) + ")");
+      bm.fail(key, "the mesh " + mesh_path.string() + " has no material '" + key +
+                       "' (its materials: " + quoted_list(mesh.material_names) + ")");
     const int cover = read_mapped_cover(bm, key, covers, by_preset);
-    if (named != mesh.material_names.end()) of_material[size_t(named - mesh.material_names.begin())] = cover;
+    if (named != mesh.material_names.end())
+      of_material[size_t(named - mesh.material_names.begin())] = cover;
     if (key == "default") fallback = cover;
   }
   bm.finish();
   for (size_t m = 0; m < of_material.size(); ++m) {
     if (of_material[m] != kUnmapped) continue;
     if (fallback == kUnmapped)
-      g.fail("by_material", "the mesh " + mesh_path.string() + " has material '" + mesh.material_names[m] +
+      g.fail("by_material", "the mesh " + mesh_path.string() + " has material '" +
+                                mesh.material_names[m] +
                                 "', which no entry maps to a cover (map it, or give a default)");
     of_material[m] = fallback;
   }
@@ -97,9 +101,11 @@ GroundCoverMap read_by_material(YamlMap& g, const std::filesystem::path& mesh_pa
   if (any) *painted = copy;
   if (covers.empty()) g.fail("by_material", "every material is bare: nothing can be lifted");
   std::vector<int> of_triangle(mesh.triangle_count());
-  for (size_t t = 0; t < of_triangle.size(); ++t) of_triangle[t] = of_material[size_t(mesh.triangle_material[t])];
-  return GroundCoverMap(covers, GroundCoverMap::by_triangle(std::move(raycast), std::move(of_triangle),
-                                                            GroundCoverMap::kBare));
+  for (size_t t = 0; t < of_triangle.size(); ++t)
+    of_triangle[t] = of_material[size_t(mesh.triangle_material[t])];
+  return GroundCoverMap(covers,
+                        GroundCoverMap::by_triangle(std::move(raycast), std::move(of_triangle),
+                                                    GroundCoverMap::kBare));
 }
 
 // "#rrggbb" -> 0xrrggbb, or -1.
@@ -121,7 +127,8 @@ std::string hex_color(long rgb) {
 }
 
 // mask: a PNG over the terrain's x-y extent (or `extent`), colour -> cover.
-GroundCoverMap read_mask(YamlMap& g, const physics::TerrainRaycast& terrain, const std::filesystem::path& dir) {
+GroundCoverMap read_mask(YamlMap& g, const physics::TerrainRaycast& terrain,
+                         const std::filesystem::path& dir) {
   YamlMap mk = g.map("mask");
   const std::filesystem::path image_path = dir / mk.string("image");
   if (const std::string why = render::unreadable_reason(image_path); !why.empty())
@@ -133,19 +140,21 @@ GroundCoverMap read_mask(YamlMap& g, const physics::TerrainRaycast& terrain, con
   raster.max = hi;
   if (mk.has("extent")) {
     const std::vector<Eigen::Vector2d> corners = mk.length_pairs("extent", 2);
-    if (corners.size() != 2) mk.fail("extent", "give two corners, [[x_min, y_min], [x_max, y_max]]");
+    if (corners.size() != 2)
+      mk.fail("extent", "give two corners, [[x_min, y_min], [x_max, y_max]]");
     raster.min = corners[0];
     raster.max = corners[1];
     if (!(raster.max.x() > raster.min.x() && raster.max.y() > raster.min.y()))
       mk.fail("extent", "the second corner must lie north-east of the first");
     // A millimetre of slack: extents copied from a float mesh.
     constexpr double kSlack = 1e-3;
-    if (raster.min.x() < lo.x() - kSlack || raster.min.y() < lo.y() - kSlack || raster.max.x() > hi.x() + kSlack ||
-        raster.max.y() > hi.y() + kSlack)
-      mk.fail("extent", "x " + format_number(raster.min.x()) + " to " + format_number(raster.max.x()) + ", y " +
-                            format_number(raster.min.y()) + " to " + format_number(raster.max.y()) +
-                            " is outside the terrain (x " + format_number(lo.x()) + " to " + format_number(hi.x()) +
-                            ", y " + format_number(lo.y()) + " to " + format_number(hi.y()) + ")");
+    if (raster.min.x() < lo.x() - kSlack || raster.min.y() < lo.y() - kSlack ||
+        raster.max.x() > hi.x() + kSlack || raster.max.y() > hi.y() + kSlack)
+      mk.fail("extent", "x " + format_number(raster.min.x()) + " to " +
+                            format_number(raster.max.x()) + ", y " + format_number(raster.min.y()) +
+                            " to " + format_number(raster.max.y()) + " is outside the terrain (x " +
+                            format_number(lo.x()) + " to " + format_number(hi.x()) + ", y " +
+                            format_number(lo.y()) + " to " + format_number(hi.y()) + ")");
   }
   render::Image image;
   try {
@@ -158,9 +167,9 @@ GroundCoverMap read_mask(YamlMap& g, const physics::TerrainRaycast& terrain, con
   const long want_height = std::lround(image.width * size.y() / size.x());
   if (want_height != image.height)
     mk.fail("image", image_path.string() + " is " + std::to_string(image.width) + "x" +
-                         std::to_string(image.height) + " pixels; over " + format_number(size.x()) + " m x " +
-                         format_number(size.y()) + " m its pixels must be square (" + std::to_string(image.width) +
-                         "x" + std::to_string(want_height) + ")");
+                         std::to_string(image.height) + " pixels; over " + format_number(size.x()) +
+                         " m x " + format_number(size.y()) + " m its pixels must be square (" +
+                         std::to_string(image.width) + "x" + std::to_string(want_height) + ")");
   // The colours.
   YamlMap cm = mk.map("colors");
   std::vector<GroundCover> covers;
@@ -174,7 +183,8 @@ GroundCoverMap read_mask(YamlMap& g, const physics::TerrainRaycast& terrain, con
   }
   cm.finish();
   mk.finish();
-  if (covers.empty()) mk.fail("colors", "map at least one colour to a cover (bare alone lifts nothing)");
+  if (covers.empty())
+    mk.fail("colors", "map at least one colour to a cover (bare alone lifts nothing)");
   raster.width = image.width;
   raster.height = image.height;
   raster.cover.resize(size_t(image.width) * image.height);
@@ -184,8 +194,9 @@ GroundCoverMap read_mask(YamlMap& g, const physics::TerrainRaycast& terrain, con
       const long rgb = (long(p[0]) << 16) | (long(p[1]) << 8) | long(p[2]);
       const auto found = of_color.find(rgb);
       if (found == of_color.end())
-        mk.fail("colors", image_path.string() + ": pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                              ") is " + hex_color(rgb) + ", which no entry maps to a cover");
+        mk.fail("colors", image_path.string() + ": pixel (" + std::to_string(x) + ", " +
+                              std::to_string(y) + ") is " + hex_color(rgb) +
+                              ", which no entry maps to a cover");
       // Image row 0 is the north edge; the raster's row 0 the south.
       raster.cover[size_t(image.height - 1 - y) * image.width + x] = std::int16_t(found->second);
     }
@@ -198,11 +209,12 @@ GroundCover read_cover(YamlMap& g) {
   GroundCover c;
   const std::string preset = g.string("preset", "fine_dust");
   if (!physics::ground_cover_preset(preset, &c))
-    g.fail("preset", "unknown ground cover '" + preset + "' (known: " +
-                         physics::ground_cover_preset_names() + ")");
+    g.fail("preset", "unknown ground cover '" + preset +
+                         "' (known: " + physics::ground_cover_preset_names() + ")");
   c.diameter = g.length_m("diameter", c.diameter);
   g.require_positive("diameter", c.diameter);
-  if (c.diameter > 0.01) g.fail("diameter", "must be at most 1 cm (got " + format_number(c.diameter) + " m)");
+  if (c.diameter > 0.01)
+    g.fail("diameter", "must be at most 1 cm (got " + format_number(c.diameter) + " m)");
   c.particle_density = g.number("particle_density", c.particle_density);
   g.require_positive("particle_density", c.particle_density);
   // Snow's 100 kg/m^3 to osmium's 22,590.
@@ -221,13 +233,16 @@ GroundCover read_cover(YamlMap& g) {
     g.fail("surface_loading", "must be >= 0 kg/m^2 (got " + format_number(c.surface_loading) + ")");
   // 10 t/m^2: a loose layer about 4 m deep.
   if (c.surface_loading > 1e4)
-    g.fail("surface_loading", "must be at most 10000 kg/m^2 (got " + format_number(c.surface_loading) + ")");
+    g.fail("surface_loading",
+           "must be at most 10000 kg/m^2 (got " + format_number(c.surface_loading) + ")");
   c.vertical_flux_ratio = g.number("vertical_flux_ratio", c.vertical_flux_ratio);
   g.require_range("vertical_flux_ratio", c.vertical_flux_ratio, 0.0, 1.0);
   if (g.has("threshold")) {
     const std::string t = g.string("threshold");
-    if (t != "equation1" && t != "shao_lu") g.fail("threshold", "must be equation1 or shao_lu (got '" + t + "')");
-    c.threshold = t == "shao_lu" ? physics::ThresholdModel::kShaoLu : physics::ThresholdModel::kEquation1;
+    if (t != "equation1" && t != "shao_lu")
+      g.fail("threshold", "must be equation1 or shao_lu (got '" + t + "')");
+    c.threshold =
+        t == "shao_lu" ? physics::ThresholdModel::kShaoLu : physics::ThresholdModel::kEquation1;
   }
   c.albedo = g.color("albedo", c.albedo);
   if (g.has("size_bins")) {
@@ -265,8 +280,9 @@ physics::GroundCoverMap read_cover_map(YamlMap& g, const std::filesystem::path& 
         g.fail(key, std::string("with ") + source + " each cover is given there; remove this key");
     if (!terrain || !raycast)
       g.fail(source, "needs a terrain section: the covers are read from the terrain");
-    physics::GroundCoverMap map = by_material ? read_by_material(g, mesh_path, *terrain, std::move(raycast), painted)
-                                              : read_mask(g, *raycast, dir);
+    physics::GroundCoverMap map =
+        by_material ? read_by_material(g, mesh_path, *terrain, std::move(raycast), painted)
+                    : read_mask(g, *raycast, dir);
     g.finish();
     return map;
   }
@@ -288,7 +304,8 @@ physics::GroundCoverMap read_cover_map(YamlMap& g, const std::filesystem::path& 
   } else if (r.has("polygon")) {
     region.kind = physics::CoverRegion::Kind::kPolygon;
     region.polygon = r.length_pairs("polygon", 3);
-    for (const Eigen::Vector2d& p : region.polygon) require_coordinates(r, "polygon", {p.x(), p.y(), 0.0});
+    for (const Eigen::Vector2d& p : region.polygon)
+      require_coordinates(r, "polygon", {p.x(), p.y(), 0.0});
   } else {
     r.fail("radius", "give centre and radius, or polygon");
   }
@@ -305,8 +322,9 @@ physics::GroundCoverMap read_cover_map(YamlMap& g, const std::filesystem::path& 
       if (c.x() < lo.x() || c.y() < lo.y() || c.x() > hi.x() || c.y() > hi.y())
         r.fail(region.kind == physics::CoverRegion::Kind::kCircle ? "centre" : "polygon",
                "the landing site (" + format_number(c.x()) + ", " + format_number(c.y()) +
-                   ") is outside the terrain (x " + format_number(lo.x()) + " to " + format_number(hi.x()) +
-                   ", y " + format_number(lo.y()) + " to " + format_number(hi.y()) + ")");
+                   ") is outside the terrain (x " + format_number(lo.x()) + " to " +
+                   format_number(hi.x()) + ", y " + format_number(lo.y()) + " to " +
+                   format_number(hi.y()) + ")");
   }
   r.finish();
   g.finish();

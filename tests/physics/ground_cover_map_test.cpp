@@ -2,12 +2,13 @@
 // materials by the ray cast, a raster), each cover keeps its own mass
 // ledger, sizes and colour, and a landing on a pavement pad lifts far less
 // than the same landing in the fine-dust field beside it.
+#include "physics/ground_cover_map.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
-#include "physics/ground_cover_map.h"
 #include "physics/simulation.h"
 #include "physics/trajectory.h"
 #include "wake_test_support.h"
@@ -37,7 +38,8 @@ TwoMaterialMesh two_material_mesh(const Eigen::Vector2d& pad_centre, double pad_
   std::vector<Eigen::Vector3f> positions;
   std::vector<std::uint32_t> indices;
   for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) positions.emplace_back(float(-half + i * spacing), float(-half + j * spacing), 0.0f);
+    for (int i = 0; i < n; ++i)
+      positions.emplace_back(float(-half + i * spacing), float(-half + j * spacing), 0.0f);
   TwoMaterialMesh mesh;
   for (int j = 0; j + 1 < n; ++j)
     for (int i = 0; i + 1 < n; ++i) {
@@ -57,8 +59,9 @@ TwoMaterialMesh two_material_mesh(const Eigen::Vector2d& pad_centre, double pad_
 TEST(GroundCoverMap, TwoMaterialMeshMapsCellsInsideEachAndAtTheBoundaryWithinOneCell) {
   const double pad_radius = 20.0, cell = 4.0;
   const TwoMaterialMesh mesh = two_material_mesh({0, 0}, pad_radius);
-  const GroundCoverMap map({preset_cover("desert_pavement"), preset_cover("fine_dust")},
-                           GroundCoverMap::by_triangle(mesh.terrain, mesh.material, GroundCoverMap::kBare));
+  const GroundCoverMap map(
+      {preset_cover("desert_pavement"), preset_cover("fine_dust")},
+      GroundCoverMap::by_triangle(mesh.terrain, mesh.material, GroundCoverMap::kBare));
   GroundCells cells(cell, &map);
   // Inside each material: the cell holds its cover and that cover's loading.
   EXPECT_EQ(cells.at({0.3, -1.7}).cover, 0);
@@ -108,8 +111,14 @@ TEST(GroundCoverMap, RasterPixelsMapRowZeroToTheSouth) {
   r.width = 2;
   r.height = 4;
   // South row: covers 0, 1; the rows above bare, then 1, 0 at the north.
-  r.cover = {0, 1, GroundCoverMap::kBare, GroundCoverMap::kBare, GroundCoverMap::kBare,
-             GroundCoverMap::kBare, 1, 0};
+  r.cover = {0,
+             1,
+             GroundCoverMap::kBare,
+             GroundCoverMap::kBare,
+             GroundCoverMap::kBare,
+             GroundCoverMap::kBare,
+             1,
+             0};
   const GroundCoverMap map({preset_cover("desert_pavement"), preset_cover("fine_dust")},
                            GroundCoverMap::by_raster(r));
   EXPECT_EQ(map.cover_at({-5, -15}), 0);
@@ -132,7 +141,8 @@ GroundCoverMap mixed_zone() {
   return GroundCoverMap({preset_cover("desert_pavement"), preset_cover("fine_dust"), sand},
                         [](const Eigen::Vector2d& p) {
                           if (p.norm() < kPadRadius) return 0;
-                          return std::abs(p.x() + 60.0) < 10.0 ? 2 : 1;  // a sand strip 50-70 m west
+                          return std::abs(p.x() + 60.0) < 10.0 ? 2
+                                                               : 1;  // a sand strip 50-70 m west
                         });
 }
 
@@ -152,20 +162,23 @@ TEST(GroundCoverMap, MassLedgerIsExactPerCoverOverALandingAcrossCovers) {
     for (size_t c = 0; c < 3; ++c)
       if (by[c].initial > 0)
         worst[c] = std::max(worst[c], std::abs(by[c].airborne + by[c].ground + by[c].deposited +
-                                               by[c].removed - by[c].initial) / by[c].initial);
+                                               by[c].removed - by[c].initial) /
+                                          by[c].initial);
   }
   const std::vector<MassBudget> by = sim.mass_budget_by_cover();
   const MassBudget all = sim.mass_budget();
   for (size_t c = 0; c < 3; ++c) {
-    std::printf("%s: initial %.2f kg, lifted %.4g kg (airborne %.4g, deposited %.4g, removed %.4g); "
-                "worst imbalance %.1e\n",
-                sim.covers().covers()[c].name.c_str(), by[c].initial, by[c].initial - by[c].ground,
-                by[c].airborne, by[c].deposited, by[c].removed, worst[c]);
+    std::printf(
+        "%s: initial %.2f kg, lifted %.4g kg (airborne %.4g, deposited %.4g, removed %.4g); "
+        "worst imbalance %.1e\n",
+        sim.covers().covers()[c].name.c_str(), by[c].initial, by[c].initial - by[c].ground,
+        by[c].airborne, by[c].deposited, by[c].removed, worst[c]);
     EXPECT_GT(by[c].initial - by[c].ground, 0.0) << c;  // every cover lost some
     EXPECT_LT(worst[c], 1e-9) << c;
   }
   EXPECT_NEAR(all.initial, by[0].initial + by[1].initial + by[2].initial, 1e-9 * all.initial);
-  EXPECT_LT(std::abs(all.airborne + all.ground + all.deposited + all.removed - all.initial), 1e-9 * all.initial);
+  EXPECT_LT(std::abs(all.airborne + all.ground + all.deposited + all.removed - all.initial),
+            1e-9 * all.initial);
   // Each cluster keeps its source's sizes and colour, wherever it flies.
   const std::vector<Cluster> drawn = sim.render_clusters();
   ASSERT_EQ(drawn.size(), sim.dust().size());
@@ -179,7 +192,8 @@ TEST(GroundCoverMap, MassLedgerIsExactPerCoverOverALandingAcrossCovers) {
     for (const SizeBin& b : cover.bins()) size_of_cover |= b.diameter == sim.dust()[i].diameter;
     EXPECT_TRUE(size_of_cover) << c << " " << sim.dust()[i].diameter;
   }
-  std::printf("clusters in the air from pavement %d, fine dust %d, sand %d\n", from[0], from[1], from[2]);
+  std::printf("clusters in the air from pavement %d, fine dust %d, sand %d\n", from[0], from[1],
+              from[2]);
   EXPECT_GT(from[1], 0);
   const std::vector<double> airborne = sim.airborne_mass_by_cover();
   double sum = 0;
@@ -192,7 +206,8 @@ TEST(GroundCoverMap, MassLedgerIsExactPerCoverOverALandingAcrossCovers) {
 double lifted_by_descent(const Eigen::Vector2d& at) {
   const AircraftSpec a = testing::preset("UH-60M");
   Simulation sim(a, testing::kMassUh60, mixed_zone(), SimulationOptions{});
-  const Trajectory path({{0, {at.x(), at.y(), 10}}, {6, {at.x(), at.y(), 0}}, {7, {at.x(), at.y(), 0}}});
+  const Trajectory path(
+      {{0, {at.x(), at.y(), 10}}, {6, {at.x(), at.y(), 0}}, {7, {at.x(), at.y(), 0}}});
   for (int k = 1; k <= 7 * 60; ++k) {
     AircraftState s = path.state_at(k / 60.0);
     s.pitch = a.rotors[0].shaft_tilt_forward;
@@ -208,8 +223,9 @@ double lifted_by_descent(const Eigen::Vector2d& at) {
 TEST(GroundCoverMap, PadLandingLiftsAFifthOrLessOfTheFieldLandingThirtyMetresAway) {
   const double pad = lifted_by_descent({0, 0});
   const double field = lifted_by_descent({kPadRadius + 30.0, 0});
-  std::printf("lifted: pad landing %.3f kg, field landing 30 m beyond the pad %.3f kg, ratio %.1f\n", pad,
-              field, field / pad);
+  std::printf(
+      "lifted: pad landing %.3f kg, field landing 30 m beyond the pad %.3f kg, ratio %.1f\n", pad,
+      field, field / pad);
   EXPECT_GT(pad, 0.0);
   EXPECT_GE(field, 5.0 * pad);
 }

@@ -156,7 +156,7 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
       panels.push_back(renderer_->render(camera, scene_.settings, clusters[i], poses));
       if (scene_.overlay) {
         OverlayValues values = overlay[i];
-        if (scene_.dust) values.landing_in_view = camera.sees(scene_.dust->landing_point);
+        if (sides_[i].scene->dust) values.landing_in_view = camera.sees(sides_[i].scene->dust->landing_point);
         draw_overlay(panels.back(), *text_, *scene_.overlay, values);
       }
     }

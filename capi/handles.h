@@ -16,7 +16,7 @@ namespace brownout::capi {
 struct ModelData {
   physics::AircraftSpec aircraft;
   double mass_kg = 0;
-  physics::GroundCover cover;
+  physics::GroundCoverMap covers;  // which cover lies where (may read the scene's terrain)
   physics::SimulationOptions options;  // `external` points into `scene`
   // The scene a model was read from (terrain, lighting, its own clusters);
   // null for a model made from presets.

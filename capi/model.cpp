@@ -41,7 +41,7 @@ brownout_status brownout_model_from_scene(const char* scene_path, brownout_model
     auto data = std::make_shared<capi::ModelData>();
     data->aircraft = scene->flow->aircraft;
     data->mass_kg = scene->flow->mass_kg;
-    data->cover = scene->dust->cover;
+    data->covers = scene->dust->covers;
     data->options = tools::simulation_options(*scene);
     data->scene = std::move(scene);
     *model = new brownout_model{std::move(data)};
@@ -73,10 +73,12 @@ brownout_status brownout_model_from_description(const brownout_description* desc
     require_argument(std::isfinite(d.wind_from_rad), kFunction,
                      "description->wind_from_rad: must be finite");
     auto data = std::make_shared<capi::ModelData>();
-    require_argument(physics::ground_cover_preset(d.ground_cover_preset, &data->cover), kFunction,
+    physics::GroundCover cover;
+    require_argument(physics::ground_cover_preset(d.ground_cover_preset, &cover), kFunction,
                      "description->ground_cover_preset: unknown '" +
                          std::string(d.ground_cover_preset) +
                          "' (known: " + physics::ground_cover_preset_names() + ")");
+    data->covers = physics::GroundCoverMap(std::move(cover));
     data->aircraft = tools::load_aircraft_preset(d.aircraft_preset, tools::default_assets_dir(),
                                                  {"", 0}, "description->aircraft_preset");
     data->mass_kg = d.mass_kg > 0 ? d.mass_kg : data->aircraft.max_gross_weight_kg;

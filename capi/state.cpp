@@ -59,7 +59,7 @@ brownout_status brownout_state_create(const brownout_model* model, brownout_stat
     require_pointer(model, kFunction, "model");
     const capi::ModelData& m = *model->data;
     *state = new brownout_state{model->data,
-                                physics::Simulation(m.aircraft, m.mass_kg, m.cover, m.options)};
+                                physics::Simulation(m.aircraft, m.mass_kg, m.covers, m.options)};
   });
 }
 

@@ -9,6 +9,7 @@ add_library(brownout_io
   csv_table.cpp
   data_dirs.cpp
   flight_job.cpp
+  ground_cover_file.cpp
   output_folder.cpp
   plot_canvas.cpp
   png_write_queue.cpp

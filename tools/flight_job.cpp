@@ -18,7 +18,7 @@ physics::SimulationOptions simulation_options(const Scene& scene) {
 
 FlightJob::FlightJob(const Scene& scene) : scene_(scene) {
   const FlowScene& f = *scene.flow;
-  sim_ = std::make_unique<physics::Simulation>(f.aircraft, f.mass_kg, scene.dust->cover, simulation_options(scene));
+  sim_ = std::make_unique<physics::Simulation>(f.aircraft, f.mass_kg, scene.dust->covers, simulation_options(scene));
 }
 
 void FlightJob::advance_to(double t) {

@@ -237,7 +237,7 @@ std::unique_ptr<Flown> fly(double seconds) {
   f->scene = brownout::tools::load_scene(kScene);
   const auto& flow = *f->scene.flow;
   f->reference = std::make_unique<brownout::physics::Simulation>(
-      flow.aircraft, flow.mass_kg, f->scene.dust->cover,
+      flow.aircraft, flow.mass_kg, f->scene.dust->covers,
       brownout::tools::simulation_options(f->scene));
   // The scene's hover: its pitch is the shaft's tilt, so the disk is level.
   const brownout_pose pose = pose_of(flow.state);

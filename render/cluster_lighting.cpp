@@ -251,11 +251,15 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
   return out;
 }
 
-double grid_optical_depth(std::span<const physics::Cluster> clusters, const Eigen::Vector3d& from,
-                          const Eigen::Vector3d& direction, const LightingGrid& options) {
+std::vector<double> grid_optical_depth(std::span<const physics::Cluster> clusters,
+                                       std::span<const Eigen::Vector3d> from, const Eigen::Vector3d& direction,
+                                       const LightingGrid& options) {
+  std::vector<double> out(from.size(), 0.0);
   const ExtinctionGrid grid(clusters, options, direction);
-  if (grid.empty()) return 0.0;
-  return grid.at(grid.depth_along(2, +1), from);
+  if (grid.empty()) return out;
+  const std::vector<double> depth = grid.depth_along(2, +1);
+  for (size_t i = 0; i < from.size(); ++i) out[i] = grid.at(depth, from[i]);
+  return out;
 }
 
 double exact_optical_depth(std::span<const physics::Cluster> clusters, const Eigen::Vector3d& from,

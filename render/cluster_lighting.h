@@ -67,11 +67,12 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
                                          const Eigen::Vector3d& sun, const Eigen::Vector3d& eye,
                                          const LightingGrid& grid = {});
 
-// Optical depth from `from` to infinity along unit `direction` through all
+// Optical depth from each point to infinity along unit `direction` through all
 // clusters, by the grid (what light_clusters uses) and exactly (the
 // reference for its convergence test).
-double grid_optical_depth(std::span<const physics::Cluster> clusters, const Eigen::Vector3d& from,
-                          const Eigen::Vector3d& direction, const LightingGrid& grid = {});
+std::vector<double> grid_optical_depth(std::span<const physics::Cluster> clusters,
+                                       std::span<const Eigen::Vector3d> from, const Eigen::Vector3d& direction,
+                                       const LightingGrid& grid = {});
 double exact_optical_depth(std::span<const physics::Cluster> clusters, const Eigen::Vector3d& from,
                            const Eigen::Vector3d& direction);
 

@@ -35,15 +35,13 @@ std::vector<Cluster> layer() {
 // Transmittance towards the sun, grid against exact, at the demo cloud's
 // clusters: RMS over 200 of them.
 double transmittance_error(const std::vector<Cluster>& cloud, int cells) {
+  std::vector<Eigen::Vector3d> points;
+  for (size_t i = 0; i < cloud.size(); i += cloud.size() / 200 + 1) points.push_back(cloud[i].position);
+  const std::vector<double> grid = grid_optical_depth(cloud, points, kSun, LightingGrid{cells});
   double sum = 0;
-  int n = 0;
-  for (size_t i = 0; i < cloud.size(); i += cloud.size() / 200 + 1) {
-    const double exact = exact_optical_depth(cloud, cloud[i].position, kSun);
-    const double grid = grid_optical_depth(cloud, cloud[i].position, kSun, LightingGrid{cells});
-    sum += std::pow(std::exp(-grid) - std::exp(-exact), 2);
-    ++n;
-  }
-  return std::sqrt(sum / n);
+  for (size_t k = 0; k < points.size(); ++k)
+    sum += std::pow(std::exp(-grid[k]) - std::exp(-exact_optical_depth(cloud, points[k], kSun)), 2);
+  return std::sqrt(sum / double(points.size()));
 }
 
 TEST(ClusterLighting, GridOpticalDepthConvergesToTheExactSum) {

@@ -15,6 +15,7 @@ option(BROWNOUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(BROWNOUT_TESTS "Build the tests" ON)
 option(BROWNOUT_BENCHMARKS "Build the benchmarks" ON)
 option(BROWNOUT_FUZZ "Build the libFuzzer targets (clang)" OFF)
+option(BROWNOUT_MPI "Distribute sweeps and renders over MPI when MPI is installed" ON)
 
 add_compile_options(-Wall -Wextra)
 if(BROWNOUT_SANITIZE OR BROWNOUT_FUZZ)
@@ -34,6 +35,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+if(BROWNOUT_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
 
 # The program looks for shaders/ and assets/ here unless told otherwise.
 set(BROWNOUT_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -8,18 +8,31 @@ add_library(brownout_io
   cluster_csv.cpp
   csv_table.cpp
   flight_job.cpp
+  flight_metrics.cpp
+  mpi_session.cpp
   output_folder.cpp
   plot_canvas.cpp
   png_write_queue.cpp
   render_job.cpp
   scene_file.cpp
+  sweep_case.cpp
+  sweep_file.cpp
+  sweep_journal.cpp
+  sweep_plot.cpp
+  sweep_table.cpp
   trajectory_csv.cpp
   wind_table.cpp
+  work_queue.cpp
   yaml_reader.cpp
 )
 target_include_directories(brownout_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(brownout_io PUBLIC brownout_render brownout_physics yaml-cpp Threads::Threads PRIVATE PkgConfig::STB)
 target_compile_definitions(brownout_io PUBLIC BROWNOUT_DEFAULT_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+# MPI is optional: without it sweeps and renders run in one process.
+if(MPI_CXX_FOUND)
+  target_link_libraries(brownout_io PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(brownout_io PUBLIC BROWNOUT_HAVE_MPI=1)
+endif()
 
 # The command-line program, at build/brownout.
 add_executable(brownout
@@ -29,6 +42,7 @@ add_executable(brownout
   command_probe.cpp
   command_render.cpp
   command_snapshot.cpp
+  command_sweep.cpp
   metrics_plot.cpp
 )
 target_link_libraries(brownout PRIVATE brownout_io PkgConfig::STB)

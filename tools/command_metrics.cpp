@@ -1,13 +1,11 @@
 // brownout metrics SCENE --out metrics.csv [--plot metrics.png]
-#include <cstdio>
 #include <iostream>
-#include <sstream>
 
 #include "physics/error.h"
 #include "render/png_writer.h"
 #include "tools/cli_args.h"
 #include "tools/commands.h"
-#include "tools/flight_job.h"
+#include "tools/flight_metrics.h"
 #include "tools/metrics_plot.h"
 #include "tools/output_folder.h"
 
@@ -47,24 +45,8 @@ int command_metrics(int argc, char** argv) {
       prepare_output_folder(p.parent_path().empty() ? "." : p.parent_path(), option);
     }
 
-  FlightJob job(scene);
-  std::vector<MetricsRow> rows;
-  std::ostringstream csv;
-  csv << "t_s,radar_altitude_m,landing_transmittance,horizon_transmittance,"
-         "ground_visible_fraction,airborne_mass_kg,cluster_count,cloud_height_m,cloud_radius_m\n";
-  char line[400];
-  for (int k = 0; k < scene.frame_count; ++k) {
-    const double t = k / scene.fps;
-    job.advance_to(t);
-    const physics::VisibilityMetrics m = job.metrics();
-    const double alt = job.state().position.z() - scene.flow->ground_below(job.state().position);
-    rows.push_back({t, m, alt});
-    std::snprintf(line, sizeof line, "%.6f,%.4f,%.6f,%.6f,%.6f,%.6g,%zu,%.4f,%.4f\n", t, alt,
-                  m.landing_transmittance, m.horizon_transmittance, m.ground_visible_fraction,
-                  m.airborne_mass, m.cluster_count, m.cloud_height, m.cloud_radius);
-    csv << line;
-  }
-  write_text_atomic(*args.option("--out"), csv.str());
+  const std::vector<MetricsRow> rows = fly_and_measure(scene);
+  write_text_atomic(*args.option("--out"), metrics_csv(rows));
   if (const auto p = args.option("--plot")) render::write_png_atomic(*p, plot_metrics(rows));
   return 0;
 }

@@ -24,6 +24,8 @@ commands:
                            the dust clusters of a flight at time T
   metrics SCENE --out metrics.csv [--plot metrics.png]
                            visibility metrics per frame of a flight
+  sweep SWEEP.yaml --out results.csv [--plot results.png]
+                           many flights, one row of figures each (MPI under mpirun)
 
 exit codes: 0 ok, 1 comparison failed, 2 bad input, 3 internal error
 )";
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
     else if (command == "probe") code = tools::command_probe(argc, argv);
     else if (command == "snapshot") code = tools::command_snapshot(argc, argv);
     else if (command == "metrics") code = tools::command_metrics(argc, argv);
+    else if (command == "sweep") code = tools::command_sweep(argc, argv);
     if (code < 0) {
       std::cerr << "brownout: unknown command '" << command << "' (see brownout --help)\n";
       return 2;

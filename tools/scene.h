@@ -24,6 +24,10 @@
 #include "render/terrain_mesh.h"
 #include "tools/briefing_overlay.h"
 
+namespace YAML {
+class Node;
+}
+
 namespace brownout::tools {
 
 struct TerrainSpec {
@@ -137,6 +141,10 @@ Scene load_scene(const std::filesystem::path& file);
 // The same from text in memory (fuzzing); relative paths resolve against `dir`.
 Scene parse_scene(const std::string& text, const std::string& file_label,
                   const std::filesystem::path& dir);
+
+// The same from a parsed document (a sweep's base scene with a case's
+// values set in it); `label` names it in errors.
+Scene scene_from_yaml(const YAML::Node& root, const std::string& label, const std::filesystem::path& dir);
 
 // Checks an image size (from the scene or the command line) against the
 // limits above; `where` labels the error.

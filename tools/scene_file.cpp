@@ -830,6 +830,10 @@ Scene load_scene(const std::filesystem::path& file) {
   return build_scene_checked(root, file.string(), file.parent_path());
 }
 
+Scene scene_from_yaml(const YAML::Node& root, const std::string& label, const std::filesystem::path& dir) {
+  return build_scene_checked(root, label, dir);
+}
+
 Scene parse_scene(const std::string& text, const std::string& file_label,
                   const std::filesystem::path& dir) {
   return build_scene_checked(YamlMap::parse_text(text, file_label), file_label, dir);

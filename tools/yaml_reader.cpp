@@ -359,6 +359,11 @@ std::vector<YamlMap> YamlMap::list_of_maps(const std::string& key) {
   return out;
 }
 
+YAML::Node YamlMap::node(const std::string& key) {
+  used_.insert(key);
+  return node_[key];
+}
+
 void YamlMap::finish() const {
   for (const auto& kv : node_) {
     if (!kv.first.IsScalar())

@@ -66,6 +66,9 @@ class YamlMap {
   YamlMap map(const std::string& key);
   // A list of mappings, each labelled key[i] in messages.
   std::vector<YamlMap> list_of_maps(const std::string& key);
+  // The value itself, whatever its shape (a sweep's axis values are copied
+  // into scenes); a null node when the key is absent.
+  YAML::Node node(const std::string& key);
 
   // Throws for the first key of this mapping that no getter asked for.
   void finish() const;

@@ -1,0 +1,58 @@
+#include "tools/flight_metrics.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "tools/flight_job.h"
+
+namespace brownout::tools {
+
+std::vector<MetricsRow> fly_and_measure(const Scene& scene) {
+  FlightJob job(scene);
+  std::vector<MetricsRow> rows;
+  rows.reserve(size_t(scene.frame_count));
+  for (int k = 0; k < scene.frame_count; ++k) {
+    const double t = k / scene.fps;
+    job.advance_to(t);
+    const double alt = job.state().position.z() - scene.flow->ground_below(job.state().position);
+    rows.push_back({t, job.metrics(), alt});
+  }
+  return rows;
+}
+
+std::string metrics_csv(const std::vector<MetricsRow>& rows) {
+  std::ostringstream csv;
+  csv << "t_s,radar_altitude_m,landing_transmittance,horizon_transmittance,"
+         "ground_visible_fraction,airborne_mass_kg,cluster_count,cloud_height_m,cloud_radius_m\n";
+  char line[400];
+  for (const MetricsRow& r : rows) {
+    const physics::VisibilityMetrics& m = r.m;
+    std::snprintf(line, sizeof line, "%.6f,%.4f,%.6f,%.6f,%.6f,%.6g,%zu,%.4f,%.4f\n", r.t, r.radar_altitude,
+                  m.landing_transmittance, m.horizon_transmittance, m.ground_visible_fraction, m.airborne_mass,
+                  m.cluster_count, m.cloud_height, m.cloud_radius);
+    csv << line;
+  }
+  return csv.str();
+}
+
+FlightSummary summarize_flight(const std::vector<MetricsRow>& rows, double fps) {
+  FlightSummary s;
+  int frames_below_half = 0;
+  for (const MetricsRow& r : rows) {
+    const double f = r.m.ground_visible_fraction;
+    if (f < 0.5) {
+      ++frames_below_half;
+      if (!s.below_half) s.below_half = Crossing{r.t, r.radar_altitude};
+    }
+    if (f < 0.1 && !s.below_tenth) s.below_tenth = Crossing{r.t, r.radar_altitude};
+    s.min_visible_fraction = std::min(s.min_visible_fraction, f);
+    s.peak_airborne_mass_kg = std::max(s.peak_airborne_mass_kg, r.m.airborne_mass);
+    s.peak_cloud_height_m = std::max(s.peak_cloud_height_m, r.m.cloud_height);
+    s.peak_cloud_radius_m = std::max(s.peak_cloud_radius_m, r.m.cloud_radius);
+  }
+  s.time_below_half_s = frames_below_half / fps;
+  return s;
+}
+
+}  // namespace brownout::tools

@@ -1,0 +1,42 @@
+#pragma once
+// A flight's visibility metrics at each of its frames (t = k / fps), and
+// the figures a sweep reduces a flight to. `brownout metrics` writes the
+// series; `brownout sweep` writes one summary a case.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tools/metrics_plot.h"
+#include "tools/scene.h"
+
+namespace brownout::tools {
+
+// Flies the scene (flow and dust sections) and measures every frame.
+std::vector<MetricsRow> fly_and_measure(const Scene& scene);
+
+// The per-frame CSV of `brownout metrics` (header and one line a row).
+std::string metrics_csv(const std::vector<MetricsRow>& rows);
+
+// When the ground-visible fraction first fell below a threshold.
+struct Crossing {
+  double t_s = 0;               // the first frame's time below it, s
+  double radar_altitude_m = 0;  // the aircraft's height above the terrain then, m
+};
+
+struct FlightSummary {
+  std::optional<Crossing> below_half;   // ground-visible fraction < 0.5
+  std::optional<Crossing> below_tenth;  // ground-visible fraction < 0.1
+  double min_visible_fraction = 1;
+  // Frames below 0.5 times the frame interval 1 / fps: the time the pilot
+  // had less than half the lower field of view, s.
+  double time_below_half_s = 0;
+  double peak_airborne_mass_kg = 0;
+  double peak_cloud_height_m = 0;
+  double peak_cloud_radius_m = 0;
+};
+
+// The reduction of a flight's frames; `fps` is the scene's frame rate.
+FlightSummary summarize_flight(const std::vector<MetricsRow>& rows, double fps);
+
+}  // namespace brownout::tools

@@ -1,0 +1,311 @@
+#include "tools/sweep_file.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "render/input_file.h"
+#include "tools/yaml_reader.h"
+
+namespace brownout::tools {
+namespace {
+
+int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+// FNV-1a, 64 bits: a fingerprint, not a defence against tampering.
+std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h = 1469598103934665603ull) {
+  for (const unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::string file_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A deep copy without source marks: a value from the sweep file set in the
+// base scene would otherwise carry the sweep file's line numbers into
+// messages that name the scene file.
+YAML::Node unmarked_copy(const YAML::Node& n) {
+  if (n.IsScalar()) return YAML::Node(n.Scalar());
+  if (n.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const YAML::Node& e : n) out.push_back(unmarked_copy(e));
+    return out;
+  }
+  if (n.IsMap()) {
+    YAML::Node out(YAML::NodeType::Map);
+    for (const auto& kv : n) out[unmarked_copy(kv.first)] = unmarked_copy(kv.second);
+    return out;
+  }
+  return YAML::Node(YAML::NodeType::Null);
+}
+
+// A value as one CSV cell shows it: a scalar as written, anything else in
+// YAML flow style.
+std::string label_of(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << n;
+  return out.c_str();
+}
+
+// "trajectory.manoeuvres[0].glide_slope_deg" -> its steps.
+std::vector<KeyStep> parse_key_path(const std::string& key, const FileLoc& loc, const std::string& where) {
+  auto bad = [&](const std::string& why) {
+    throw InputError(loc, where, "'" + key + "' is not a key path (" + why +
+                                     "; write section.key, with [N] for the N-th item of a list)");
+  };
+  std::vector<KeyStep> steps;
+  std::stringstream parts(key);
+  for (std::string part; std::getline(parts, part, '.');) {
+    KeyStep step;
+    const auto bracket = part.find('[');
+    step.name = part.substr(0, bracket);
+    if (step.name.empty()) bad("an empty name");
+    for (const char c : step.name)
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) bad("names are letters, digits and _");
+    if (bracket != std::string::npos) {
+      const std::string digits = part.substr(bracket + 1);
+      if (digits.size() < 2 || digits.back() != ']') bad("an index is [N]");
+      const std::string number = digits.substr(0, digits.size() - 1);
+      if (number.size() > 6 || number.find_first_not_of("0123456789") != std::string::npos) bad("an index is a whole number");
+      step.index = std::stol(number);
+    }
+    steps.push_back(step);
+  }
+  if (steps.empty() || key.back() == '.') bad("an empty name");
+  return steps;
+}
+
+// Sets `value` at `path` in `root`, creating missing mappings on the way;
+// a list item must exist in the base scene. Returns why it cannot, or "".
+std::string set_at(YAML::Node root, const std::vector<KeyStep>& path, const YAML::Node& value) {
+  YAML::Node at;
+  at.reset(root);
+  for (size_t i = 0; i < path.size(); ++i) {
+    const KeyStep& s = path[i];
+    const bool last = i + 1 == path.size();
+    if (!at.IsMap()) return "the base scene has a value, not a mapping, above '" + s.name + "'";
+    if (s.index < 0) {
+      if (last) {
+        at[s.name] = value;
+        return "";
+      }
+      if (!at[s.name]) at[s.name] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node next = at[s.name];
+      at.reset(next);
+      continue;
+    }
+    YAML::Node list = at[s.name];
+    if (!list || !list.IsSequence() || size_t(s.index) >= list.size())
+      return "the base scene has no item " + std::to_string(s.index) + " in a list '" + s.name + "'" +
+             (list && list.IsSequence() ? " (it has " + std::to_string(list.size()) + ")" : "");
+    if (last) {
+      list[size_t(s.index)] = value;
+      return "";
+    }
+    YAML::Node next = list[size_t(s.index)];
+    at.reset(next);
+  }
+  return "";
+}
+
+// An axis's values: a list, or a range {from, to, step} or {from, to,
+// count}, numbers with an optional unit appended ("20 kt").
+std::vector<SweepValue> read_axis_values(YamlMap& axis, const std::string& where) {
+  std::vector<SweepValue> values;
+  if (axis.has("values") == axis.has("range"))
+    axis.fail("values", "give either values (a list) or range (from, to and step or count)");
+  if (axis.has("values")) {
+    const YAML::Node list = axis.node("values");
+    if (!list.IsSequence()) axis.fail("values", "must be a list");
+    if (list.size() == 0) axis.fail("values", "is empty: an axis needs at least one value");
+    for (size_t i = 0; i < list.size(); ++i)
+      values.push_back({unmarked_copy(list[i]), label_of(list[i]), {axis.file(), line_of(list[i])},
+                        where + ".values[" + std::to_string(i) + "]"});
+    return values;
+  }
+  YamlMap range = axis.map("range");
+  const double from = range.number("from"), to = range.number("to");
+  if (range.has("step") == range.has("count")) range.fail("step", "give either step or count");
+  long count = 0;
+  double step = 0;
+  if (range.has("count")) {
+    count = range.integer("count");
+    if (count < 1 || count > long(kMaxSweepCases))
+      range.fail("count", "must be 1 to " + std::to_string(kMaxSweepCases) + " (got " + std::to_string(count) + ")");
+    step = count > 1 ? (to - from) / double(count - 1) : 0.0;
+  } else {
+    step = range.number("step");
+    if (!(step > 0)) range.fail("step", "must be > 0 (got " + format_number(step) + ")");
+    if (to < from) range.fail("to", "must be >= from (got " + format_number(to) + " < " + format_number(from) + ")");
+    // The last value is `to` when the steps land on it to within a millionth
+    // of a step (0.1 steps do not add up exactly in binary).
+    const double steps = (to - from) / step;
+    if (steps > double(kMaxSweepCases)) range.fail("step", "makes more than " + std::to_string(kMaxSweepCases) + " values");
+    count = long(std::floor(steps + 1e-6)) + 1;
+  }
+  const std::string unit = range.string("unit", "");
+  range.finish();
+  for (long i = 0; i < count; ++i) {
+    // from + i step, and exactly `to` at the end of a counted range.
+    const double v = (i == count - 1 && range.has("count") && count > 1) ? to : from + double(i) * step;
+    char text[64];
+    std::snprintf(text, sizeof text, "%.10g", std::abs(v) < 1e-12 * std::max(std::abs(from), std::abs(to)) ? 0.0 : v);
+    const std::string label = unit.empty() ? std::string(text) : std::string(text) + " " + unit;
+    values.push_back({YAML::Node(label), label, axis.loc("range"), where + ".range"});
+  }
+  return values;
+}
+
+}  // namespace
+
+SweepSpec load_sweep(const std::filesystem::path& file) {
+  SweepSpec sweep;
+  sweep.file = file;
+  YamlMap root(YamlMap::load_file(file), file.string(), "");
+  const std::string scene = root.string("scene");
+  sweep.scene_file = file.parent_path() / scene;
+  if (const std::string why = render::unreadable_reason(sweep.scene_file); !why.empty())
+    root.fail("scene", why + ": " + sweep.scene_file.string());
+  sweep.base = YamlMap::load_file(sweep.scene_file);
+
+  auto add_key = [&](const std::string& key, const FileLoc& loc, const std::string& where) {
+    for (const std::string& k : sweep.keys)
+      if (k == key) throw InputError(loc, where, "'" + key + "' is swept twice");
+    sweep.paths.push_back(parse_key_path(key, loc, where));
+    sweep.keys.push_back(key);
+    sweep.key_locs.push_back(loc);
+  };
+  if (root.has("axes") == root.has("cases"))
+    root.fail("axes", "give either axes (their product is run) or cases (a list of cases)");
+  sweep.product = root.has("axes");
+  if (sweep.product) {
+    std::vector<YamlMap> axes = root.list_of_maps("axes");
+    if (axes.empty()) root.fail("axes", "is empty: give at least one axis");
+    std::vector<std::vector<SweepValue>> values;
+    size_t product = 1;
+    for (size_t a = 0; a < axes.size(); ++a) {
+      const std::string where = "axes[" + std::to_string(a) + "]";
+      add_key(axes[a].string("key"), axes[a].loc("key"), where + ".key");
+      values.push_back(read_axis_values(axes[a], where));
+      axes[a].finish();
+      product *= values.back().size();
+      if (product > kMaxSweepCases)
+        axes[a].fail("values", "the product of the axes is more than " + std::to_string(kMaxSweepCases) + " cases");
+    }
+    // Axis 0 varies slowest, as nested loops in the order written.
+    for (size_t c = 0; c < product; ++c) {
+      std::vector<SweepValue> one(values.size());
+      size_t rest = c;
+      for (size_t a = values.size(); a-- > 0;) {
+        one[a] = values[a][rest % values[a].size()];
+        rest /= values[a].size();
+      }
+      sweep.cases.push_back(std::move(one));
+    }
+  } else {
+    const YAML::Node cases = root.node("cases");
+    if (!cases.IsSequence()) root.fail("cases", "must be a list of mappings (key path: value)");
+    if (cases.size() == 0) root.fail("cases", "is empty: give at least one case");
+    if (cases.size() > kMaxSweepCases) root.fail("cases", "more than " + std::to_string(kMaxSweepCases) + " cases");
+    for (size_t c = 0; c < cases.size(); ++c) {
+      const YAML::Node item = cases[c];
+      const std::string where = "cases[" + std::to_string(c) + "]";
+      const FileLoc loc{file.string(), line_of(item)};
+      if (!item.IsMap() || item.size() == 0) throw InputError(loc, where, "must be a mapping of key paths to values");
+      // Every case sets the same keys: one column each.
+      std::vector<SweepValue> one(sweep.keys.size());
+      std::set<std::string> seen;
+      for (const auto& kv : item) {
+        const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+        const FileLoc key_loc{file.string(), line_of(kv.first)};
+        if (c == 0) {
+          add_key(key, key_loc, where);
+          one.emplace_back();
+        }
+        size_t column = 0;
+        while (column < sweep.keys.size() && sweep.keys[column] != key) ++column;
+        if (column == sweep.keys.size())
+          throw InputError(key_loc, where, "sets '" + key + "', which cases[0] does not (every case sets the same keys)");
+        if (!seen.insert(key).second) throw InputError(key_loc, where, "sets '" + key + "' twice");
+        one[column] = {unmarked_copy(kv.second), label_of(kv.second), key_loc, where + "." + key};
+      }
+      if (seen.size() != sweep.keys.size())
+        for (const std::string& k : sweep.keys)
+          if (!seen.count(k)) throw InputError(loc, where, "does not set '" + k + "' (every case sets the same keys)");
+      sweep.cases.push_back(std::move(one));
+    }
+  }
+  root.finish();
+  sweep.fingerprint = fnv1a(file_text(sweep.scene_file), fnv1a(file_text(file)));
+  return sweep;
+}
+
+YAML::Node case_document(const SweepSpec& sweep, size_t index) {
+  YAML::Node doc = YAML::Clone(sweep.base);
+  for (size_t k = 0; k < sweep.keys.size(); ++k) {
+    const SweepValue& v = sweep.cases[index][k];
+    const std::string why = set_at(doc, sweep.paths[k], YAML::Clone(v.value));
+    if (!why.empty()) throw InputError(v.loc, v.where, sweep.keys[k] + ": " + why);
+  }
+  return doc;
+}
+
+Scene case_scene(const SweepSpec& sweep, size_t index) {
+  Scene scene = scene_from_yaml(case_document(sweep, index), sweep.scene_file.string(), sweep.scene_file.parent_path());
+  if (!scene.flow || !scene.dust)
+    throw InputError(FileLoc{sweep.scene_file.string(), 0}, scene.flow ? "ground_cover" : "aircraft",
+                     "brownout sweep flies the scene over dust: it needs aircraft and ground_cover sections");
+  return scene;
+}
+
+std::string describe_case(const SweepSpec& sweep, size_t index) {
+  std::string s = "case " + std::to_string(index) + " (";
+  for (size_t k = 0; k < sweep.keys.size(); ++k)
+    s += (k ? ", " : "") + sweep.keys[k] + "=" + sweep.cases[index][k].label;
+  return s + ")";
+}
+
+void validate_sweep(const SweepSpec& sweep) {
+  // Each axis value alone first, so a refused value is blamed on its own
+  // key rather than on whichever case meets it first (a listed case's
+  // values belong to it alone: the case check below names them).
+  for (size_t k = 0; k < sweep.keys.size() && sweep.product; ++k) {
+    std::set<std::string> tried;
+    for (size_t c = 0; c < sweep.cases.size(); ++c) {
+      const SweepValue& v = sweep.cases[c][k];
+      if (!tried.insert(v.where + "\n" + v.label).second) continue;  // a range's values share `where`
+      YAML::Node doc = YAML::Clone(sweep.base);
+      if (const std::string why = set_at(doc, sweep.paths[k], YAML::Clone(v.value)); !why.empty())
+        throw InputError(v.loc, v.where, sweep.keys[k] + ": " + why);
+      try {
+        const Scene scene = scene_from_yaml(doc, sweep.scene_file.string(), sweep.scene_file.parent_path());
+      } catch (const InputError& e) {
+        throw InputError(v.loc, v.where,
+                         describe_case(sweep, c) + ": " + sweep.keys[k] + " = " + v.label + " is refused by the scene: " + e.what());
+      }
+    }
+  }
+  // Then every combination: values fine alone can clash (a weight beyond
+  // one aircraft's limit but not another's).
+  for (size_t c = 0; c < sweep.cases.size(); ++c) {
+    try {
+      case_scene(sweep, c);
+    } catch (const InputError& e) {
+      const SweepValue& first = sweep.cases[c].front();
+      throw InputError(first.loc, first.where, describe_case(sweep, c) + " is refused by the scene: " + e.what());
+    }
+  }
+}
+
+}  // namespace brownout::tools

@@ -43,5 +43,6 @@ brownout_test(tools_tests
   tools/crash_safety_test.cpp
   tools/comparison_test.cpp
   tools/png_write_queue_test.cpp
+  tools/sweep_test.cpp
   tools/write_failure_test.cpp)
 add_dependencies(tools_tests brownout)

@@ -9,7 +9,8 @@ cd "$BROWNOUT_ROOT"
 
 # Compiler and build tools, the libraries the build finds with find_package
 # and pkg-config, Mesa's software OpenGL for OSMesa and EGL, ffmpeg for video,
-# clang's sanitizer and fuzzer runtimes.
+# clang's sanitizer and fuzzer runtimes, Open MPI for sweeps and renders
+# over several processes (the build works without it).
 BROWNOUT_PACKAGES=(
   g++ cmake ninja-build pkg-config
   libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
@@ -17,6 +18,7 @@ BROWNOUT_PACKAGES=(
   libgtest-dev libbenchmark-dev
   ffmpeg fonts-dejavu-core
   clang libclang-rt-14-dev
+  libopenmpi-dev openmpi-bin
 )
 
 brownout_install_packages() {

@@ -167,6 +167,18 @@ std::vector<SweepValue> read_axis_values(YamlMap& axis, const std::string& where
   return values;
 }
 
+// The scene reader's message about a swept key, without the scene file's
+// location: the value came from the sweep file (named by the caller), and
+// the line the reader finds for a value set by the sweep is meaningless.
+std::string about_swept_key(const std::string& message, const std::string& scene_file, const std::string& key) {
+  if (message.compare(0, scene_file.size() + 1, scene_file + ":") != 0) return message;
+  size_t at = scene_file.size() + 1;
+  while (at < message.size() && std::isdigit(static_cast<unsigned char>(message[at]))) ++at;
+  if (message.compare(at, 1, ":") == 0) ++at;
+  while (at < message.size() && message[at] == ' ') ++at;
+  return message.compare(at, key.size() + 1, key + ":") == 0 ? message.substr(at) : message;
+}
+
 }  // namespace
 
 SweepSpec load_sweep(const std::filesystem::path& file) {
@@ -291,8 +303,12 @@ void validate_sweep(const SweepSpec& sweep) {
       try {
         const Scene scene = scene_from_yaml(doc, sweep.scene_file.string(), sweep.scene_file.parent_path());
       } catch (const InputError& e) {
+        const std::string message = about_swept_key(e.what(), sweep.scene_file.string(), sweep.keys[k]);
+        // A key the scene does not know is the key's fault, not the value's.
+        if (message == sweep.keys[k] + ": unknown key")
+          throw InputError(sweep.key_locs[k], sweep.keys[k], "the scene has no such key (docs/scene-format.md)");
         throw InputError(v.loc, v.where,
-                         describe_case(sweep, c) + ": " + sweep.keys[k] + " = " + v.label + " is refused by the scene: " + e.what());
+                         describe_case(sweep, c) + ": " + sweep.keys[k] + " = " + v.label + " is refused by the scene: " + message);
       }
     }
   }
@@ -302,8 +318,17 @@ void validate_sweep(const SweepSpec& sweep) {
     try {
       case_scene(sweep, c);
     } catch (const InputError& e) {
-      const SweepValue& first = sweep.cases[c].front();
-      throw InputError(first.loc, first.where, describe_case(sweep, c) + " is refused by the scene: " + e.what());
+      // Blamed on the value whose key the scene reader names, if any.
+      size_t k = 0;
+      std::string message = e.what();
+      for (size_t j = 0; j < sweep.keys.size(); ++j)
+        if (const std::string m = about_swept_key(message, sweep.scene_file.string(), sweep.keys[j]); m != message) {
+          k = j;
+          message = m;
+          break;
+        }
+      const SweepValue& v = sweep.cases[c][k];
+      throw InputError(v.loc, v.where, describe_case(sweep, c) + " is refused by the scene: " + message);
     }
   }
 }

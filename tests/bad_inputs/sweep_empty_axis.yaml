@@ -1,0 +1,4 @@
+scene: ../data/sweep_base.yaml
+axes:
+  - key: aircraft.weight
+    values: []

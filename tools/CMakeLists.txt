@@ -11,6 +11,7 @@ add_library(brownout_io
   flight_metrics.cpp
   mpi_session.cpp
   output_folder.cpp
+  physics_file.cpp
   plot_canvas.cpp
   png_write_queue.cpp
   render_job.cpp
@@ -41,6 +42,7 @@ add_executable(brownout
   command_metrics.cpp
   command_probe.cpp
   command_render.cpp
+  command_simulate.cpp
   command_snapshot.cpp
   command_sweep.cpp
   metrics_plot.cpp

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "physics/error.h"
 #include "render/atomic_file.h"
@@ -11,6 +12,7 @@
 #include "render/video_writer.h"
 #include "tools/cli_args.h"
 #include "tools/commands.h"
+#include "tools/mpi_session.h"
 #include "tools/output_folder.h"
 #include "tools/png_write_queue.h"
 #include "tools/progress.h"
@@ -36,11 +38,18 @@ options:
   --exact            shade every dust cluster at full resolution (the reference
                      pass; slower inside the cloud), as the scene key dust.exact
   --resume           keep the frames already complete in DIR, render the rest
-                     (the physics is re-simulated up to the first missing one)
+                     (the physics is re-simulated up to the first missing one,
+                     or read from --physics)
+  --physics F.bin    draw the dust physics stored by brownout simulate instead
+                     of simulating it: any frame range, in any order
   --quiet            print nothing but errors (no progress bar)
 
 A scene with several views writes DIR/NAME/frame_NNNNNN.png per view and,
 with --video, FILE_NAME.mp4 per view. Progress goes to stderr.
+
+Under an MPI launcher (mpirun -np N brownout render SCENE --physics F.bin
+--out DIR) the frames are split between the ranks (frame k to rank k mod N
+within the range); each writes its own PNGs. No --video there.
 )";
 
 struct FrameRange {
@@ -70,7 +79,7 @@ FrameRange parse_frames(const std::string& text, int count) {
 int command_render(int argc, char** argv) {
   const CliArgs args =
       parse_cli(argc, argv, 2,
-                {"--out", "--frames", "--width", "--height", "--gl", "--shaders", "--video", "--crf"},
+                {"--out", "--frames", "--width", "--height", "--gl", "--shaders", "--video", "--crf", "--physics"},
                 {"--help", "--quiet", "--resume", "--exact"}, "render");
   if (args.flag("--help")) {
     std::cout << kHelp;
@@ -122,13 +131,40 @@ int command_render(int argc, char** argv) {
     const std::filesystem::path folder = std::filesystem::path(*video_path).parent_path();
     prepare_output_folder(folder.empty() ? "." : folder, "--video");
   }
+  // A physics file must be this scene's, whole, and sound over the frames
+  // drawn (a comparison's strip reads every frame before them).
+  std::optional<PhysicsFileReader> stored;
+  if (const auto physics = args.option("--physics")) {
+    if (!scene.flow || !scene.dust)
+      throw InputError("command line: --physics: " + scene.file.string() + " has no dust physics to read "
+                       "(it needs aircraft and ground_cover sections)");
+    stored.emplace(*physics);
+    const PhysicsFileInfo& info = stored->info();
+    if (info.scene_fingerprint != scene_fingerprint(scene.file))
+      throw InputError("command line: --physics: " + *physics + " was simulated from another scene, or " +
+                       scene.file.string() + " changed since (run brownout simulate again)");
+    if (info.frame_count != scene.frame_count || info.fps != scene.fps ||
+        info.sides != int(scene.compare.empty() ? 1 : 2))
+      throw InputError("command line: --physics: " + *physics + " does not hold this scene's frames");
+    stored->verify(scene.compare.empty() ? frames.first : 0, frames.last);
+  }
+  // Under MPI the frames are dealt out: each rank draws every size-th.
+  const MpiSession mpi;
+  if (mpi.size() > 1 && !stored)
+    throw InputError("command line: --physics: required under MPI (each rank draws frames from the stored physics; "
+                     "make it with brownout simulate)");
+  if (mpi.size() > 1 && video_path)
+    throw InputError("command line: --video: not under MPI (the frames are written by several processes)");
   // The mesh is read (and the context made) before the folder is created,
   // so a bad mesh leaves nothing behind.
   RenderJob job(scene, backend, shader_dir);
+  if (stored) job.use_physics_file(&*stored);
   const int out_w = job.output_width(), out_h = job.output_height();
   prepare_output_folder(*out, "--out");
   for (const auto& f : folders) prepare_output_folder(f, "--out");
-  const bool quiet = args.flag("--quiet"), resume = args.flag("--resume");
+  const bool quiet = args.flag("--quiet") || mpi.rank() != 0, resume = args.flag("--resume");
+  const int first = frames.first + mpi.rank(), step = mpi.size();
+  const int mine = first < frames.last ? (frames.last - first + step - 1) / step : 0;
   // Temporaries of an interrupted run (".frame_NNNNNN.png.tmpPID", the
   // video's ".NAME.tmpPID.mp4") are stale once their process is gone;
   // another live run's are left alone.
@@ -147,8 +183,8 @@ int command_render(int argc, char** argv) {
   // and drawn; two frames in the queue at most.
   PngWriteQueue png_queue(2);
   int rendered = 0, kept = 0, frames_drawn = 0;
-  Progress progress(frames.last - frames.first, quiet);
-  for (int k = frames.first; k < frames.last; ++k) {
+  Progress progress(mine, quiet);
+  for (int k = first; k < frames.last; k += step) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06d.png", k);
     // Complete means it decodes at the right size; anything else is redone.
@@ -176,7 +212,7 @@ int command_render(int argc, char** argv) {
       if (wanted[v]) png_queue.push(folders[v] / name, std::move(image));
       wanted[v] ? ++rendered : ++kept;
     }
-    progress.update(k - frames.first + 1);
+    progress.update((k - first) / step + 1);
   }
   // Every PNG on disk before the video is closed and success reported.
   png_queue.finish();
@@ -184,11 +220,17 @@ int command_render(int argc, char** argv) {
   for (auto& v : video) v->finish();
   encode_seconds += std::chrono::duration<double>(Clock::now() - t_finish).count();
   progress.finish();
-  if (!quiet && kept) std::cout << "kept " << kept << " complete frame(s)\n";
+  // Every rank's frames are on disk before rank 0 reports them all.
+  const long rendered_all = mpi.sum(rendered), kept_all = mpi.sum(kept);
+  mpi.barrier();
+  if (!quiet && kept_all) std::cout << "kept " << kept_all << " complete frame(s)\n";
   if (!quiet) {
-    std::cout << "rendered " << rendered << " frame(s) of " << scene.file.string() << " to " << *out << " ("
-              << out_w << "x" << out_h << ", " << job.context().renderer() << ")\n";
-    // Per frame drawn (all its views); encoding per frame written.
+    std::cout << "rendered " << rendered_all << " frame(s) of " << scene.file.string() << " to " << *out << " ("
+              << out_w << "x" << out_h << ", " << job.context().renderer()
+              << (mpi.size() > 1 ? ", " + std::to_string(mpi.size()) + " MPI ranks" : std::string())
+              << (stored ? ", physics from " + *args.option("--physics") : std::string()) << ")\n";
+    // Per frame drawn (all its views; rank 0's frames under MPI); encoding
+    // per frame written.
     const int n = std::max(frames_drawn, 1);
     char line[200];
     std::snprintf(line, sizeof line,
@@ -196,7 +238,7 @@ int command_render(int argc, char** argv) {
                   "encode %.1f ms\n",
                   1e3 * job.physics_seconds() / n, 1e3 * job.render_seconds() / n,
                   1e3 * png_queue.encode_seconds() / std::max(rendered, 1), 1e3 * png_queue.wait_seconds() / n,
-                  1e3 * encode_seconds / std::max(frames.last - frames.first, 1));
+                  1e3 * encode_seconds / std::max(mine, 1));
     std::cout << line;
   }
   return 0;

@@ -16,5 +16,6 @@ int command_probe(int argc, char** argv);
 int command_snapshot(int argc, char** argv);
 int command_metrics(int argc, char** argv);
 int command_sweep(int argc, char** argv);
+int command_simulate(int argc, char** argv);
 
 }  // namespace brownout::tools

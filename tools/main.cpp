@@ -16,7 +16,9 @@ const char* kHelp = R"(brownout: a physics-based helicopter brownout simulator a
 usage: brownout COMMAND [options]     (brownout COMMAND --help for each)
 
 commands:
-  render SCENE --out DIR   render a scene's frames to PNG
+  render SCENE --out DIR   render a scene's frames to PNG (--physics F.bin: from stored physics)
+  simulate SCENE --out physics.bin
+                           store each frame's physics for rendering frame ranges anywhere
   diff A.png B.png         compare two images with the golden-image metric
   probe SCENE --points P.csv --from T0 --to T1
                            mean, peak and RMS air velocity of a hovering rotor's wake
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
     else if (command == "snapshot") code = tools::command_snapshot(argc, argv);
     else if (command == "metrics") code = tools::command_metrics(argc, argv);
     else if (command == "sweep") code = tools::command_sweep(argc, argv);
+    else if (command == "simulate") code = tools::command_simulate(argc, argv);
     if (code < 0) {
       std::cerr << "brownout: unknown command '" << command << "' (see brownout --help)\n";
       return 2;

@@ -72,6 +72,16 @@ int MpiSession::agree_status(int status) const {
 #endif
 }
 
+long MpiSession::sum(long value) const {
+#ifdef BROWNOUT_HAVE_MPI
+  long total = value;
+  if (active_) MPI_Allreduce(&value, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  return total;
+#else
+  return value;
+#endif
+}
+
 void MpiSession::barrier() const {
 #ifdef BROWNOUT_HAVE_MPI
   if (active_) MPI_Barrier(MPI_COMM_WORLD);

@@ -31,6 +31,8 @@ class MpiSession {
   // The largest of every rank's `status`, on every rank: after each rank's
   // own checks, all go on (0) or all stop, with no rank left waiting.
   int agree_status(int status) const;
+  // The sum of every rank's `value`, on every rank.
+  long sum(long value) const;
   // Waits for every rank.
   void barrier() const;
 

@@ -24,6 +24,14 @@ std::filesystem::path resolve_shader_dir(const std::string& requested) {
   return dir;
 }
 
+std::unique_ptr<Scene> second_side_scene(const Scene& scene) {
+  auto second = std::make_unique<Scene>(scene);
+  second->flow->aircraft = scene.compare[1].aircraft;
+  second->flow->mass_kg = scene.compare[1].mass_kg;
+  second->flow->model = scene.compare[1].model;
+  return second;
+}
+
 RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
                      const std::filesystem::path& shader_dir)
     : scene_(scene) {
@@ -35,10 +43,7 @@ RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
   sides_[0].scene = &scene;
   if (!scene.compare.empty()) {
     // The second aircraft flies the first's trajectory over the same ground.
-    sides_[1].own_scene = std::make_unique<Scene>(scene);
-    sides_[1].own_scene->flow->aircraft = scene.compare[1].aircraft;
-    sides_[1].own_scene->flow->mass_kg = scene.compare[1].mass_kg;
-    sides_[1].own_scene->flow->model = scene.compare[1].model;
+    sides_[1].own_scene = second_side_scene(scene);
     sides_[1].scene = sides_[1].own_scene.get();
   }
   for (Side& side : sides_)
@@ -55,6 +60,7 @@ int RenderJob::output_height() const {
 RenderJob::~RenderJob() = default;
 
 physics::AircraftState RenderJob::pose_at(int k) const {
+  if (stored_ && stored_k_ == k) return stored_frame_.sides[0].pose;
   return scene_.flow ? scene_.flow->state_at(k / scene_.fps) : physics::AircraftState{};
 }
 
@@ -102,9 +108,19 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
   const auto t0 = Clock::now();
   const bool physics = scene_.dust && scene_.flow;
   const bool need_metrics = physics && (scene_.overlay || sides_.size() > 1);
+  // From a physics file: frame k as stored, and the strip's history.
+  if (physics && stored_) {
+    stored_frame_ = stored_->frame(k);
+    stored_k_ = k;
+    for (size_t i = 0; i < sides_.size(); ++i) {
+      sides_[i].metrics = stored_frame_.sides[i].metrics;
+      const std::vector<double>& history = stored_->landing_transmittance(int(i));
+      sides_[i].transmittance.assign(history.begin(), history.begin() + k + 1);
+    }
+  }
   // Simulate every frame up to k in order (each side), keeping what the
   // strip and the overlay read, so a resumed render draws the same frames.
-  if (physics)
+  if (physics && !stored_)
     for (int j = next_frame_; j <= k; ++j)
       for (Side& side : sides_) {
         if (!side.flight) side.flight = std::make_unique<FlightJob>(*side.scene);
@@ -121,7 +137,7 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
   std::vector<std::vector<physics::Cluster>> clusters(sides_.size());
   std::vector<OverlayValues> overlay(sides_.size());
   for (size_t i = 0; i < sides_.size(); ++i) {
-    if (physics) clusters[i] = sides_[i].flight->simulation().render_clusters();
+    if (physics) clusters[i] = stored_ ? stored_frame_.sides[i].clusters : sides_[i].flight->simulation().render_clusters();
     clusters[i].insert(clusters[i].end(), scene_.clusters.begin(), scene_.clusters.end());
     if (scene_.overlay) {
       overlay[i].t = k / scene_.fps;

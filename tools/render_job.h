@@ -11,6 +11,7 @@
 #include "render/image.h"
 #include "render/text_renderer.h"
 #include "tools/flight_job.h"
+#include "tools/physics_file.h"
 #include "tools/scene.h"
 
 namespace brownout::tools {
@@ -19,6 +20,10 @@ namespace brownout::tools {
 // else the source tree the program was built from. Throws InputError when
 // the folder has no shaders.
 std::filesystem::path resolve_shader_dir(const std::string& requested);
+
+// A comparison's second side: a copy of the scene flying the second
+// aircraft on the first's trajectory over the same ground.
+std::unique_ptr<Scene> second_side_scene(const Scene& scene);
 
 class RenderJob {
  public:
@@ -31,11 +36,16 @@ class RenderJob {
   // (frames must come in order). `wanted` (if given) says which views to
   // draw; the others come back empty.
   std::vector<render::Image> render_views(int k, const std::vector<bool>& wanted = {});
+  // Draws from a stored physics file (brownout simulate) instead of the
+  // simulation: frames in any order, nothing simulated. The file must
+  // belong to the scene (the caller checks); not owned.
+  void use_physics_file(PhysicsFileReader* file) { stored_ = file; }
   // The first view's frame k.
   render::Image render_frame(int k) { return render_views(k).front(); }
   // The camera of a view at frame k.
   render::Camera camera_at(const ViewSpec& view, int k) const;
-  // The aircraft's pose at frame k (the trajectory's, or the hover).
+  // The aircraft's pose at frame k (the trajectory's, or the hover; the
+  // stored one when drawing from a physics file).
   physics::AircraftState pose_at(int k) const;
   // Size of the frames render_views returns: the image, or the comparison
   // frame (two panels and the strip).
@@ -68,6 +78,9 @@ class RenderJob {
   };
   std::vector<Side> sides_;
   int next_frame_ = 0;  // frames below this have been simulated
+  PhysicsFileReader* stored_ = nullptr;
+  PhysicsFrame stored_frame_;  // frame stored_k_ of the file
+  int stored_k_ = -1;
   std::unique_ptr<render::TextRenderer> text_;
   double physics_seconds_ = 0, render_seconds_ = 0;
 };

@@ -42,6 +42,7 @@ brownout_test(tools_tests
   tools/cli_test.cpp
   tools/crash_safety_test.cpp
   tools/comparison_test.cpp
+  tools/physics_file_test.cpp
   tools/png_write_queue_test.cpp
   tools/sweep_test.cpp
   tools/write_failure_test.cpp)

@@ -87,7 +87,7 @@ void work_for_rank0(const std::function<std::string(size_t)>& work) {
 
 }  // namespace
 
-void run_work_queue(const MpiSession& mpi, const std::vector<size_t>& items, unsigned threads,
+void run_work_queue([[maybe_unused]] const MpiSession& mpi, const std::vector<size_t>& items, unsigned threads,
                     const std::function<std::string(size_t)>& work,
                     const std::function<void(size_t, const std::string&)>& done) {
 #ifdef BROWNOUT_HAVE_MPI

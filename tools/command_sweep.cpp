@@ -110,9 +110,14 @@ int command_sweep(int argc, char** argv) {
         if (!request.series && sweep.keys.size() > 1 && !args.option("--x")) request.series = sweep.keys[1];
         plot_sweep(split_csv_line(header), {}, request, 64, 64);
       }
+      // The outputs are written when every case is done: a path that cannot
+      // take a file is found now, not after hours of flying.
       for (const char* option : {"--out", "--plot"})
         if (const auto o = args.option(option)) {
           const std::filesystem::path p = *o;
+          std::error_code ec;
+          if (std::filesystem::is_directory(p, ec))
+            throw InputError(std::string("command line: ") + option + ": " + *o + " is a folder; give a file's path");
           prepare_output_folder(p.parent_path().empty() ? "." : p.parent_path(), option);
         }
       journal.emplace(SweepJournal::beside(*args.option("--out")), sweep.fingerprint, sweep.cases.size(),

@@ -264,6 +264,7 @@ SweepSpec load_sweep(const std::filesystem::path& file) {
 }
 
 YAML::Node case_document(const SweepSpec& sweep, size_t index) {
+  const std::lock_guard<std::mutex> lock(*sweep.copy_mutex);
   YAML::Node doc = YAML::Clone(sweep.base);
   for (size_t k = 0; k < sweep.keys.size(); ++k) {
     const SweepValue& v = sweep.cases[index][k];

@@ -9,6 +9,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -45,6 +47,10 @@ struct SweepSpec {
   bool product = false;  // axes (true) or listed cases
   // Each case's values, one per key. A product runs axis 0 slowest.
   std::vector<std::vector<SweepValue>> cases;
+  // Held while a case's document is copied from `base` and the values:
+  // yaml-cpp does not promise that reading one node from several threads
+  // is safe, and cases are built on the worker threads.
+  std::shared_ptr<std::mutex> copy_mutex = std::make_shared<std::mutex>();
   // A hash of the sweep and the base scene's text: a resumed sweep must be
   // the one that was interrupted.
   std::uint64_t fingerprint = 0;

@@ -136,8 +136,9 @@ TEST(PhysicsFile, MpiRanksSplitTheFramesAndDrawTheSame) {
   const fs::path one = fresh_dir("one"), two = fresh_dir("two");
   const std::string scene_and_file = "render tests/data/flight_small.yaml --frames 30:42 --physics " + small_physics("mpi").string();
   ASSERT_EQ(run_brownout(scene_and_file + " --quiet --out " + one.string()).exit_code, 0);
-  // Open MPI's own allocations at exit are not ours to report under ASan.
-  const auto r = testing::run_in_source_dir("ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root -np 2 --oversubscribe '" BROWNOUT_PROGRAM "' " +
+  // Open MPI's own allocations at exit are not ours to report under ASan;
+  // a launcher that hangs (no usable network, say) fails within minutes.
+  const auto r = testing::run_in_source_dir("ASAN_OPTIONS=detect_leaks=0 timeout 300 mpirun --allow-run-as-root -np 2 --oversubscribe '" BROWNOUT_PROGRAM "' " +
                                             scene_and_file + " --out " + two.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("rendered 12 frame(s)"), std::string::npos) << r.output;

@@ -217,9 +217,10 @@ TEST(Sweep, MpiRunWritesTheSameCsvAsOneProcess) {
   const fs::path out = fresh_dir("mpi");
   ASSERT_EQ(run_brownout("sweep tests/data/sweep_product.yaml --quiet --jobs 1 --out " + (out / "one.csv").string()).exit_code, 0);
   // Three ranks on however many cores: rank 0 hands out and runs cases too.
-  // Open MPI's own allocations at exit are not ours to report under ASan.
+  // Open MPI's own allocations at exit are not ours to report under ASan;
+  // a launcher that hangs (no usable network, say) fails within minutes.
   const auto r = testing::run_in_source_dir(
-      "ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root -np 3 --oversubscribe '" BROWNOUT_PROGRAM
+      "ASAN_OPTIONS=detect_leaks=0 timeout 300 mpirun --allow-run-as-root -np 3 --oversubscribe '" BROWNOUT_PROGRAM
       "' sweep tests/data/sweep_product.yaml --out " + (out / "mpi.csv").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   if (tools::MpiSession::built_with_mpi())

@@ -10,13 +10,22 @@ add_library(brownout_io
   data_dirs.cpp
   flight_job.cpp
   ground_cover_file.cpp
+  flight_metrics.cpp
+  mpi_session.cpp
   output_folder.cpp
+  physics_file.cpp
   plot_canvas.cpp
   png_write_queue.cpp
   render_job.cpp
   scene_file.cpp
+  sweep_case.cpp
+  sweep_file.cpp
+  sweep_journal.cpp
+  sweep_plot.cpp
+  sweep_table.cpp
   trajectory_csv.cpp
   wind_table.cpp
+  work_queue.cpp
   yaml_reader.cpp
 )
 target_include_directories(brownout_io PUBLIC ${PROJECT_SOURCE_DIR})
@@ -29,6 +38,11 @@ file(RELATIVE_PATH data_from_libdir "/${CMAKE_INSTALL_LIBDIR}" "/${CMAKE_INSTALL
 set_source_files_properties(data_dirs.cpp PROPERTIES COMPILE_DEFINITIONS
   "BROWNOUT_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}\";BROWNOUT_DATA_FROM_BINDIR=\"${data_from_bindir}\";BROWNOUT_DATA_FROM_LIBDIR=\"${data_from_libdir}\"")
 target_link_libraries(brownout_io PRIVATE ${CMAKE_DL_LIBS})
+# MPI is optional: without it sweeps and renders run in one process.
+if(MPI_CXX_FOUND)
+  target_link_libraries(brownout_io PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(brownout_io PUBLIC BROWNOUT_HAVE_MPI=1)
+endif()
 
 # The command-line program, at build/brownout.
 add_executable(brownout
@@ -37,7 +51,9 @@ add_executable(brownout
   command_metrics.cpp
   command_probe.cpp
   command_render.cpp
+  command_simulate.cpp
   command_snapshot.cpp
+  command_sweep.cpp
   metrics_plot.cpp
 )
 target_link_libraries(brownout PRIVATE brownout_io PkgConfig::STB)

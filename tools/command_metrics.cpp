@@ -1,15 +1,11 @@
 // brownout metrics SCENE --out metrics.csv [--plot metrics.png]
-#include <algorithm>
-#include <cctype>
-#include <cstdio>
 #include <iostream>
-#include <sstream>
 
 #include "physics/error.h"
 #include "render/png_writer.h"
 #include "tools/cli_args.h"
 #include "tools/commands.h"
-#include "tools/flight_job.h"
+#include "tools/flight_metrics.h"
 #include "tools/metrics_plot.h"
 #include "tools/output_folder.h"
 
@@ -32,21 +28,6 @@ options:
                    green, visible fraction red, airborne mass (scaled) grey
 )";
 
-// A CSV column name for each cover: its name with anything but letters,
-// digits, '_' and '-' made '_' (a material name may hold commas), unique.
-std::vector<std::string> cover_columns(const physics::GroundCoverMap& covers) {
-  std::vector<std::string> out;
-  for (const physics::GroundCover& c : covers.covers()) {
-    std::string name = "airborne_kg_";
-    for (const char ch : c.name)
-      name += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-') ? ch : '_';
-    const std::string base = name;
-    for (int k = 2; std::find(out.begin(), out.end(), name) != out.end(); ++k) name = base + "_" + std::to_string(k);
-    out.push_back(name);
-  }
-  return out;
-}
-
 }  // namespace
 
 int command_metrics(int argc, char** argv) {
@@ -65,32 +46,8 @@ int command_metrics(int argc, char** argv) {
       prepare_output_folder(p.parent_path().empty() ? "." : p.parent_path(), option);
     }
 
-  FlightJob job(scene);
-  std::vector<MetricsRow> rows;
-  std::ostringstream csv;
-  csv << "t_s,radar_altitude_m,landing_transmittance,horizon_transmittance,"
-         "ground_visible_fraction,airborne_mass_kg,cluster_count,cloud_height_m,cloud_radius_m";
-  for (const std::string& column : cover_columns(scene.dust->covers)) csv << ',' << column;
-  csv << '\n';
-  char line[400];
-  for (int k = 0; k < scene.frame_count; ++k) {
-    const double t = k / scene.fps;
-    job.advance_to(t);
-    const physics::VisibilityMetrics m = job.metrics();
-    const double alt = job.state().position.z() - scene.flow->ground_below(job.state().position);
-    rows.push_back({t, m, alt});
-    std::snprintf(line, sizeof line, "%.6f,%.4f,%.6f,%.6f,%.6f,%.6g,%zu,%.4f,%.4f\n", t, alt,
-                  m.landing_transmittance, m.horizon_transmittance, m.ground_visible_fraction,
-                  m.airborne_mass, m.cluster_count, m.cloud_height, m.cloud_radius);
-    std::string row = line;
-    row.pop_back();  // the newline: the per-cover columns follow
-    for (const double kg : job.simulation().airborne_mass_by_cover()) {
-      std::snprintf(line, sizeof line, ",%.6g", kg);
-      row += line;
-    }
-    csv << row << '\n';
-  }
-  write_text_atomic(*args.option("--out"), csv.str());
+  const std::vector<MetricsRow> rows = fly_and_measure(scene);
+  write_text_atomic(*args.option("--out"), metrics_csv(rows, cover_columns(scene.dust->covers)));
   if (const auto p = args.option("--plot")) render::write_png_atomic(*p, plot_metrics(rows));
   return 0;
 }

@@ -19,7 +19,9 @@ usage: brownout COMMAND [options]     (brownout COMMAND --help for each)
        brownout --version            the version, and where shaders and assets are read from
 
 commands:
-  render SCENE --out DIR   render a scene's frames to PNG
+  render SCENE --out DIR   render a scene's frames to PNG (--physics F.bin: from stored physics)
+  simulate SCENE --out physics.bin
+                           store each frame's physics for rendering frame ranges anywhere
   diff A.png B.png         compare two images with the golden-image metric
   probe SCENE --points P.csv --from T0 --to T1
                            mean, peak and RMS air velocity of a hovering rotor's wake
@@ -27,6 +29,8 @@ commands:
                            the dust clusters of a flight at time T
   metrics SCENE --out metrics.csv [--plot metrics.png]
                            visibility metrics per frame of a flight
+  sweep SWEEP.yaml --out results.csv [--plot results.png]
+                           many flights, one row of figures each (MPI under mpirun)
 
 exit codes: 0 ok, 1 comparison failed, 2 bad input, 3 internal error
 )";
@@ -55,6 +59,8 @@ int main(int argc, char** argv) {
     else if (command == "probe") code = tools::command_probe(argc, argv);
     else if (command == "snapshot") code = tools::command_snapshot(argc, argv);
     else if (command == "metrics") code = tools::command_metrics(argc, argv);
+    else if (command == "sweep") code = tools::command_sweep(argc, argv);
+    else if (command == "simulate") code = tools::command_simulate(argc, argv);
     if (code < 0) {
       std::cerr << "brownout: unknown command '" << command << "' (see brownout --help)\n";
       return 2;

@@ -14,6 +14,7 @@ struct MetricsRow {
   double t;
   physics::VisibilityMetrics m;
   double radar_altitude;
+  std::vector<double> airborne_by_cover;  // kg, per ground cover (Simulation::airborne_mass_by_cover)
 };
 
 // Series colours: landing transmittance blue, horizon green, visible

@@ -20,6 +20,22 @@ std::filesystem::path resolve_shader_dir(const std::string& requested) {
   return dir;
 }
 
+std::unique_ptr<Scene> second_side_scene(const Scene& scene) {
+  auto second = std::make_unique<Scene>(scene);
+  second->flow->aircraft = scene.compare[1].aircraft;
+  second->flow->mass_kg = scene.compare[1].mass_kg;
+  second->flow->model = scene.compare[1].model;
+  // With an offset it lands elsewhere: the same flight moved, and the
+  // landing point its metrics look at with it.
+  const Eigen::Vector3d offset = scene.compare[1].offset;
+  if (offset != Eigen::Vector3d::Zero()) {
+    second->flow->trajectory = scene.flow->trajectory->shifted(offset);
+    second->flow->state = second->flow->trajectory->state_at(second->flow->trajectory->start());
+    if (second->dust) second->dust->landing_point += offset;
+  }
+  return second;
+}
+
 RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
                      const std::filesystem::path& shader_dir)
     : scene_(scene) {
@@ -31,19 +47,7 @@ RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
   sides_[0].scene = &scene;
   if (!scene.compare.empty()) {
     // The second aircraft flies the first's trajectory over the same ground.
-    sides_[1].own_scene = std::make_unique<Scene>(scene);
-    sides_[1].own_scene->flow->aircraft = scene.compare[1].aircraft;
-    sides_[1].own_scene->flow->mass_kg = scene.compare[1].mass_kg;
-    sides_[1].own_scene->flow->model = scene.compare[1].model;
-    // With an offset it lands elsewhere: the same flight moved, and the
-    // landing point its metrics look at with it.
-    const Eigen::Vector3d offset = scene.compare[1].offset;
-    if (offset != Eigen::Vector3d::Zero()) {
-      Scene& moved = *sides_[1].own_scene;
-      moved.flow->trajectory = scene.flow->trajectory->shifted(offset);
-      moved.flow->state = moved.flow->trajectory->state_at(moved.flow->trajectory->start());
-      if (moved.dust) moved.dust->landing_point += offset;
-    }
+    sides_[1].own_scene = second_side_scene(scene);
     sides_[1].scene = sides_[1].own_scene.get();
   }
   for (Side& side : sides_)
@@ -60,6 +64,7 @@ int RenderJob::output_height() const {
 RenderJob::~RenderJob() = default;
 
 physics::AircraftState RenderJob::pose_at(int k, size_t side) const {
+  if (stored_ && stored_k_ == k) return stored_frame_.sides[side].pose;
   const Scene& scene = *sides_[side].scene;
   return scene.flow ? scene.flow->state_at(k / scene_.fps) : physics::AircraftState{};
 }
@@ -108,9 +113,19 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
   const auto t0 = Clock::now();
   const bool physics = scene_.dust && scene_.flow;
   const bool need_metrics = physics && (scene_.overlay || sides_.size() > 1);
+  // From a physics file: frame k as stored, and the strip's history.
+  if (physics && stored_) {
+    stored_frame_ = stored_->frame(k);
+    stored_k_ = k;
+    for (size_t i = 0; i < sides_.size(); ++i) {
+      sides_[i].metrics = stored_frame_.sides[i].metrics;
+      const std::vector<double>& history = stored_->landing_transmittance(int(i));
+      sides_[i].transmittance.assign(history.begin(), history.begin() + k + 1);
+    }
+  }
   // Simulate every frame up to k in order (each side), keeping what the
   // strip and the overlay read, so a resumed render draws the same frames.
-  if (physics)
+  if (physics && !stored_)
     for (int j = next_frame_; j <= k; ++j)
       for (Side& side : sides_) {
         if (!side.flight) side.flight = std::make_unique<FlightJob>(*side.scene);
@@ -127,7 +142,7 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
   std::vector<OverlayValues> overlay(sides_.size());
   for (size_t i = 0; i < sides_.size(); ++i) {
     const physics::AircraftState pose = pose_at(k, i);
-    if (physics) clusters[i] = sides_[i].flight->simulation().render_clusters();
+    if (physics) clusters[i] = stored_ ? stored_frame_.sides[i].clusters : sides_[i].flight->simulation().render_clusters();
     clusters[i].insert(clusters[i].end(), scene_.clusters.begin(), scene_.clusters.end());
     if (scene_.overlay) {
       overlay[i].t = k / scene_.fps;

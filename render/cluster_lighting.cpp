@@ -128,8 +128,7 @@ class ExtinctionGrid {
   double extinction(const Eigen::Vector3d& world) const { return at(k_, world); }
 
   // Optical depth from `from` along unit `d` (world) for up to `length`
-  // or to the grid's edge, midpoint rule at one cell; `partial`, when given,
-  // receives the running sum after each step of `partial_step`.
+  // or to the grid's edge, midpoint rule at one cell.
   double march(const Eigen::Vector3d& from, const Eigen::Vector3d& d, double length) const {
     if (empty()) return 0.0;
     const Eigen::Vector3d p = to_grid_ * from, dg = to_grid_ * d;
@@ -149,8 +148,6 @@ class ExtinctionGrid {
     for (int s = 0; s < steps; ++s) tau += extinction(from + (s + 0.5) * ds * d);
     return tau * ds;
   }
-
-  double cell() const { return h_; }
 
  private:
   // Cells out to kReach sigma hold all but 5e-4 of a Gaussian along each axis.
@@ -185,60 +182,60 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
   // Each cluster on its own: split over the cores, the same result for
   // any split.
   auto light_range = [&](size_t begin, size_t end) {
-  for (size_t i = begin; i < end; ++i) {
-    const physics::Cluster& c = clusters[i];
-    // What the viewer sees of a cluster inside a thick cloud is the skin
-    // of the cloud towards the eye: the light comes from about where the
-    // optical depth to the eye falls to 1. The sun and the sky are taken
-    // there, within 2 sigma of the centre (the cluster's own volume). The
-    // sunlit top of a dense layer is then bright seen from above and its
-    // underside dark seen from below, as one radiance per cluster can show.
-    Eigen::Vector3d seen = c.position;
-    const Eigen::Vector3d to_eye = eye - c.position;
-    const double distance = to_eye.norm();
-    if (distance > 1e-9) {
-      const Eigen::Vector3d d = to_eye / distance;
-      const double reach = std::min(2.0 * c.sigma, distance);
-      const double beyond = grid.march(c.position + reach * d, d, distance - reach);
-      // From 2 sigma back towards the centre in fifths of the reach, while
-      // the depth to the eye stays below 1.
-      double walked = reach, depth = beyond;
-      const int steps = 5;
-      for (int k = 0; k < steps && depth < 1.0; ++k) {
-        const double step = reach / steps;
-        depth += step * grid.extinction(c.position + (walked - 0.5 * step) * d);
-        if (depth < 1.0) walked -= step;
+    for (size_t i = begin; i < end; ++i) {
+      const physics::Cluster& c = clusters[i];
+      // What the viewer sees of a cluster inside a thick cloud is the skin
+      // of the cloud towards the eye: the light comes from about where the
+      // optical depth to the eye falls to 1. The sun and the sky are taken
+      // there, within 2 sigma of the centre (the cluster's own volume). The
+      // sunlit top of a dense layer is then bright seen from above and its
+      // underside dark seen from below, as one radiance per cluster can show.
+      Eigen::Vector3d seen = c.position;
+      const Eigen::Vector3d to_eye = eye - c.position;
+      const double distance = to_eye.norm();
+      if (distance > 1e-9) {
+        const Eigen::Vector3d d = to_eye / distance;
+        const double reach = std::min(2.0 * c.sigma, distance);
+        const double beyond = grid.march(c.position + reach * d, d, distance - reach);
+        // From 2 sigma back towards the centre in fifths of the reach, while
+        // the depth to the eye stays below 1.
+        double walked = reach, depth = beyond;
+        const int steps = 5;
+        for (int k = 0; k < steps && depth < 1.0; ++k) {
+          const double step = reach / steps;
+          depth += step * grid.extinction(c.position + (walked - 0.5 * step) * d);
+          if (depth < 1.0) walked -= step;
+        }
+        seen = c.position + walked * d;
       }
-      seen = c.position + walked * d;
-    }
-    const double tau_sun = grid.at(to_sun, seen);
-    // The chance that light scattered here meets dust again before it
-    // leaves the cloud: one minus the mean escape transmittance over six
-    // orthogonal directions (isotropic scattering).
-    double escape = 0;
-    for (const std::vector<double>& d : axis_depth) escape += std::exp(-grid.at(d, c.position));
-    const double p_again = std::clamp(1.0 - escape / 6.0, 0.0, 1.0);
-    // The sky: the upper hemisphere, sampled along the axis directions that
-    // point up, weighted by their cosine with the zenith.
-    std::array<double, 6> tau_axis{};
-    for (size_t k = 0; k < 6; ++k) tau_axis[k] = grid.at(axis_depth[k], seen);
-    ClusterLight& l = out[i];
-    l.sun = {};
-    l.sky = 0;
-    for (int o = 0; o < kScatteringOrders; ++o) {
-      // Order o needs o more scatterings: (b P)^o.
-      const double a = std::pow(kOctaveAttenuation, o), w = std::pow(kOctaveContribution * p_again, o);
-      l.sun[size_t(std::min(o, kPhaseSlots - 1))] += float(w * std::exp(-a * tau_sun));
-      double sky = 0, cosines = 0;
-      for (size_t k = 0; k < 6; ++k) {
-        const double up = up_component[k];
-        if (up <= 0) continue;
-        sky += up * std::exp(-a * tau_axis[k]);
-        cosines += up;
+      const double tau_sun = grid.at(to_sun, seen);
+      // The chance that light scattered here meets dust again before it
+      // leaves the cloud: one minus the mean escape transmittance over six
+      // orthogonal directions (isotropic scattering).
+      double escape = 0;
+      for (const std::vector<double>& d : axis_depth) escape += std::exp(-grid.at(d, c.position));
+      const double p_again = std::clamp(1.0 - escape / 6.0, 0.0, 1.0);
+      // The sky: the upper hemisphere, sampled along the axis directions that
+      // point up, weighted by their cosine with the zenith.
+      std::array<double, 6> tau_axis{};
+      for (size_t k = 0; k < 6; ++k) tau_axis[k] = grid.at(axis_depth[k], seen);
+      ClusterLight& l = out[i];
+      l.sun = {};
+      l.sky = 0;
+      for (int o = 0; o < kScatteringOrders; ++o) {
+        // Order o needs o more scatterings: (b P)^o.
+        const double a = std::pow(kOctaveAttenuation, o), w = std::pow(kOctaveContribution * p_again, o);
+        l.sun[size_t(std::min(o, kPhaseSlots - 1))] += float(w * std::exp(-a * tau_sun));
+        double sky = 0, cosines = 0;
+        for (size_t k = 0; k < 6; ++k) {
+          const double up = up_component[k];
+          if (up <= 0) continue;
+          sky += up * std::exp(-a * tau_axis[k]);
+          cosines += up;
+        }
+        l.sky += float(w * sky / cosines);
       }
-      l.sky += float(w * sky / cosines);
     }
-  }
   };
   const size_t n = clusters.size();
   const unsigned threads = n < 2048 ? 1u : std::max(1u, std::min(4u, std::thread::hardware_concurrency()));

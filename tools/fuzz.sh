@@ -21,9 +21,12 @@ printf 't,x,y,z\n0,0,0,30\n20,0,0,0\n' > "$work/trajectory_csv/descent.csv"
 printf 't,x,y,z,heading_deg,pitch_deg,roll_deg\n0,0,-150,40,0,5,0\n12,0,-40,15,0,8,0\n24,0,0,0,0,3,0\n' > "$work/trajectory_csv/approach.csv"
 cp tests/bad_inputs/wind_*.csv "$work/wind_table/"
 printf 'x,y,z,u,v,w\n0,0,0,1,0,0\n10,0,0,1,0,0\n0,10,0,1,0,0\n10,10,0,1,0,0\n' > "$work/wind_table/grid.csv"
+# -timeout is the hang detector: the slowest seeds (scenes that load the
+# 4 MB mixed-landing-zone mesh) take 3-4 s under ASan + coverage here, and
+# libFuzzer runs a unit twice when it checks it for leaks.
 for target in scene cluster_csv trajectory_csv wind_table; do
   echo "fuzz: $target for $seconds s"
-  "./build-fuzz/fuzz_$target" "$work/$target" -max_total_time="$seconds" -timeout=10 \
+  "./build-fuzz/fuzz_$target" "$work/$target" -max_total_time="$seconds" -timeout=30 \
       -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix=build-fuzz/ 2>&1 | tail -n 12
   [ "${PIPESTATUS[0]}" -eq 0 ] || { echo "fuzz: $target failed"; exit 1; }
 done

@@ -7,6 +7,10 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/mark.h>
+#include <yaml-cpp/parser.h>
+
 #include "render/input_file.h"
 
 namespace brownout::tools {
@@ -52,6 +56,26 @@ void check_nodes(const YAML::Node& node, const std::string& label, const std::st
     }
   }
 }
+
+// Counts a text's documents without building them, stopping at the second.
+// yaml-cpp 0.7's LoadAll never returns on a ',' outside any bracket at the
+// top of a document (",", "--- ,", "[a] ,"): each call to read the next
+// document consumes nothing and yields another empty one, so it loops and
+// fills memory. Parsing document by document with a limit ends that loop;
+// the start of the second document says where the stray text is.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
 
 // A number written with a leading zero ("020000"): YAML 1.1 and yaml-cpp
 // read integers like that as octal, so refused rather than guessed.
@@ -139,24 +163,32 @@ YAML::Node YamlMap::parse_text(const std::string& text, const std::string& label
                          " bytes a value: this would need about " +
                          std::to_string(values * kYamlBytesPerValue >> 20) +
                          " MiB; long data belongs in a CSV: trajectory.csv, dust.clusters)");
-  std::vector<YAML::Node> documents;
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(text);
+    // The rest of a file after a second "---" would be silently ignored.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    while (counter.starts.size() < 2 && parser.HandleNextDocument(counter)) {
+    }
+    if (counter.starts.size() > 1) {
+      const YAML::Mark& second = counter.starts[1];
+      const bool stray_comma = second.pos >= 0 && static_cast<size_t>(second.pos) < text.size() &&
+                               text[static_cast<size_t>(second.pos)] == ',';
+      throw InputError({label, second.line >= 0 ? second.line + 1 : 0}, "",
+                       stray_comma ? "a ',' outside any [ ] or { } list"
+                                   : "holds more than one YAML document (separated by ---); a scene is one document");
+    }
+    document = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError({label, e.mark.line >= 0 ? e.mark.line + 1 : 0}, "",
                      "YAML syntax error: " + e.msg);
   }
-  // The rest of a file after a second "---" would be silently ignored.
-  if (documents.size() > 1)
-    throw InputError({label, line_of(documents[1]) ? line_of(documents[1]) : 0}, "",
-                     "holds " + std::to_string(documents.size()) +
-                         " YAML documents (separated by ---); a scene is one document");
-  if (documents.empty() || !documents[0] || documents[0].IsNull())
-    throw InputError({label, 0}, "", "the file is empty");
+  if (!document || document.IsNull()) throw InputError({label, 0}, "", "the file is empty");
   size_t nodes = 0;
   std::set<std::pair<int, int>> visited;
-  check_nodes(documents[0], label, "", visited, nodes);
-  return documents[0];
+  check_nodes(document, label, "", visited, nodes);
+  return document;
 }
 
 std::string YamlMap::name(const std::string& key) const {

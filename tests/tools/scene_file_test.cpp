@@ -79,6 +79,19 @@ TEST(SceneFile, KeysGivenTwiceAreErrorsAtTheSecond) {
   EXPECT_NE(error_of("a: &x {k: 1}\nb: [*x, *x, {k: 1, k: 2}]\n").find("b[2].k: given twice"), std::string::npos);
 }
 
+// yaml-cpp 0.7's LoadAll never returns on these (each read of the "next
+// document" consumes nothing); each must end in an error naming its line.
+TEST(SceneFile, AStrayCommaAtTheTopOfADocumentIsAnErrorNotAHang) {
+  EXPECT_EQ(error_of(","), "s.yaml:1: a ',' outside any [ ] or { } list");
+  EXPECT_EQ(error_of("# a comment\n\n, a"), "s.yaml:3: a ',' outside any [ ] or { } list");
+  EXPECT_EQ(error_of("--- ,"), "s.yaml:1: a ',' outside any [ ] or { } list");
+  EXPECT_EQ(error_of("{image: {width: 64, height: 36}}\n,\n"), "s.yaml:2: a ',' outside any [ ] or { } list");
+  EXPECT_EQ(error_of("&x\n,"), "s.yaml:2: a ',' outside any [ ] or { } list");
+  EXPECT_EQ(error_of("image: {width: 64, height: 36}\n---\n,"), "s.yaml:2: holds more than one YAML document (separated by ---); a scene is one document");
+  // Inside a mapping the same comma is a plain syntax error.
+  EXPECT_NE(error_of("image: {width: 64, height: 36}\n,\n").find("YAML syntax error"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace brownout::tools
 

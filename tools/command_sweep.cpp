@@ -32,6 +32,9 @@ and 0.1 (blank if never), its minimum, the time below 0.5, the peak airborne
 mass, cloud height and radius, the wall time and, for a case that failed,
 its error (the sweep goes on). Every case is checked before the first runs.
 
+exit codes: 0 every case flew, 1 the CSV is written but a case failed (its
+row says why), 2 bad input (nothing run, nothing written), 3 internal error.
+
 options:
   --out F.csv      the results (written when every case is done; until then
                    F.csv.journal holds the finished cases)
@@ -182,6 +185,9 @@ int command_sweep(int argc, char** argv) {
     render::write_png_atomic(*plot, plot_sweep(columns, cells, request));
   }
   journal->remove();
+  // Failures kept from the journal count too: the CSV holds them.
+  size_t failed_rows = 0;
+  for (const auto& [i, row] : rows) failed_rows += !split_csv_line(row).back().empty();
   if (!quiet) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string workers = mpi.active() ? std::to_string(mpi.size()) + " MPI rank(s)"
@@ -191,6 +197,11 @@ int command_sweep(int argc, char** argv) {
                   finished, rows.size() - finished, failed, seconds,
                   seconds > 0 ? 60.0 * double(finished) / seconds : 0.0);
     std::cout << "swept " << rows.size() << " case(s) " << line << workers << "; wrote " << *args.option("--out") << "\n";
+  }
+  if (failed_rows) {
+    std::cerr << "brownout: sweep: " << failed_rows << " of " << rows.size()
+              << " case(s) failed; their rows in " << *args.option("--out") << " say why\n";
+    return 1;
   }
   return 0;
 }

@@ -9,7 +9,8 @@
 
 namespace brownout::tools {
 
-std::vector<MetricsRow> fly_and_measure(const Scene& scene) {
+std::vector<MetricsRow> fly_and_measure(const Scene& scene,
+                                        std::optional<std::chrono::steady_clock::time_point> deadline) {
   FlightJob job(scene);
   std::vector<MetricsRow> rows;
   rows.reserve(size_t(scene.frame_count));
@@ -18,6 +19,12 @@ std::vector<MetricsRow> fly_and_measure(const Scene& scene) {
     job.advance_to(t);
     const double alt = job.state().position.z() - scene.flow->ground_below(job.state().position);
     rows.push_back({t, job.metrics(), alt, job.simulation().airborne_mass_by_cover()});
+    if (deadline && std::chrono::steady_clock::now() > *deadline) {
+      char what[160];
+      std::snprintf(what, sizeof what, "stopped at t = %.3f s of its %.3f s flight (frame %d of %d)", t,
+                    (scene.frame_count - 1) / scene.fps, k + 1, scene.frame_count);
+      throw FlightTimeLimit(what);
+    }
   }
   return rows;
 }

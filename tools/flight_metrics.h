@@ -3,7 +3,9 @@
 // the figures a sweep reduces a flight to. `brownout metrics` writes the
 // series; `brownout sweep` writes one summary a case.
 
+#include <chrono>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -12,8 +14,16 @@
 
 namespace brownout::tools {
 
-// Flies the scene (flow and dust sections) and measures every frame.
-std::vector<MetricsRow> fly_and_measure(const Scene& scene);
+// Thrown by fly_and_measure when its wall-time deadline passes.
+class FlightTimeLimit : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Flies the scene (flow and dust sections) and measures every frame. With
+// a deadline, checked after each frame, FlightTimeLimit once it has passed.
+std::vector<MetricsRow> fly_and_measure(
+    const Scene& scene, std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
 
 // A CSV column name for each cover: airborne_kg_ and its name with anything
 // but letters, digits, '_' and '-' made '_' (a material name may hold

@@ -6,6 +6,7 @@
 #include "physics/error.h"
 #include "tools/flight_metrics.h"
 #include "tools/sweep_table.h"
+#include "tools/yaml_reader.h"
 
 namespace brownout::tools {
 
@@ -17,8 +18,15 @@ std::string run_sweep_case(const SweepSpec& sweep, size_t index) {
     // One thread a case (results do not depend on the thread count).
     scene.flow->wake.threads = 1;
     scene.dust->options.wake.threads = 1;
-    outcome.summary = summarize_flight(fly_and_measure(scene), scene.fps);
+    std::optional<std::chrono::steady_clock::time_point> deadline;
+    if (sweep.case_time_limit_s)
+      deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(*sweep.case_time_limit_s));
+    outcome.summary = summarize_flight(fly_and_measure(scene, deadline), scene.fps);
     outcome.ok = true;
+  } catch (const FlightTimeLimit& e) {
+    outcome.error = "time limit: ran past case_time_limit_s = " + format_number(*sweep.case_time_limit_s) +
+                    " s of wall time; " + e.what();
   } catch (const InputError& e) {
     outcome.error = std::string("error: ") + e.what();
   } catch (const SystemError& e) {

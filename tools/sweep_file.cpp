@@ -258,6 +258,12 @@ SweepSpec load_sweep(const std::filesystem::path& file) {
       sweep.cases.push_back(std::move(one));
     }
   }
+  if (root.has("case_time_limit_s")) {
+    // Up to a year: a limit is a budget for a job on shared machines.
+    const double limit = root.number("case_time_limit_s");
+    root.require_range("case_time_limit_s", limit, 1e-3, 3.2e7);
+    sweep.case_time_limit_s = limit;
+  }
   root.finish();
   sweep.fingerprint = fnv1a(file_text(sweep.scene_file), fnv1a(file_text(file)));
   return sweep;

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -47,6 +48,9 @@ struct SweepSpec {
   bool product = false;  // axes (true) or listed cases
   // Each case's values, one per key. A product runs axis 0 slowest.
   std::vector<std::vector<SweepValue>> cases;
+  // The wall time one case may take (case_time_limit_s); a case still
+  // flying then fails with that reason and the sweep goes on. None: no limit.
+  std::optional<double> case_time_limit_s;
   // Held while a case's document is copied from `base` and the values:
   // yaml-cpp does not promise that reading one node from several threads
   // is safe, and cases are built on the worker threads.

@@ -165,6 +165,29 @@ TEST(Sweep, FailingCaseReportsItsErrorInItsRowAndTheOthersRun) {
   EXPECT_EQ(tools::split_csv_line(rows[2]).back(), "");
 }
 
+TEST(Sweep, ACaseOverTheTimeLimitFailsInItsRowTheOthersFlyAndTheSweepExitsOne) {
+  // From the command line: the middle case of three is a 10-minute flight
+  // under a 15 s limit (it takes minutes here); the 0.3 s flights take a
+  // fraction of a second (a few under the sanitizers).
+  const fs::path out = fresh_dir("time-limit");
+  const auto r = run_brownout("sweep tests/data/sweep_time_limit.yaml --jobs 2 --out " + (out / "r.csv").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("1 of 3 case(s) failed"), std::string::npos) << r.output;
+  const auto rows = read_csv(out / "r.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  const auto& h = rows[0];
+  EXPECT_EQ(rows[1].back(), "");
+  EXPECT_EQ(rows[3].back(), "");
+  EXPECT_NE(rows[1][column(h, "min_visible_fraction")], "");
+  EXPECT_EQ(rows[2][column(h, "min_visible_fraction")], "");
+  EXPECT_NE(rows[2].back().find("time limit: ran past case_time_limit_s = 15 s"), std::string::npos) << rows[2].back();
+  EXPECT_NE(rows[2].back().find("of its 599.967 s flight"), std::string::npos) << rows[2].back();
+  // It stopped at the limit, not at the end of its flight.
+  const double wall = std::stod(rows[2][column(h, "wall_time_s")]);
+  EXPECT_GE(wall, 15.0);
+  EXPECT_LT(wall, 120.0);
+}
+
 TEST(Sweep, ResumeRunsOnlyWhatTheJournalLacksAndWritesTheSameCsv) {
   const fs::path out = fresh_dir("resume");
   const fs::path whole = out / "whole.csv", resumed = out / "resumed.csv";

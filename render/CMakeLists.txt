@@ -18,6 +18,7 @@ add_library(brownout_render
   resolve_pass.cpp
   shader_program.cpp
   sky_pass.cpp
+  sun_shadow_texture.cpp
   terrain_mesh.cpp
   terrain_pass.cpp
   text_renderer.cpp

@@ -154,7 +154,8 @@ AircraftPass::~AircraftPass() {
   gl_.DeleteVertexArrays(2, vao_);
 }
 
-void AircraftPass::draw(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose) const {
+void AircraftPass::draw(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
+                        const SunShadowTexture* shadow) const {
   Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
   model.topLeftCorner<3, 3>() = pose.world_from_body().cast<float>();
   model.topRightCorner<3, 1>() = pose.position.cast<float>();
@@ -162,6 +163,10 @@ void AircraftPass::draw(const Camera& camera, const RenderSettings& s, const phy
   set_camera_uniforms(program_, camera);
   program_.set("u_model", model);
   set_surface_lighting_uniforms(program_, s);
+  if (shadow)
+    shadow->use(program_);
+  else
+    program_.set("u_shadowed", 0);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
   // Solid parts: colour and ray distance, depth written.

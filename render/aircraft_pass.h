@@ -13,6 +13,7 @@
 #include "render/camera.h"
 #include "render/render_settings.h"
 #include "render/shader_program.h"
+#include "render/sun_shadow_texture.h"
 #include "render/terrain_mesh.h"
 
 namespace brownout::render {
@@ -36,7 +37,9 @@ class AircraftPass {
   AircraftPass(const AircraftPass&) = delete;
   AircraftPass& operator=(const AircraftPass&) = delete;
   // Draws into the scene target (colour, ray distance, depth).
-  void draw(const Camera& camera, const RenderSettings& settings, const physics::AircraftState& pose) const;
+  // `shadow`: the clouds' shadow on the sunlit airframe (none when null).
+  void draw(const Camera& camera, const RenderSettings& settings, const physics::AircraftState& pose,
+            const SunShadowTexture* shadow = nullptr) const;
 
  private:
   const Gl& gl_;

@@ -101,6 +101,37 @@ class ExtinctionGrid {
     return out;
   }
 
+  // The shadow texture (cluster_lighting.h): depth from each face of the
+  // cells along the sun (axis 2) to the grid's sun-side edge.
+  SunShadow shadow() const {
+    SunShadow out;
+    if (empty()) return out;
+    out.size = {n_[0] + 2, n_[1] + 2, n_[2] + 1};
+    out.depth.assign(size_t(out.size[0]) * size_t(out.size[1]) * size_t(out.size[2]), 0.0f);
+    for (int y = 0; y < n_[1]; ++y)
+      for (int x = 0; x < n_[0]; ++x) {
+        double beyond = 0;
+        for (int z = n_[2]; z-- > 0;) {
+          beyond += k_[index(x, y, z)];
+          out.depth[(size_t(z) * size_t(out.size[1]) + size_t(y + 1)) * size_t(out.size[0]) + size_t(x + 1)] =
+              float(beyond * h_);
+        }
+      }
+    // World -> cells from lo_ (q), then texel centres: across, cell i's
+    // centre q = i + 1/2 is texel i + 1's; along, face s (q = s) is texel s.
+    Eigen::Matrix4d cells = Eigen::Matrix4d::Identity();
+    cells.topLeftCorner<3, 3>() = to_grid_ / h_;
+    cells.topRightCorner<3, 1>() = -lo_ / h_;
+    Eigen::Matrix4d texels = Eigen::Matrix4d::Identity();
+    const Eigen::Vector3d offset(1.0, 1.0, 0.5);
+    for (int a = 0; a < 3; ++a) {
+      texels(a, a) = 1.0 / out.size[size_t(a)];
+      texels(a, 3) = offset[a] / out.size[size_t(a)];
+    }
+    out.texture_from_world = texels * cells;
+    return out;
+  }
+
   // World direction of grid axis a.
   Eigen::Vector3d axis(int a) const { return to_grid_.row(a).transpose(); }
 
@@ -162,16 +193,40 @@ class ExtinctionGrid {
 
 }  // namespace
 
+double SunShadow::optical_depth(const Eigen::Vector3d& world) const {
+  if (empty()) return 0.0;
+  // GL_LINEAR with GL_CLAMP_TO_EDGE: texel centres at (i + 1/2) / size.
+  const Eigen::Vector4d t = texture_from_world * world.homogeneous();
+  std::array<int, 3> i0{};
+  std::array<double, 3> f{};
+  for (int a = 0; a < 3; ++a) {
+    const double q = std::clamp(t[a] * size[size_t(a)] - 0.5, 0.0, double(size[size_t(a)] - 1));
+    i0[a] = std::min(int(q), size[size_t(a)] - 2);
+    f[a] = q - i0[a];
+  }
+  double sum = 0;
+  for (int dz = 0; dz < 2; ++dz)
+    for (int dy = 0; dy < 2; ++dy)
+      for (int dx = 0; dx < 2; ++dx) {
+        const double w = (dx ? f[0] : 1 - f[0]) * (dy ? f[1] : 1 - f[1]) * (dz ? f[2] : 1 - f[2]);
+        sum += w * depth[(size_t(i0[2] + dz) * size_t(size[1]) + size_t(i0[1] + dy)) * size_t(size[0]) +
+                         size_t(i0[0] + dx)];
+      }
+  return sum;
+}
+
 std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clusters,
                                          const Eigen::Vector3d& sun_in, const Eigen::Vector3d& eye,
-                                         const LightingGrid& options) {
+                                         const LightingGrid& options, SunShadow* shadow) {
   std::vector<ClusterLight> out(clusters.size());
+  if (shadow) *shadow = SunShadow{};
   if (options.cells <= 0) return out;
   const Eigen::Vector3d sun = sun_in.normalized();
   // One grid aligned with the sun: the depth towards the sun and along
   // the other five directions of its axes are prefix sums.
   const ExtinctionGrid grid(clusters, options, sun);
   if (grid.empty()) return out;
+  if (shadow) *shadow = grid.shadow();
   std::array<std::vector<double>, 6> axis_depth;
   for (int a = 0; a < 3; ++a)
     for (int sign : {-1, 1}) axis_depth[size_t(2 * a + (sign > 0))] = grid.depth_along(a, sign);

@@ -56,16 +56,33 @@ struct ClusterLight {
   float sky = 1;
 };
 
+// The clouds' shadow: the optical depth towards the sun from any point, on
+// the lighting grid, for shading surfaces (terrain, aircraft) by the
+// direct sun's transmittance exp(-tau). Texels: the grid's cells across
+// the sun (a zero texel of padding on each side, so that points beside the
+// cloud see none of it) by the cell faces along it (so that a point below
+// the cloud sees the whole column, and one above sees nothing), x fastest.
+// Sampled trilinearly, on the GPU as a 3-D texture with clamped edges.
+struct SunShadow {
+  std::array<int, 3> size{};
+  std::vector<float> depth;
+  Eigen::Matrix4d texture_from_world = Eigen::Matrix4d::Identity();  // to [0, 1]^3
+  bool empty() const { return depth.empty(); }
+  // The optical depth towards the sun from `world` as the GPU samples it.
+  double optical_depth(const Eigen::Vector3d& world) const;
+};
+
 struct LightingGrid {
   int cells = 32;          // cells along the cloud's longest side (convergence: tests/render); 0: single scattering, unshadowed
   double epsilon = 1e-3;   // clusters with tau(0) below this are left out of the grid
 };
 
 // The light at each cluster (same order as `clusters`) seen from `eye`;
-// `sun` unit, towards the sun.
+// `sun` unit, towards the sun. `shadow`, when given, receives the clouds'
+// shadow from the same grid (empty without clusters or grid).
 std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clusters,
                                          const Eigen::Vector3d& sun, const Eigen::Vector3d& eye,
-                                         const LightingGrid& grid = {});
+                                         const LightingGrid& grid = {}, SunShadow* shadow = nullptr);
 
 // Optical depth from each point to infinity along unit `direction` through all
 // clusters, by the grid (what light_clusters uses) and exactly (the

@@ -109,17 +109,22 @@ void DustPass::point_attributes(size_t first) const {
 }
 
 DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
-                               std::span<const physics::Cluster> clusters, bool levels) {
+                               std::span<const physics::Cluster> clusters, bool levels,
+                               std::span<const ClusterLight> given_light) {
   // Keep only clusters whose central optical depth can reach epsilon and
   // that are not wholly behind the eye, and sort them by level and by
   // whether a ray they are drawn for can see their eye-side tail.
   DustDrawStats stats;
   for (auto& v : scratch_) v.clear();
   // Lit: the light reaching each cluster through the others.
-  const std::vector<ClusterLight> light =
-      s.lit ? light_clusters(clusters, s.sun_direction.cast<double>(), camera.position,
-                             LightingGrid{s.lighting_cells, s.epsilon})
-            : std::vector<ClusterLight>(clusters.size());
+  std::vector<ClusterLight> computed;
+  if (given_light.size() != clusters.size()) {
+    computed = s.lit ? light_clusters(clusters, s.sun_direction.cast<double>(), camera.position,
+                                      LightingGrid{s.lighting_cells, s.epsilon})
+                     : std::vector<ClusterLight>(clusters.size());
+    given_light = computed;
+  }
+  const std::span<const ClusterLight> light = given_light;
   size_t index = 0;
   const double pixels_per_radian = 0.5 * camera.height / std::tan(0.5 * camera.vertical_fov_rad);
   for (const physics::Cluster& c : clusters) {
@@ -179,8 +184,8 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
 
 DustDrawStats DustPass::draw(const Camera& camera, const RenderSettings& s,
                              std::span<const physics::Cluster> clusters, GLuint distance_texture,
-                             bool count_fragments) {
-  DustDrawStats stats = upload(camera, s, clusters, false);
+                             bool count_fragments, std::span<const ClusterLight> light) {
+  DustDrawStats stats = upload(camera, s, clusters, false, light);
   if (stats.drawn == 0) return stats;
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D, distance_texture);
@@ -212,8 +217,8 @@ void DustPass::ensure_levels(int width, int height, int top) {
 DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderSettings& s,
                                              std::span<const physics::Cluster> clusters,
                                              GLuint distance_texture, const Framebuffer& target,
-                                             bool count_fragments) {
-  DustDrawStats stats = upload(camera, s, clusters, true);
+                                             bool count_fragments, std::span<const ClusterLight> light) {
+  DustDrawStats stats = upload(camera, s, clusters, true, light);
   target.bind();
   if (stats.drawn == 0) return stats;
   int top = 0;

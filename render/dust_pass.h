@@ -14,6 +14,7 @@
 
 #include "physics/cluster.h"
 #include "render/camera.h"
+#include "render/cluster_lighting.h"
 #include "render/framebuffer.h"
 #include "render/render_settings.h"
 #include "render/shader_program.h"
@@ -54,9 +55,11 @@ class DustPass {
   // The exact pass: uploads the clusters that matter and draws each at
   // every pixel it covers, into the bound target. `distance_texture` holds
   // each pixel's ray parameter of the terrain (1e30 for sky).
+  // Lit, each cluster takes `light` (light_clusters' for these clusters),
+  // or computes it when `light` is empty.
   DustDrawStats draw(const Camera& camera, const RenderSettings& settings,
                      std::span<const physics::Cluster> clusters, GLuint distance_texture,
-                     bool count_fragments = false);
+                     bool count_fragments = false, std::span<const ClusterLight> light = {});
 
   // The fast pass: clusters shaded at their level (dust_level), the coarse
   // levels upsampled into `target` (full resolution, cleared by the caller)
@@ -64,13 +67,14 @@ class DustPass {
   DustDrawStats draw_multiresolution(const Camera& camera, const RenderSettings& settings,
                                      std::span<const physics::Cluster> clusters,
                                      GLuint distance_texture, const Framebuffer& target,
-                                     bool count_fragments = false);
+                                     bool count_fragments = false, std::span<const ClusterLight> light = {});
 
  private:
   // Sorts the clusters that matter into instances_ by level and, within a
   // level, eye-outside ones first; fills groups_. `levels` false: all at 0.
   DustDrawStats upload(const Camera& camera, const RenderSettings& settings,
-                       std::span<const physics::Cluster> clusters, bool levels);
+                       std::span<const physics::Cluster> clusters, bool levels,
+                       std::span<const ClusterLight> light);
   // Draws level l's groups with the bound target spanning that level.
   unsigned long long draw_level(int level, const Camera& camera, const RenderSettings& settings,
                                 bool count_fragments);

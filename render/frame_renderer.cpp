@@ -17,6 +17,7 @@ FrameRenderer::FrameRenderer(const GlContext& context, const std::filesystem::pa
       terrain_(terrain ? std::make_unique<TerrainPass>(gl_, shader_dir, *terrain) : nullptr),
       shader_dir_(shader_dir),
       dust_(gl_, shader_dir),
+      sun_shadow_(gl_),
       resolve_(gl_, shader_dir) {}
 
 int FrameRenderer::add_aircraft(const physics::AircraftSpec& aircraft, const TerrainMesh* model) {
@@ -34,17 +35,25 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   gl_.ClearDepth(1.0);
   gl_.Clear(GL_DEPTH_BUFFER_BIT);
   sky_.draw(camera, settings);
-  if (terrain_) terrain_->draw(camera, settings);
-  for (const AircraftPose& a : aircraft) aircraft_.at(size_t(a.id))->draw(camera, settings, a.state);
+  // Lit: the light at each cluster and the clouds' shadow, from one grid,
+  // before the surfaces that lie in the shadow are drawn.
+  std::vector<ClusterLight> light;
+  SunShadow shadow;
+  if (settings.lit)
+    light = light_clusters(clusters, settings.sun_direction.cast<double>(), camera.position,
+                           LightingGrid{settings.lighting_cells, settings.epsilon}, &shadow);
+  sun_shadow_.upload(shadow);
+  if (terrain_) terrain_->draw(camera, settings, &sun_shadow_);
+  for (const AircraftPose& a : aircraft) aircraft_.at(size_t(a.id))->draw(camera, settings, a.state, &sun_shadow_);
 
   // Dust: optical depth and radiance, summed.
   accumulation_.bind();
   const float zero[4] = {0, 0, 0, 0};
   gl_.ClearBufferfv(GL_COLOR, 0, zero);
   dust_stats_ = settings.exact_dust
-                    ? dust_.draw(camera, settings, clusters, scene_.color_texture(1))
+                    ? dust_.draw(camera, settings, clusters, scene_.color_texture(1), false, light)
                     : dust_.draw_multiresolution(camera, settings, clusters, scene_.color_texture(1),
-                                                 accumulation_);
+                                                 accumulation_, false, light);
 
   // Resolve to 8 bits and read back, flipping GL's bottom-up rows.
   output_.bind();

@@ -17,6 +17,7 @@
 #include "render/render_settings.h"
 #include "render/resolve_pass.h"
 #include "render/sky_pass.h"
+#include "render/sun_shadow_texture.h"
 #include "render/terrain_mesh.h"
 #include "render/terrain_pass.h"
 
@@ -56,6 +57,7 @@ class FrameRenderer {
   std::vector<std::unique_ptr<AircraftPass>> aircraft_;
   std::filesystem::path shader_dir_;
   DustPass dust_;
+  SunShadowTexture sun_shadow_;
   ResolvePass resolve_;
   DustDrawStats dust_stats_;
 };

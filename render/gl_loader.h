@@ -72,6 +72,7 @@ namespace brownout::render {
   X(ReadPixels, READPIXELS)                                  \
   X(ShaderSource, SHADERSOURCE)                              \
   X(TexImage2D, TEXIMAGE2D)                                  \
+  X(TexImage3D, TEXIMAGE3D)                                  \
   X(TexParameteri, TEXPARAMETERI)                            \
   X(Uniform1f, UNIFORM1F)                                    \
   X(Uniform1i, UNIFORM1I)                                    \

@@ -7,6 +7,7 @@
 #include "render/camera.h"
 #include "render/render_settings.h"
 #include "render/shader_program.h"
+#include "render/sun_shadow_texture.h"
 #include "render/terrain_mesh.h"
 
 namespace brownout::render {
@@ -15,7 +16,8 @@ class TerrainPass {
  public:
   TerrainPass(const Gl& gl, const std::filesystem::path& shader_dir, const TerrainMesh& mesh);
   ~TerrainPass();
-  void draw(const Camera& camera, const RenderSettings& settings) const;
+  // `shadow`: the clouds' shadow on the sunlit terrain (none when null).
+  void draw(const Camera& camera, const RenderSettings& settings, const SunShadowTexture* shadow = nullptr) const;
 
  private:
   const Gl& gl_;

@@ -1,6 +1,7 @@
 #version 330 core
-// The aircraft: Lambertian under sun and ambient light with the terrain's
-// aerial perspective; the ray distance for the dust pass. Unlit: flat colour.
+// The aircraft: Lambertian under sun and ambient light, the sun through the
+// clouds' shadow, with the terrain's aerial perspective; the ray distance
+// for the dust pass. Unlit: flat colour.
 in vec3 v_world;
 in vec3 v_normal;
 in vec3 v_color;
@@ -14,6 +15,9 @@ uniform vec3 u_horizon;
 uniform float u_haze_extinction;
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out float o_distance;
+
+#include "sun_shadow.glsl"
+
 void main() {
   float distance_m = length(v_world - u_eye);
   o_distance = distance_m;
@@ -24,7 +28,8 @@ void main() {
   vec3 n = normalize(v_normal);
   if (dot(n, u_eye - v_world) < 0.0) n = -n;  // the fin is one plate seen from both sides
   // A little sheen so the shape reads against dark ground.
-  vec3 lit = v_color * (u_ambient + u_sun_color * max(dot(n, u_sun_direction), 0.0)) +
-             0.04 * u_sun_color * pow(max(dot(reflect(-u_sun_direction, n), normalize(u_eye - v_world)), 0.0), 16.0);
+  vec3 sun = u_sun_color * sun_transmittance(v_world);
+  vec3 lit = v_color * (u_ambient + sun * max(dot(n, u_sun_direction), 0.0)) +
+             0.04 * sun * pow(max(dot(reflect(-u_sun_direction, n), normalize(u_eye - v_world)), 0.0), 16.0);
   o_color = vec4(mix(u_horizon, lit, exp(-u_haze_extinction * distance_m)), u_alpha);
 }

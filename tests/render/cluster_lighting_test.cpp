@@ -123,5 +123,100 @@ TEST(ClusterLighting, ThickDustSeenFromTheSunIsBrighterThanSingleScatteringMakes
   EXPECT_GT(lit, flat + 5.0);
 }
 
+// The clouds' shadow (SunShadow): its optical depth at ground points under
+// the demo cloud against the exact column, converging as the grid is refined.
+double shadow_transmittance_error(const std::vector<Cluster>& cloud, int cells) {
+  SunShadow shadow;
+  light_clusters(cloud, kSun, {0, -80, 20}, LightingGrid{cells}, &shadow);
+  double sum = 0;
+  int n = 0;
+  for (double x = -40; x <= 40; x += 4)
+    for (double y = -40; y <= 60; y += 4) {
+      const Eigen::Vector3d p(x, y, 0.0);
+      sum += std::pow(std::exp(-shadow.optical_depth(p)) - std::exp(-exact_optical_depth(cloud, p, kSun)), 2);
+      ++n;
+    }
+  return std::sqrt(sum / n);
+}
+
+TEST(ClusterLighting, ShadowOnTheGroundConvergesToTheExactColumn) {
+  const std::vector<Cluster> cloud =
+      tools::read_cluster_csv(BROWNOUT_TEST_SOURCE_DIR "/scenes/data/demo_cloud.csv", kDust);
+  const int cells = LightingGrid{}.cells;
+  const double e16 = shadow_transmittance_error(cloud, cells / 2), e = shadow_transmittance_error(cloud, cells),
+               e2 = shadow_transmittance_error(cloud, 2 * cells), e4 = shadow_transmittance_error(cloud, 4 * cells);
+  std::printf("ground shadow transmittance RMS error: %.4f (%d cells), %.4f (%d, default), %.4f (%d), %.4f (%d)\n",
+              e16, cells / 2, e, cells, e2, 2 * cells, e4, 4 * cells);
+  EXPECT_LT(e, 0.02);
+  EXPECT_LT(std::abs(e - e2), 0.02);
+  EXPECT_LT(e2, e);
+  EXPECT_LT(e4, e2);
+  // Beside the cloud and above it there is no shadow; below it, all of it.
+  SunShadow shadow;
+  light_clusters(cloud, kSun, {0, -80, 20}, LightingGrid{}, &shadow);
+  EXPECT_EQ(shadow.optical_depth({500, 500, 0}), 0.0);
+  EXPECT_EQ(shadow.optical_depth(Eigen::Vector3d(0, 0, 2) + 300.0 * kSun), 0.0);
+  // Far below, the whole column, however far (a line through the cloud's
+  // densest part: exact tau 8.3, the grid's cells 2.5 m across make it 9.6;
+  // both leave less than 3e-4 of the sun).
+  const Eigen::Vector3d deep = Eigen::Vector3d(0, 0, 2) - 300.0 * kSun;
+  EXPECT_DOUBLE_EQ(shadow.optical_depth(deep), shadow.optical_depth(deep - 300.0 * kSun));
+  EXPECT_NEAR(std::exp(-shadow.optical_depth(deep)), std::exp(-exact_optical_depth(cloud, deep, kSun)), 0.02);
+  EXPECT_GT(exact_optical_depth(cloud, deep, kSun), 4.0);
+}
+
+// The pixel of a world point, and the mean linear brightness (lit frames
+// are sRGB-encoded) of the 5 pixels of its row around it: a pixel spans
+// 0.2 m across the view and 1.2 m along it on this grazing ground, so a row
+// keeps the shadow's 3.5 m profile unblurred.
+double block_grey(const Image& im, const Camera& camera, const Eigen::Vector3d& world) {
+  auto linear = [](double v) {
+    v /= 255.0;
+    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+  };
+  const Eigen::Vector4f clip = camera.view_projection() * world.cast<float>().homogeneous();
+  const int px = int((clip.x() / clip.w() + 1.0f) * 0.5f * float(im.width));
+  const int py = int((1.0f - clip.y() / clip.w()) * 0.5f * float(im.height));
+  double sum = 0;
+  for (int x = px - 2; x <= px + 2; ++x)
+    for (int c = 0; c < 3; ++c) sum += linear(im.rgba[(size_t(py) * size_t(im.width) + size_t(x)) * 4 + size_t(c)]);
+  return sum / 15.0;
+}
+
+TEST(ClusterLighting, TheGroundUnderAThickCloudIsInItsShadow) {
+  // One cluster 25 m up in the default sun (60 degrees up); the eye low on
+  // the far side of its shadow, so that no ray to the ground it compares
+  // passes near the dust. The same pixels are compared with and without the
+  // cluster: the check, ground under a cloud with sun optical depth
+  // >= 1 at most 0.6 x as bright as outside its shadow, follows from the
+  // sun's share of the light (0.866 of 1.2 here: exp(-1) leaves 0.54).
+  const TerrainMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
+  FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), 320, 180, &ground);
+  RenderSettings s;
+  const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();
+  const Eigen::Vector3d centre(0, 0, 25);
+  const Eigen::Vector3d under = centre - (centre.z() / sun.z()) * sun;  // the shadow's centre
+  const Eigen::Vector3d away = -Eigen::Vector3d(sun.x(), sun.y(), 0).normalized();
+  const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(away);
+  Camera camera = look_at(under + 40.0 * away + Eigen::Vector3d(0, 0, 8), under);
+  camera.width = 320;
+  camera.height = 180;
+  camera.vertical_fov_rad = 60.0 * M_PI / 180.0;
+  const Image clear = renderer.render(camera, s, {});
+  for (const double tau : {1.0, 3.0}) {
+    const std::vector<Cluster> cloud = {testing::cluster_with_depth(centre, 3.0, tau, kDust)};
+    const Image shaded = renderer.render(camera, s, cloud);
+    const double in_shadow = block_grey(shaded, camera, under) / block_grey(clear, camera, under);
+    const double beside = block_grey(shaded, camera, under + 15.0 * side) / block_grey(clear, camera, under + 15.0 * side);
+    const double expected = (s.ambient.mean() + s.sun_color.mean() * sun.z() * std::exp(-tau)) /
+                            (s.ambient.mean() + s.sun_color.mean() * sun.z());
+    std::printf("sun optical depth %.0f: ground in the shadow %.3f as bright as clear (expected %.3f), beside it %.3f\n", tau,
+                in_shadow, expected, beside);
+    EXPECT_LE(in_shadow, 0.6);
+    EXPECT_NEAR(in_shadow, expected, 0.03);
+    EXPECT_NEAR(beside, 1.0, 0.01);
+  }
+}
+
 }  // namespace
 }  // namespace brownout::render

@@ -1,5 +1,6 @@
 #include "render/aircraft_pass.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -142,6 +143,7 @@ AircraftPass::AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir
   for (const auto& p : mesh.disc_positions)
     vertex(&discs, p, Eigen::Vector3f(0, 0, -1), Eigen::Vector3f(0.03f, 0.03f, 0.03f));
   disc_count_ = GLsizei(mesh.disc_positions.size());
+  disc_positions_ = mesh.disc_positions;
   gl_.GenVertexArrays(2, vao_);
   gl_.GenBuffers(2, buffers_);
   upload(gl_, vao_[0], buffers_[0], solid, 3);
@@ -154,8 +156,8 @@ AircraftPass::~AircraftPass() {
   gl_.DeleteVertexArrays(2, vao_);
 }
 
-void AircraftPass::draw(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
-                        const SunShadowTexture* shadow) const {
+void AircraftPass::set_uniforms(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
+                                const SunShadowTexture* shadow) const {
   Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
   model.topLeftCorner<3, 3>() = pose.world_from_body().cast<float>();
   model.topRightCorner<3, 1>() = pose.position.cast<float>();
@@ -167,26 +169,66 @@ void AircraftPass::draw(const Camera& camera, const RenderSettings& s, const phy
     shadow->use(program_);
   else
     program_.set("u_shadowed", 0);
+}
+
+void AircraftPass::draw(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
+                        const SunShadowTexture* shadow) const {
+  set_uniforms(camera, s, pose, shadow);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
   // Solid parts: colour and ray distance, depth written.
   program_.set("u_alpha", 1.0f);
   gl_.BindVertexArray(vao_[0]);
   gl_.DrawArrays(GL_TRIANGLES, 0, solid_count_);
-  // Discs: a dark blur over what is behind, alpha-blended into the colour
-  // only (the distance stays the terrain's), no depth written.
+  gl_.BindVertexArray(0);
+  gl_.Disable(GL_DEPTH_TEST);
+}
+
+void AircraftPass::draw_discs(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
+                              const SunShadowTexture* shadow) const {
+  set_uniforms(camera, s, pose, shadow);
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthFunc(GL_LESS);
+  // A dark blur, 35% opaque: premultiplied "over" into the layer's colour;
+  // the distance is the nearest disc's where two overlap only when drawn
+  // last (rare: the tandem discs seen from the side).
   program_.set("u_alpha", 0.35f);
   gl_.DepthMask(GL_FALSE);
-  gl_.ColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   gl_.Enablei(GL_BLEND, 0);
-  gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl_.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   gl_.BindVertexArray(vao_[1]);
   gl_.DrawArrays(GL_TRIANGLES, 0, disc_count_);
   gl_.Disablei(GL_BLEND, 0);
-  gl_.ColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   gl_.DepthMask(GL_TRUE);
   gl_.BindVertexArray(0);
   gl_.Disable(GL_DEPTH_TEST);
+}
+
+std::array<int, 4> AircraftPass::disc_screen_rect(const Camera& camera, const physics::AircraftState& pose) const {
+  const Eigen::Matrix4f vp = camera.view_projection();
+  const Eigen::Matrix3d r = pose.world_from_body();
+  float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+  bool behind = false, any = false;
+  for (const Eigen::Vector3f& p : disc_positions_) {
+    const Eigen::Vector3d world = pose.position + r * p.cast<double>();
+    const Eigen::Vector4f clip = vp * world.cast<float>().homogeneous();
+    // A vertex behind the near plane: its projection says nothing; the
+    // disc may then cover any part of the screen.
+    if (clip.w() < float(camera.near_m)) {
+      behind = true;
+      continue;
+    }
+    any = true;
+    const float px = (clip.x() / clip.w() + 1.0f) * 0.5f * float(camera.width);
+    const float py = (clip.y() / clip.w() + 1.0f) * 0.5f * float(camera.height);
+    x0 = std::min(x0, px), x1 = std::max(x1, px), y0 = std::min(y0, py), y1 = std::max(y1, py);
+  }
+  if (behind && any) return {0, 0, camera.width, camera.height};
+  if (!any) return {0, 0, 0, 0};
+  auto clamp = [](float v, int hi) { return int(std::clamp(v, 0.0f, float(hi))); };
+  // A pixel of margin for rasterisation at the edges.
+  return {clamp(std::floor(x0) - 1, camera.width), clamp(std::floor(y0) - 1, camera.height),
+          clamp(std::ceil(x1) + 1, camera.width), clamp(std::ceil(y1) + 1, camera.height)};
 }
 
 }  // namespace brownout::render

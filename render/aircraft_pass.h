@@ -3,10 +3,14 @@
 // (an ellipsoidal cabin, a tapering tail boom with a fin, a mast) lit like
 // the terrain, and each rotor as a translucent disc (what a turning rotor
 // looks like to the eye). Writes ray distance like the terrain, so dust
-// behind the aircraft is clipped; the discs leave it alone (they are
-// mostly see-through).
+// behind the aircraft is clipped. The discs, mostly see-through, go to a
+// layer of their own (premultiplied colour and opacity, and their ray
+// distance): the frame sees them through the dust in front of them and
+// the dust behind them through them (frame_renderer.cpp).
 
+#include <array>
 #include <filesystem>
+#include <vector>
 
 #include "physics/aircraft_state.h"
 #include "physics/rotor.h"
@@ -36,10 +40,18 @@ class AircraftPass {
   ~AircraftPass();
   AircraftPass(const AircraftPass&) = delete;
   AircraftPass& operator=(const AircraftPass&) = delete;
-  // Draws into the scene target (colour, ray distance, depth).
+  // Draws the airframe into the scene target (colour, ray distance, depth).
   // `shadow`: the clouds' shadow on the sunlit airframe (none when null).
   void draw(const Camera& camera, const RenderSettings& settings, const physics::AircraftState& pose,
             const SunShadowTexture* shadow = nullptr) const;
+  // Draws the rotor discs into the bound disc layer (premultiplied RGBA,
+  // ray distance), depth-tested against the scene, writing no depth.
+  void draw_discs(const Camera& camera, const RenderSettings& settings, const physics::AircraftState& pose,
+                  const SunShadowTexture* shadow = nullptr) const;
+  // The pixels the discs can cover, {x0, y0, x1, y1} from the bottom-left
+  // (GL's rows), clamped to the screen; empty (x1 <= x0) when none is in
+  // front of the eye.
+  std::array<int, 4> disc_screen_rect(const Camera& camera, const physics::AircraftState& pose) const;
 
  private:
   const Gl& gl_;
@@ -47,6 +59,10 @@ class AircraftPass {
   GLuint vao_[2] = {0, 0};
   GLuint buffers_[2] = {0, 0};
   GLsizei solid_count_ = 0, disc_count_ = 0;
+  std::vector<Eigen::Vector3f> disc_positions_;  // body frame, for disc_screen_rect
+  // Model matrix and the shared uniforms of both parts.
+  void set_uniforms(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
+                    const SunShadowTexture* shadow) const;
 };
 
 }  // namespace brownout::render

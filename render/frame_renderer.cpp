@@ -1,5 +1,8 @@
 #include "render/frame_renderer.h"
 
+#include <algorithm>
+#include <array>
+
 #include "physics/error.h"
 #include "render/gl_context.h"
 
@@ -12,6 +15,8 @@ FrameRenderer::FrameRenderer(const GlContext& context, const std::filesystem::pa
       height_(height),
       scene_(gl_, width, height, {ColorFormat::kRgba32f, ColorFormat::kR32f}, true),
       accumulation_(gl_, width, height, {ColorFormat::kRgba32f}, false),
+      discs_(gl_, width, height, {ColorFormat::kRgba32f, ColorFormat::kR32f}, false, &scene_),
+      disc_accumulation_(gl_, width, height, {ColorFormat::kRgba32f}, false),
       output_(gl_, width, height, {ColorFormat::kRgba8}, false),
       sky_(gl_, shader_dir),
       terrain_(terrain ? std::make_unique<TerrainPass>(gl_, shader_dir, *terrain) : nullptr),
@@ -46,18 +51,42 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   if (terrain_) terrain_->draw(camera, settings, &sun_shadow_);
   for (const AircraftPose& a : aircraft) aircraft_.at(size_t(a.id))->draw(camera, settings, a.state, &sun_shadow_);
 
+  // Rotor discs: a layer of their own against the scene's depth, and the
+  // screen rectangle they can cover.
+  discs_.bind();
+  const float zero[4] = {0, 0, 0, 0};
+  gl_.ClearBufferfv(GL_COLOR, 0, zero);
+  gl_.ClearBufferfv(GL_COLOR, 1, zero);
+  std::array<int, 4> rect = {width_, height_, 0, 0};
+  for (const AircraftPose& a : aircraft) {
+    const AircraftPass& pass = *aircraft_.at(size_t(a.id));
+    pass.draw_discs(camera, settings, a.state, &sun_shadow_);
+    const std::array<int, 4> r = pass.disc_screen_rect(camera, a.state);
+    if (r[2] <= r[0] || r[3] <= r[1]) continue;
+    rect = {std::min(rect[0], r[0]), std::min(rect[1], r[1]), std::max(rect[2], r[2]), std::max(rect[3], r[3])};
+  }
+
   // Dust: optical depth and radiance, summed.
   accumulation_.bind();
-  const float zero[4] = {0, 0, 0, 0};
   gl_.ClearBufferfv(GL_COLOR, 0, zero);
   dust_stats_ = settings.exact_dust
                     ? dust_.draw(camera, settings, clusters, scene_.color_texture(1), false, light)
                     : dust_.draw_multiresolution(camera, settings, clusters, scene_.color_texture(1),
                                                  accumulation_, false, light);
+  // The dust in front of the discs, by the exact pass, where they can be.
+  disc_accumulation_.bind();
+  gl_.ClearBufferfv(GL_COLOR, 0, zero);
+  if (rect[2] > rect[0] && rect[3] > rect[1] && !clusters.empty()) {
+    gl_.Enable(GL_SCISSOR_TEST);
+    gl_.Scissor(rect[0], rect[1], rect[2] - rect[0], rect[3] - rect[1]);
+    dust_.draw(camera, settings, clusters, discs_.color_texture(1), false, light);
+    gl_.Disable(GL_SCISSOR_TEST);
+  }
 
   // Resolve to 8 bits and read back, flipping GL's bottom-up rows.
   output_.bind();
-  resolve_.draw(scene_.color_texture(0), accumulation_.color_texture(0), settings.lit);
+  resolve_.draw(scene_.color_texture(0), accumulation_.color_texture(0), discs_.color_texture(0),
+                disc_accumulation_.color_texture(0), settings.lit);
   return image_from_gl_rows(width_, height_, output_.read_rgba8(0));
 }
 

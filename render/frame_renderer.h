@@ -51,6 +51,8 @@ class FrameRenderer {
   int width_, height_;
   Framebuffer scene_;         // colour RGBA32F, ray distance R32F, depth
   Framebuffer accumulation_;  // sum (tau L, tau), RGBA32F
+  Framebuffer discs_;         // rotor discs: premultiplied RGBA32F, ray distance R32F; the scene's depth
+  Framebuffer disc_accumulation_;  // the dust in front of the discs, as accumulation_
   Framebuffer output_;        // RGBA8
   SkyPass sky_;
   std::unique_ptr<TerrainPass> terrain_;

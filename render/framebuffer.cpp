@@ -7,7 +7,8 @@
 namespace brownout::render {
 
 Framebuffer::Framebuffer(const Gl& gl, int width, int height,
-                         const std::vector<ColorFormat>& colors, bool with_depth)
+                         const std::vector<ColorFormat>& colors, bool with_depth,
+                         const Framebuffer* depth_of)
     : gl_(gl), width_(width), height_(height) {
   gl_.GenFramebuffers(1, &fbo_);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
@@ -36,7 +37,13 @@ Framebuffer::Framebuffer(const Gl& gl, int width, int height,
     gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GLenum(GL_COLOR_ATTACHMENT0 + i), GL_TEXTURE_2D,
                              colors_[i], 0);
   }
-  if (with_depth) {
+  if (depth_of) {
+    if (depth_of->width_ != width || depth_of->height_ != height || !depth_of->depth_)
+      throw SystemError("framebuffer: the shared depth is of another size or missing");
+    depth_ = depth_of->depth_;
+    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth_, 0);
+  } else if (with_depth) {
+    owns_depth_ = true;
     gl_.GenTextures(1, &depth_);
     gl_.BindTexture(GL_TEXTURE_2D, depth_);
     gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, width, height, 0, GL_DEPTH_COMPONENT,
@@ -54,7 +61,7 @@ Framebuffer::Framebuffer(const Gl& gl, int width, int height,
 }
 
 Framebuffer::~Framebuffer() {
-  if (depth_) gl_.DeleteTextures(1, &depth_);
+  if (owns_depth_) gl_.DeleteTextures(1, &depth_);
   if (!colors_.empty()) gl_.DeleteTextures(GLsizei(colors_.size()), colors_.data());
   gl_.DeleteFramebuffers(1, &fbo_);
 }

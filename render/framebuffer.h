@@ -12,8 +12,10 @@ enum class ColorFormat { kRgba8, kRgba32f, kR32f, kRg32f };
 
 class Framebuffer {
  public:
+  // `depth_of`: attach that framebuffer's depth (same size) instead of a
+  // depth of its own, so that a later pass tests against what it drew.
   Framebuffer(const Gl& gl, int width, int height, const std::vector<ColorFormat>& colors,
-              bool with_depth);
+              bool with_depth, const Framebuffer* depth_of = nullptr);
   ~Framebuffer();
   Framebuffer(const Framebuffer&) = delete;
   Framebuffer& operator=(const Framebuffer&) = delete;
@@ -34,6 +36,7 @@ class Framebuffer {
   GLuint fbo_ = 0;
   std::vector<GLuint> colors_;
   GLuint depth_ = 0;
+  bool owns_depth_ = false;
 };
 
 }  // namespace brownout::render

@@ -84,6 +84,7 @@ namespace brownout::render {
   X(UseProgram, USEPROGRAM)                                  \
   X(VertexAttribDivisor, VERTEXATTRIBDIVISOR)                \
   X(VertexAttribPointer, VERTEXATTRIBPOINTER)                \
+  X(Scissor, SCISSOR)                                        \
   X(Viewport, VIEWPORT)
 
 // A table of GL function pointers, one per context. Code calls gl.Clear(...)

@@ -13,7 +13,10 @@ class ResolvePass {
   ResolvePass(const Gl& gl, const std::filesystem::path& shader_dir);
   ~ResolvePass();
   // Draws into the bound 8-bit target; sRGB-encodes when `encode_srgb`.
-  void draw(GLuint scene_texture, GLuint accumulation_texture, bool encode_srgb) const;
+  // `discs`: the rotor discs' layer (premultiplied RGBA, zero where none)
+  // and `disc_accumulation` the dust in front of them (resolve.frag).
+  void draw(GLuint scene_texture, GLuint accumulation_texture, GLuint discs, GLuint disc_accumulation,
+            bool encode_srgb) const;
 
  private:
   const Gl& gl_;

@@ -22,7 +22,7 @@ void main() {
   float distance_m = length(v_world - u_eye);
   o_distance = distance_m;
   if (u_lit == 0) {
-    o_color = vec4(v_color, u_alpha);
+    o_color = vec4(v_color * u_alpha, u_alpha);
     return;
   }
   vec3 n = normalize(v_normal);
@@ -31,5 +31,6 @@ void main() {
   vec3 sun = u_sun_color * sun_transmittance(v_world);
   vec3 lit = v_color * (u_ambient + sun * max(dot(n, u_sun_direction), 0.0)) +
              0.04 * sun * pow(max(dot(reflect(-u_sun_direction, n), normalize(u_eye - v_world)), 0.0), 16.0);
-  o_color = vec4(mix(u_horizon, lit, exp(-u_haze_extinction * distance_m)), u_alpha);
+  // Premultiplied by the opacity (the discs' layer blends "over").
+  o_color = vec4(mix(u_horizon, lit, exp(-u_haze_extinction * distance_m)) * u_alpha, u_alpha);
 }

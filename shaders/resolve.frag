@@ -1,8 +1,15 @@
 #version 330 core
 // Resolve (docs/model.md, Rendering, step 4): T = exp(-sum tau),
-// L_dust = sum(tau L) / sum(tau), out = L_dust (1 - T) + T scene.
+// L_dust = sum(tau L) / sum(tau), R = L_dust (1 - T) + T scene.
+// Rotor discs (opacity a, premultiplied colour a C at ray distance d): the
+// disc is seen through the dust in front of it (u_disc_accumulation, the
+// dust to d), and what lies behind it through it:
+//   out = (1 - a) R + L_front (1 - T_front) a + T_front a C,
+// exact when the dust's radiance along the ray is one L (as R assumes).
 uniform sampler2D u_scene;
 uniform sampler2D u_accumulation;
+uniform sampler2D u_discs;
+uniform sampler2D u_disc_accumulation;
 uniform int u_encode_srgb;
 out vec4 o_color;
 
@@ -11,12 +18,19 @@ vec3 srgb_encode(vec3 c) {
   return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
 }
 
+vec3 dust_radiance(vec4 acc) { return acc.a > 0.0 ? acc.rgb / acc.a : vec3(0.0); }
+
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec3 scene = texelFetch(u_scene, p, 0).rgb;
   vec4 acc = texelFetch(u_accumulation, p, 0);
   float T = exp(-acc.a);
-  vec3 dust = acc.a > 0.0 ? acc.rgb / acc.a : vec3(0.0);
-  vec3 c = dust * (1.0 - T) + T * scene;
+  vec3 c = dust_radiance(acc) * (1.0 - T) + T * scene;
+  vec4 disc = texelFetch(u_discs, p, 0);
+  if (disc.a > 0.0) {
+    vec4 front = texelFetch(u_disc_accumulation, p, 0);
+    float T_front = exp(-front.a);
+    c = (1.0 - disc.a) * c + disc.a * dust_radiance(front) * (1.0 - T_front) + T_front * disc.rgb;
+  }
   o_color = vec4(u_encode_srgb != 0 ? srgb_encode(c) : clamp(c, 0.0, 1.0), 1.0);
 }

@@ -1,0 +1,101 @@
+// The rotor discs in the dust (render/frame_renderer.cpp, resolve.frag): a
+// translucent disc is seen through the dust in front of it, and the dust
+// behind it through it. The bug this guards: the discs kept the terrain's
+// distance, so dust *behind* a disc was drawn over it and the disc
+// vanished in the cloud.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "render_test_support.h"
+#include "tools/aircraft_file.h"
+#include "tools/data_dirs.h"
+
+namespace brownout::render {
+namespace {
+
+using physics::Cluster;
+
+constexpr double kDiscAlpha = 0.35;  // aircraft_pass.cpp
+
+// Mean of the red channel (0-1) over the 3 x 3 pixels around a world point.
+double block(const Image& im, const Camera& camera, const Eigen::Vector3d& world) {
+  const Eigen::Vector4f clip = camera.view_projection() * world.cast<float>().homogeneous();
+  const int px = int((clip.x() / clip.w() + 1.0f) * 0.5f * float(im.width));
+  const int py = int((1.0f - clip.y() / clip.w()) * 0.5f * float(im.height));
+  double sum = 0;
+  for (int y = py - 1; y <= py + 1; ++y)
+    for (int x = px - 1; x <= px + 1; ++x) sum += im.rgba[(size_t(y) * size_t(im.width) + size_t(x)) * 4];
+  return sum / (9.0 * 255.0);
+}
+
+struct DiscScene {
+  TerrainMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.5f, 0.5f, 0.5f));
+  FrameRenderer renderer{testing::shared_context(), testing::shader_dir(), 320, 180, &ground};
+  physics::AircraftSpec spec =
+      tools::load_aircraft_preset("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
+  int id = renderer.add_aircraft(spec);
+  physics::AircraftState pose;
+  Camera camera;
+  Eigen::Vector3d sample;  // a point on the main rotor's disc clear of the airframe
+  Eigen::Vector3d ray;     // unit, from the eye through it
+
+  DiscScene() {
+    pose.position = {0, 0, 6};
+    const Eigen::Vector3d hub = pose.position + pose.world_from_body() * spec.rotors[0].hub_body;
+    const Eigen::Vector3d eye = hub + Eigen::Vector3d(-14, -14, 6);
+    const Eigen::Vector3d across = Eigen::Vector3d(1, -1, 0).normalized();
+    sample = hub + 0.7 * spec.rotors[0].radius * across;
+    camera = look_at(eye, hub);
+    camera.width = 320;
+    camera.height = 180;
+    camera.vertical_fov_rad = 60.0 * M_PI / 180.0;
+    ray = (sample - eye).normalized();
+  }
+  double at(const RenderSettings& s, const std::vector<Cluster>& clusters, bool with_aircraft) {
+    const AircraftPose poses[] = {{id, pose}};
+    const Image im = renderer.render(camera, s, clusters,
+                                     with_aircraft ? std::span<const AircraftPose>(poses) : std::span<const AircraftPose>());
+    return block(im, camera, sample);
+  }
+};
+
+TEST(RotorDisc, StaysVisibleWithDustBehindItAndIsVeiledByDustInFront) {
+  DiscScene d;
+  // Unlit: linear output, white dust of radiance 1 over grey ground, so
+  // each expected value follows from the compositing algebra.
+  for (const bool exact : {true, false}) {
+    RenderSettings s = testing::unlit_settings();
+    s.exact_dust = exact;
+    const double clear_ground = d.at(s, {}, false), clear_disc = d.at(s, {}, true);
+    // The disc's own share a C, from the clear frames: disc = (1 - a) ground + a C.
+    const double disc_share = clear_disc - (1.0 - kDiscAlpha) * clear_ground;
+    ASSERT_LT(clear_disc, clear_ground - 0.1) << "the sample must lie on the dark disc";
+
+    // Dust 10 m beyond the disc (5 sigma): none of it in front.
+    const std::vector<Cluster> behind = {
+        testing::cluster_with_depth(d.sample + 10.0 * d.ray, 2.0, 2.0, Eigen::Vector3f::Ones())};
+    const double dust_only = d.at(s, behind, false), with_disc = d.at(s, behind, true);
+    const double expected_behind = (1.0 - kDiscAlpha) * dust_only + disc_share;
+    std::printf("%s pass, dust behind: disc %.3f (expected %.3f), dust without the disc %.3f\n",
+                exact ? "exact" : "fast", with_disc, expected_behind, dust_only);
+    EXPECT_NEAR(with_disc, expected_behind, 3.0 / 255.0);
+    // The contrast the bug took to 0: the disc stands out from the dust.
+    EXPECT_GT(dust_only - with_disc, 60.0 / 255.0);
+
+    // Dust 6 m in front of the disc (3 sigma): it veils the disc and the
+    // ground alike. T from the dust over the ground: 1 - T (1 - ground).
+    const std::vector<Cluster> front = {
+        testing::cluster_with_depth(d.sample - 6.0 * d.ray, 2.0, 2.0, Eigen::Vector3f::Ones())};
+    const double veiled_ground = d.at(s, front, false), veiled_disc = d.at(s, front, true);
+    const double T = (1.0 - veiled_ground) / (1.0 - clear_ground);
+    const double expected_front = (1.0 - T) + T * clear_disc;
+    std::printf("%s pass, dust in front: disc %.3f (expected %.3f), T %.3f\n", exact ? "exact" : "fast",
+                veiled_disc, expected_front, T);
+    EXPECT_NEAR(veiled_disc, expected_front, 3.0 / 255.0);
+  }
+}
+
+}  // namespace
+}  // namespace brownout::render

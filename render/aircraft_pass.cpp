@@ -204,13 +204,15 @@ void AircraftPass::draw_discs(const Camera& camera, const RenderSettings& s, con
   gl_.Disable(GL_DEPTH_TEST);
 }
 
-std::array<int, 4> AircraftPass::disc_screen_rect(const Camera& camera, const physics::AircraftState& pose) const {
+AircraftPass::DiscExtent AircraftPass::disc_extent(const Camera& camera, const physics::AircraftState& pose) const {
+  DiscExtent out;
   const Eigen::Matrix4f vp = camera.view_projection();
   const Eigen::Matrix3d r = pose.world_from_body();
   float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
   bool behind = false, any = false;
   for (const Eigen::Vector3f& p : disc_positions_) {
     const Eigen::Vector3d world = pose.position + r * p.cast<double>();
+    out.farthest_m = std::max(out.farthest_m, (world - camera.position).norm());
     const Eigen::Vector4f clip = vp * world.cast<float>().homogeneous();
     // A vertex behind the near plane: its projection says nothing; the
     // disc may then cover any part of the screen.
@@ -223,12 +225,15 @@ std::array<int, 4> AircraftPass::disc_screen_rect(const Camera& camera, const ph
     const float py = (clip.y() / clip.w() + 1.0f) * 0.5f * float(camera.height);
     x0 = std::min(x0, px), x1 = std::max(x1, px), y0 = std::min(y0, py), y1 = std::max(y1, py);
   }
-  if (behind && any) return {0, 0, camera.width, camera.height};
-  if (!any) return {0, 0, 0, 0};
-  auto clamp = [](float v, int hi) { return int(std::clamp(v, 0.0f, float(hi))); };
-  // A pixel of margin for rasterisation at the edges.
-  return {clamp(std::floor(x0) - 1, camera.width), clamp(std::floor(y0) - 1, camera.height),
-          clamp(std::ceil(x1) + 1, camera.width), clamp(std::ceil(y1) + 1, camera.height)};
+  if (behind && any) {
+    out.rect = {0, 0, camera.width, camera.height};
+  } else if (any) {
+    auto clamp = [](float v, int hi) { return int(std::clamp(v, 0.0f, float(hi))); };
+    // A pixel of margin for rasterisation at the edges.
+    out.rect = {clamp(std::floor(x0) - 1, camera.width), clamp(std::floor(y0) - 1, camera.height),
+                clamp(std::ceil(x1) + 1, camera.width), clamp(std::ceil(y1) + 1, camera.height)};
+  }
+  return out;
 }
 
 }  // namespace brownout::render

@@ -48,10 +48,15 @@ class AircraftPass {
   // ray distance), depth-tested against the scene, writing no depth.
   void draw_discs(const Camera& camera, const RenderSettings& settings, const physics::AircraftState& pose,
                   const SunShadowTexture* shadow = nullptr) const;
-  // The pixels the discs can cover, {x0, y0, x1, y1} from the bottom-left
-  // (GL's rows), clamped to the screen; empty (x1 <= x0) when none is in
-  // front of the eye.
-  std::array<int, 4> disc_screen_rect(const Camera& camera, const physics::AircraftState& pose) const;
+  // Where the discs can be on the screen: the pixels they can cover, {x0,
+  // y0, x1, y1} from the bottom-left (GL's rows), clamped to the screen,
+  // empty (x1 <= x0) when none is in front of the eye; and the farthest
+  // distance from the eye of any of their points.
+  struct DiscExtent {
+    std::array<int, 4> rect{0, 0, 0, 0};
+    double farthest_m = 0;
+  };
+  DiscExtent disc_extent(const Camera& camera, const physics::AircraftState& pose) const;
 
  private:
   const Gl& gl_;

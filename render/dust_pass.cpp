@@ -217,7 +217,8 @@ void DustPass::ensure_levels(int width, int height, int top) {
 DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderSettings& s,
                                              std::span<const physics::Cluster> clusters,
                                              GLuint distance_texture, const Framebuffer& target,
-                                             bool count_fragments, std::span<const ClusterLight> light) {
+                                             bool count_fragments, std::span<const ClusterLight> light,
+                                             const std::array<int, 4>* region) {
   DustDrawStats stats = upload(camera, s, clusters, true, light);
   target.bind();
   if (stats.drawn == 0) return stats;
@@ -227,6 +228,25 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
   ensure_levels(camera.width, camera.height, top);
   gl_.Disable(GL_DEPTH_TEST);
   gl_.Disable(GL_BLEND);
+  // The region at level l: its cells (frame cell i at texel i + 1, past
+  // the border) widened by two, which hold every source cell the
+  // bilinear upsampling of the finer level's region reads.
+  auto scissor = [&](int l) {
+    if (!region) return;
+    const auto& r = *region;
+    if (l == 0) {
+      gl_.Scissor(r[0], r[1], r[2] - r[0], r[3] - r[1]);
+      return;
+    }
+    const double cell = std::ldexp(1.0, l);
+    const Level& level = levels_[size_t(l)];
+    const int x0 = std::max(0, int(std::floor(r[0] / cell)) + 1 - 2),
+              y0 = std::max(0, int(std::floor(r[1] / cell)) + 1 - 2);
+    const int x1 = std::min(level.cells_x + 2, int(std::ceil(r[2] / cell)) + 1 + 2),
+              y1 = std::min(level.cells_y + 2, int(std::ceil(r[3] / cell)) + 1 + 2);
+    gl_.Scissor(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+  };
+  if (region) gl_.Enable(GL_SCISSOR_TEST);
 
   // Distance ranges, each level from the one below.
   depth_range_.use();
@@ -236,6 +256,7 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
   for (int l = 1; l <= top; ++l) {
     Level& level = levels_[size_t(l)];
     level.range->bind();
+    scissor(l);
     const bool from_frame = l == 1;
     gl_.BindTexture(GL_TEXTURE_2D, from_frame ? distance_texture : levels_[size_t(l - 1)].range->color_texture(0));
     depth_range_.set("u_source_is_frame", from_frame ? 1 : 0);
@@ -251,14 +272,19 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
   for (int l = 1; l <= top; ++l) {
     Level& level = levels_[size_t(l)];
     level.accumulation->bind();
+    // Cleared whole: no cell keeps another frame's dust.
+    if (region) gl_.Disable(GL_SCISSOR_TEST);
     gl_.ClearBufferfv(GL_COLOR, 0, zero);
     gl_.ClearBufferfv(GL_COLOR, 1, zero);
+    if (region) gl_.Enable(GL_SCISSOR_TEST);
+    scissor(l);
     if (stats.per_level[size_t(l)] == 0) continue;
     gl_.ActiveTexture(GL_TEXTURE0);
     gl_.BindTexture(GL_TEXTURE_2D, level.range->color_texture(0));
     stats.fragments += draw_level(l, camera, s, count_fragments);
   }
   target.bind();
+  scissor(0);
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D, distance_texture);
   stats.fragments += draw_level(0, camera, s, count_fragments);
@@ -283,6 +309,7 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
       target.bind();
     else
       levels_[size_t(l - 1)].accumulation->bind();
+    scissor(l - 1);
     upsample_.set("u_coarse_target", to_frame ? 0 : 1);
     upsample_.set("u_target_cell", float(std::ldexp(1.0, l - 1)));
     upsample_.set("u_source_cell", float(std::ldexp(1.0, l)));
@@ -296,6 +323,7 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
     gl_.DrawArrays(GL_TRIANGLES, 0, 3);
   }
   target.bind();
+  if (region) gl_.Disable(GL_SCISSOR_TEST);
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.Disable(GL_BLEND);
   gl_.BindVertexArray(0);

@@ -63,11 +63,15 @@ class DustPass {
 
   // The fast pass: clusters shaded at their level (dust_level), the coarse
   // levels upsampled into `target` (full resolution, cleared by the caller)
-  // along the terrain distance. Leaves `target` bound.
+  // along the terrain distance. Leaves `target` bound. `region` (frame
+  // pixels {x0, y0, x1, y1} from the bottom-left), when given: only the
+  // target's pixels inside it are needed (every level is scissored to it
+  // with a margin for the upsampling; the rest of the target is undefined).
   DustDrawStats draw_multiresolution(const Camera& camera, const RenderSettings& settings,
                                      std::span<const physics::Cluster> clusters,
                                      GLuint distance_texture, const Framebuffer& target,
-                                     bool count_fragments = false, std::span<const ClusterLight> light = {});
+                                     bool count_fragments = false, std::span<const ClusterLight> light = {},
+                                     const std::array<int, 4>* region = nullptr);
 
  private:
   // Sorts the clusters that matter into instances_ by level and, within a

@@ -4,6 +4,7 @@
 #include <array>
 
 #include "physics/error.h"
+#include "physics/obscuration.h"
 #include "render/gl_context.h"
 
 namespace brownout::render {
@@ -55,15 +56,21 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   // screen rectangle they can cover.
   discs_.bind();
   const float zero[4] = {0, 0, 0, 0};
+  // Distance -1 where there is no disc: no surface, for the dust passes
+  // (dust_depth_range.frag leaves it out of a coarse cell's range).
+  const float no_disc[4] = {-1, -1, -1, -1};
   gl_.ClearBufferfv(GL_COLOR, 0, zero);
-  gl_.ClearBufferfv(GL_COLOR, 1, zero);
+  gl_.ClearBufferfv(GL_COLOR, 1, no_disc);
   std::array<int, 4> rect = {width_, height_, 0, 0};
+  double farthest_disc = 0;
   for (const AircraftPose& a : aircraft) {
     const AircraftPass& pass = *aircraft_.at(size_t(a.id));
     pass.draw_discs(camera, settings, a.state, &sun_shadow_);
-    const std::array<int, 4> r = pass.disc_screen_rect(camera, a.state);
+    const AircraftPass::DiscExtent e = pass.disc_extent(camera, a.state);
+    const std::array<int, 4>& r = e.rect;
     if (r[2] <= r[0] || r[3] <= r[1]) continue;
     rect = {std::min(rect[0], r[0]), std::min(rect[1], r[1]), std::max(rect[2], r[2]), std::max(rect[3], r[3])};
+    farthest_disc = std::max(farthest_disc, e.farthest_m);
   }
 
   // Dust: optical depth and radiance, summed.
@@ -73,14 +80,31 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
                     ? dust_.draw(camera, settings, clusters, scene_.color_texture(1), false, light)
                     : dust_.draw_multiresolution(camera, settings, clusters, scene_.color_texture(1),
                                                  accumulation_, false, light);
-  // The dust in front of the discs, by the exact pass, where they can be.
+  // The dust in front of the discs, by the frame's dust pass, where they can be:
+  // only clusters with a part nearer the eye than the farthest disc point
+  // (the rest add nothing to it, as the dust pass's own cutoff says).
   disc_accumulation_.bind();
   gl_.ClearBufferfv(GL_COLOR, 0, zero);
-  if (rect[2] > rect[0] && rect[3] > rect[1] && !clusters.empty()) {
-    gl_.Enable(GL_SCISSOR_TEST);
-    gl_.Scissor(rect[0], rect[1], rect[2] - rect[0], rect[3] - rect[1]);
-    dust_.draw(camera, settings, clusters, discs_.color_texture(1), false, light);
-    gl_.Disable(GL_SCISSOR_TEST);
+  if (rect[2] > rect[0] && rect[3] > rect[1]) {
+    front_clusters_.clear();
+    front_light_.clear();
+    for (size_t i = 0; i < clusters.size(); ++i) {
+      const physics::Cluster& c = clusters[i];
+      if (!(physics::central_optical_depth(c) > settings.epsilon)) continue;
+      if ((c.position - camera.position).norm() - physics::cutoff_impact_parameter(c, settings.epsilon) >= farthest_disc)
+        continue;
+      front_clusters_.push_back(c);
+      if (!light.empty()) front_light_.push_back(light[i]);
+    }
+    if (!front_clusters_.empty() && settings.exact_dust) {
+      gl_.Enable(GL_SCISSOR_TEST);
+      gl_.Scissor(rect[0], rect[1], rect[2] - rect[0], rect[3] - rect[1]);
+      dust_.draw(camera, settings, front_clusters_, discs_.color_texture(1), false, front_light_);
+      gl_.Disable(GL_SCISSOR_TEST);
+    } else if (!front_clusters_.empty()) {
+      dust_.draw_multiresolution(camera, settings, front_clusters_, discs_.color_texture(1), disc_accumulation_,
+                                 false, front_light_, &rect);
+    }
   }
 
   // Resolve to 8 bits and read back, flipping GL's bottom-up rows.

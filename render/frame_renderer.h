@@ -62,6 +62,10 @@ class FrameRenderer {
   SunShadowTexture sun_shadow_;
   ResolvePass resolve_;
   DustDrawStats dust_stats_;
+  // The clusters in front of the discs and their light, kept between
+  // frames for their storage.
+  std::vector<physics::Cluster> front_clusters_;
+  std::vector<ClusterLight> front_light_;
 };
 
 }  // namespace brownout::render

@@ -2,6 +2,7 @@
 # snapshots; never changes physics state.
 add_library(brownout_render
   aircraft_pass.cpp
+  aircraft_shadow_map.cpp
   atomic_file.cpp
   camera.cpp
   cluster_lighting.cpp

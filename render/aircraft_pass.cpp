@@ -144,6 +144,9 @@ AircraftPass::AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir
     vertex(&discs, p, Eigen::Vector3f(0, 0, -1), Eigen::Vector3f(0.03f, 0.03f, 0.03f));
   disc_count_ = GLsizei(mesh.disc_positions.size());
   disc_positions_ = mesh.disc_positions;
+  for (const auto& p : mesh.disc_positions) bounding_radius_ = std::max(bounding_radius_, double(p.norm()));
+  for (size_t i = 0; i + 2 < solid.size(); i += 9)
+    bounding_radius_ = std::max(bounding_radius_, double(Eigen::Vector3f(solid[i], solid[i + 1], solid[i + 2]).norm()));
   gl_.GenVertexArrays(2, vao_);
   gl_.GenBuffers(2, buffers_);
   upload(gl_, vao_[0], buffers_[0], solid, 3);
@@ -202,6 +205,19 @@ void AircraftPass::draw_discs(const Camera& camera, const RenderSettings& s, con
   gl_.DepthMask(GL_TRUE);
   gl_.BindVertexArray(0);
   gl_.Disable(GL_DEPTH_TEST);
+}
+
+void AircraftPass::draw_depth(const ShaderProgram& depth_program, const Eigen::Matrix4f& light_view_projection,
+                              const physics::AircraftState& pose) const {
+  Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
+  model.topLeftCorner<3, 3>() = pose.world_from_body().cast<float>();
+  model.topRightCorner<3, 1>() = pose.position.cast<float>();
+  depth_program.use();
+  depth_program.set("u_model", model);
+  depth_program.set("u_view_projection", light_view_projection);
+  gl_.BindVertexArray(vao_[0]);
+  gl_.DrawArrays(GL_TRIANGLES, 0, solid_count_);
+  gl_.BindVertexArray(0);
 }
 
 AircraftPass::DiscExtent AircraftPass::disc_extent(const Camera& camera, const physics::AircraftState& pose) const {

@@ -57,6 +57,11 @@ class AircraftPass {
     double farthest_m = 0;
   };
   DiscExtent disc_extent(const Camera& camera, const physics::AircraftState& pose) const;
+  // The airframe's depth into the bound shadow map, with the map's program.
+  void draw_depth(const ShaderProgram& depth_program, const Eigen::Matrix4f& light_view_projection,
+                  const physics::AircraftState& pose) const;
+  // A sphere about the body origin that holds the airframe and the discs, m.
+  double bounding_radius() const { return bounding_radius_; }
 
  private:
   const Gl& gl_;
@@ -64,7 +69,8 @@ class AircraftPass {
   GLuint vao_[2] = {0, 0};
   GLuint buffers_[2] = {0, 0};
   GLsizei solid_count_ = 0, disc_count_ = 0;
-  std::vector<Eigen::Vector3f> disc_positions_;  // body frame, for disc_screen_rect
+  std::vector<Eigen::Vector3f> disc_positions_;  // body frame, for disc_extent
+  double bounding_radius_ = 0;
   // Model matrix and the shared uniforms of both parts.
   void set_uniforms(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
                     const SunShadowTexture* shadow) const;

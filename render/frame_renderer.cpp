@@ -24,6 +24,7 @@ FrameRenderer::FrameRenderer(const GlContext& context, const std::filesystem::pa
       shader_dir_(shader_dir),
       dust_(gl_, shader_dir),
       sun_shadow_(gl_),
+      aircraft_shadow_(gl_, shader_dir),
       resolve_(gl_, shader_dir) {}
 
 int FrameRenderer::add_aircraft(const physics::AircraftSpec& aircraft, const TerrainMesh* model) {
@@ -35,6 +36,23 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
                             std::span<const physics::Cluster> clusters, std::span<const AircraftPose> aircraft) {
   if (camera.width != width_ || camera.height != height_)
     throw SystemError("camera size does not match the renderer's");
+
+  // The airframes' shadow map, lit frames with aircraft only.
+  if (settings.lit && !aircraft.empty()) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const AircraftPose& a : aircraft) centre += a.state.position;
+    centre /= double(aircraft.size());
+    double radius = 0;
+    for (const AircraftPose& a : aircraft)
+      radius = std::max(radius, (a.state.position - centre).norm() + aircraft_.at(size_t(a.id))->bounding_radius());
+    aircraft_shadow_.begin(settings.sun_direction.cast<double>(), centre, std::max(radius, 1.0));
+    for (const AircraftPose& a : aircraft)
+      aircraft_.at(size_t(a.id))->draw_depth(aircraft_shadow_.depth_program(), aircraft_shadow_.light_view_projection(),
+                                             a.state);
+    aircraft_shadow_.end();
+  } else {
+    aircraft_shadow_.clear();
+  }
 
   // Scene: sky first (it writes infinite distance), then terrain with depth.
   scene_.bind();
@@ -49,7 +67,7 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
     light = light_clusters(clusters, settings.sun_direction.cast<double>(), camera.position,
                            LightingGrid{settings.lighting_cells, settings.epsilon}, &shadow);
   sun_shadow_.upload(shadow);
-  if (terrain_) terrain_->draw(camera, settings, &sun_shadow_);
+  if (terrain_) terrain_->draw(camera, settings, &sun_shadow_, &aircraft_shadow_);
   for (const AircraftPose& a : aircraft) aircraft_.at(size_t(a.id))->draw(camera, settings, a.state, &sun_shadow_);
 
   // Rotor discs: a layer of their own against the scene's depth, and the

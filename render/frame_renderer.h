@@ -10,6 +10,7 @@
 #include "physics/cluster.h"
 #include "physics/rotor.h"
 #include "render/aircraft_pass.h"
+#include "render/aircraft_shadow_map.h"
 #include "render/camera.h"
 #include "render/dust_pass.h"
 #include "render/framebuffer.h"
@@ -60,6 +61,7 @@ class FrameRenderer {
   std::filesystem::path shader_dir_;
   DustPass dust_;
   SunShadowTexture sun_shadow_;
+  AircraftShadowMap aircraft_shadow_;
   ResolvePass resolve_;
   DustDrawStats dust_stats_;
   // The clusters in front of the discs and their light, kept between

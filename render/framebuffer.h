@@ -23,6 +23,7 @@ class Framebuffer {
   // Binds for drawing, sets the viewport and enables every colour attachment.
   void bind() const;
   GLuint color_texture(int index) const { return colors_[index]; }
+  GLuint depth_texture() const { return depth_; }
   int width() const { return width_; }
   int height() const { return height_; }
   // Reads colour attachment `index` (RGBA8) bottom row first, as GL stores it.

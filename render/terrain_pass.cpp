@@ -41,7 +41,8 @@ TerrainPass::~TerrainPass() {
   gl_.DeleteVertexArrays(1, &vao_);
 }
 
-void TerrainPass::draw(const Camera& camera, const RenderSettings& s, const SunShadowTexture* shadow) const {
+void TerrainPass::draw(const Camera& camera, const RenderSettings& s, const SunShadowTexture* shadow,
+                       const AircraftShadowMap* aircraft_shadow) const {
   program_.use();
   set_camera_uniforms(program_, camera);
   set_surface_lighting_uniforms(program_, s);
@@ -49,6 +50,10 @@ void TerrainPass::draw(const Camera& camera, const RenderSettings& s, const SunS
     shadow->use(program_);
   else
     program_.set("u_shadowed", 0);
+  if (aircraft_shadow)
+    aircraft_shadow->use(program_);
+  else
+    program_.set("u_aircraft_shadowed", 0);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
   gl_.BindVertexArray(vao_);

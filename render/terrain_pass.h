@@ -7,6 +7,7 @@
 #include "render/camera.h"
 #include "render/render_settings.h"
 #include "render/shader_program.h"
+#include "render/aircraft_shadow_map.h"
 #include "render/sun_shadow_texture.h"
 #include "render/terrain_mesh.h"
 
@@ -16,8 +17,10 @@ class TerrainPass {
  public:
   TerrainPass(const Gl& gl, const std::filesystem::path& shader_dir, const TerrainMesh& mesh);
   ~TerrainPass();
-  // `shadow`: the clouds' shadow on the sunlit terrain (none when null).
-  void draw(const Camera& camera, const RenderSettings& settings, const SunShadowTexture* shadow = nullptr) const;
+  // `shadow`: the clouds' shadow on the sunlit terrain, `aircraft_shadow`
+  // the airframes' (none when null).
+  void draw(const Camera& camera, const RenderSettings& settings, const SunShadowTexture* shadow = nullptr,
+            const AircraftShadowMap* aircraft_shadow = nullptr) const;
 
  private:
   const Gl& gl_;

@@ -16,6 +16,7 @@ uniform float u_haze_extinction;  // 1/m; 3.912 / visual range (2% contrast)
 layout(location = 0) out vec4 o_color;
 
 #include "sun_shadow.glsl"
+#include "aircraft_shadow.glsl"
 
 // Ground detail for lit frames: the mesh's vertices are metres apart, but a
 // pilot reads height and drift from texture at the metre scale. Value noise
@@ -51,7 +52,8 @@ void main() {
   if (!gl_FrontFacing) n = -n;
   float footprint = length(fwidth(v_world.xy));
   vec3 albedo = v_color * (1.0 + 0.22 * detail(v_world.xy, footprint));
-  vec3 lit = albedo * (u_ambient + u_sun_color * sun_transmittance(v_world) * max(dot(n, u_sun_direction), 0.0));
+  vec3 lit = albedo * (u_ambient + u_sun_color * sun_transmittance(v_world) * aircraft_sun(v_world) *
+                               max(dot(n, u_sun_direction), 0.0));
   float haze = exp(-u_haze_extinction * distance_m);
   o_color = vec4(mix(u_horizon, lit, haze), 1.0);
 }

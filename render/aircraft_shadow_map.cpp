@@ -1,0 +1,62 @@
+#include "render/aircraft_shadow_map.h"
+
+namespace brownout::render {
+
+AircraftShadowMap::AircraftShadowMap(const Gl& gl, const std::filesystem::path& shader_dir)
+    : gl_(gl), map_(gl, kSize, kSize, {}, true), depth_program_(gl, shader_dir, "aircraft.vert", "depth_only.frag") {
+  // Compared in the shader (sampler2DShadow), filtered over 2 x 2 texels.
+  gl_.BindTexture(GL_TEXTURE_2D, map_.depth_texture());
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl_.BindTexture(GL_TEXTURE_2D, 0);
+  check_gl(gl_, "aircraft shadow map");
+}
+
+void AircraftShadowMap::begin(const Eigen::Vector3d& sun_in, const Eigen::Vector3d& centre, double radius) {
+  const Eigen::Vector3d sun = sun_in.normalized();
+  // The sun's eye 2 radii out: the sphere spans depths 1 to 3 radii.
+  const Eigen::Vector3d back = sun;  // the view looks along -sun
+  const Eigen::Vector3d helper = std::abs(sun.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d right = helper.cross(back).normalized(), up = back.cross(right);
+  const Eigen::Vector3d eye = centre + 2.0 * radius * sun;
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
+  view.block<1, 3>(0, 0) = right.transpose();
+  view.block<1, 3>(1, 0) = up.transpose();
+  view.block<1, 3>(2, 0) = back.transpose();
+  view.block<3, 1>(0, 3) = -view.block<3, 3>(0, 0) * eye;
+  // Orthographic: x, y in [-r, r], view depth from r to 3 r to [-1, 1].
+  const double n = radius, f = 3.0 * radius;
+  Eigen::Matrix4d ortho = Eigen::Matrix4d::Identity();
+  ortho(0, 0) = 1.0 / radius;
+  ortho(1, 1) = 1.0 / radius;
+  ortho(2, 2) = -2.0 / (f - n);
+  ortho(2, 3) = -(f + n) / (f - n);
+  light_view_projection_ = (ortho * view).cast<float>();
+  map_.bind();
+  gl_.ClearDepth(1.0);
+  gl_.Clear(GL_DEPTH_BUFFER_BIT);
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthFunc(GL_LESS);
+  active_ = true;
+}
+
+void AircraftShadowMap::end() { gl_.Disable(GL_DEPTH_TEST); }
+
+void AircraftShadowMap::use(const ShaderProgram& program) const {
+  program.set("u_aircraft_shadowed", active_ ? 1 : 0);
+  // Clip space to texture coordinates and depth in [0, 1].
+  Eigen::Matrix4f to_texture = Eigen::Matrix4f::Identity();
+  to_texture.topLeftCorner<3, 3>() *= 0.5f;
+  to_texture.topRightCorner<3, 1>().setConstant(0.5f);
+  program.set("u_aircraft_shadow_from_world", Eigen::Matrix4f(to_texture * light_view_projection_));
+  program.set("u_aircraft_shadow", kUnit);
+  gl_.ActiveTexture(GL_TEXTURE0 + kUnit);
+  gl_.BindTexture(GL_TEXTURE_2D, map_.depth_texture());
+  gl_.ActiveTexture(GL_TEXTURE0);
+}
+
+}  // namespace brownout::render

@@ -1,0 +1,46 @@
+#pragma once
+// The aircraft's shadow on the terrain: a depth map of the airframes seen
+// from the sun (an orthographic view of a sphere around them), which the
+// terrain shader compares its own depth against (shaders/aircraft_shadow.glsl).
+// A pilot judges height from the own aircraft's shadow on the ground; it
+// is lost when the dust covers it, which the frame must show.
+
+#include <filesystem>
+
+#include <Eigen/Dense>
+
+#include "render/framebuffer.h"
+#include "render/shader_program.h"
+
+namespace brownout::render {
+
+class AircraftShadowMap {
+ public:
+  static constexpr int kSize = 1024;  // texels a side: 2 cm each over the UH-60M's 21 m sphere
+  static constexpr int kUnit = 4;     // texture unit the terrain shader reads it from
+
+  AircraftShadowMap(const Gl& gl, const std::filesystem::path& shader_dir);
+
+  // Starts a frame's map: the view along `sun` (unit, towards the sun) of
+  // the sphere (centre, radius), bound and cleared. Draw each airframe with
+  // depth_program() and light_view_projection(), then call end().
+  void begin(const Eigen::Vector3d& sun, const Eigen::Vector3d& centre, double radius);
+  void end();
+  // A frame without aircraft: casts nothing.
+  void clear() { active_ = false; }
+
+  const ShaderProgram& depth_program() const { return depth_program_; }
+  const Eigen::Matrix4f& light_view_projection() const { return light_view_projection_; }
+  // Binds the map to kUnit and sets u_aircraft_shadowed, u_aircraft_shadow_from_world
+  // and u_aircraft_shadow on the bound program.
+  void use(const ShaderProgram& program) const;
+
+ private:
+  const Gl& gl_;
+  Framebuffer map_;
+  ShaderProgram depth_program_;
+  Eigen::Matrix4f light_view_projection_ = Eigen::Matrix4f::Identity();
+  bool active_ = false;
+};
+
+}  // namespace brownout::render

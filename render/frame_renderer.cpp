@@ -128,7 +128,7 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   // Resolve to 8 bits and read back, flipping GL's bottom-up rows.
   output_.bind();
   resolve_.draw(scene_.color_texture(0), accumulation_.color_texture(0), discs_.color_texture(0),
-                disc_accumulation_.color_texture(0), settings.lit);
+                disc_accumulation_.color_texture(0), settings.lit, settings.lit && settings.dither);
   return image_from_gl_rows(width_, height_, output_.read_rgba8(0));
 }
 

@@ -20,6 +20,7 @@ struct RenderSettings {
   bool sun_disc = true;
   float sun_angular_radius_rad = 0.0047f;  // the real sun: 0.27 deg
   float haze_visual_range_m = 20000.0f;    // 2% contrast distance of the clear air
+  bool dither = true;  // lit frames: ordered dithering before the 8-bit write (resolve.frag); unlit never
   // Dust.
   bool exact_dust = false;  // true: every cluster shaded at full resolution (the reference); false:
                             // each at the resolution its footprint needs (dust_pass.h)

@@ -10,13 +10,14 @@ ResolvePass::ResolvePass(const Gl& gl, const std::filesystem::path& shader_dir)
 ResolvePass::~ResolvePass() { gl_.DeleteVertexArrays(1, &vao_); }
 
 void ResolvePass::draw(GLuint scene_texture, GLuint accumulation_texture, GLuint discs, GLuint disc_accumulation,
-                       bool encode_srgb) const {
+                       bool encode_srgb, bool dither) const {
   program_.use();
   program_.set("u_scene", 0);
   program_.set("u_accumulation", 1);
   program_.set("u_discs", 2);
   program_.set("u_disc_accumulation", 3);
   program_.set("u_encode_srgb", encode_srgb ? 1 : 0);
+  program_.set("u_dither", dither ? 1 : 0);
   const GLuint textures[4] = {scene_texture, accumulation_texture, discs, disc_accumulation};
   for (GLenum unit = 0; unit < 4; ++unit) {
     gl_.ActiveTexture(GL_TEXTURE0 + unit);

@@ -15,8 +15,9 @@ class ResolvePass {
   // Draws into the bound 8-bit target; sRGB-encodes when `encode_srgb`.
   // `discs`: the rotor discs' layer (premultiplied RGBA, zero where none)
   // and `disc_accumulation` the dust in front of them (resolve.frag).
+  // `dither`: ordered dithering before the 8-bit write (resolve.frag).
   void draw(GLuint scene_texture, GLuint accumulation_texture, GLuint discs, GLuint disc_accumulation,
-            bool encode_srgb) const;
+            bool encode_srgb, bool dither) const;
 
  private:
   const Gl& gl_;

@@ -11,7 +11,18 @@ uniform sampler2D u_accumulation;
 uniform sampler2D u_discs;
 uniform sampler2D u_disc_accumulation;
 uniform int u_encode_srgb;
+uniform int u_dither;
 out vec4 o_color;
+
+// Ordered dithering before the 8-bit write: a 4 x 4 Bayer threshold in
+// (-1/2, 1/2) of one level, added to the encoded value, so that a smooth
+// gradient's local mean keeps the fraction the 8 bits round away (no
+// contour bands, which H.264 would widen). Mean preserving: the 16
+// thresholds average to zero.
+float bayer4(ivec2 p) {
+  int m[16] = int[16](0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5);
+  return (float(m[(p.y & 3) * 4 + (p.x & 3)]) + 0.5) / 16.0 - 0.5;
+}
 
 vec3 srgb_encode(vec3 c) {
   c = clamp(c, 0.0, 1.0);
@@ -32,5 +43,7 @@ void main() {
     float T_front = exp(-front.a);
     c = (1.0 - disc.a) * c + disc.a * dust_radiance(front) * (1.0 - T_front) + T_front * disc.rgb;
   }
-  o_color = vec4(u_encode_srgb != 0 ? srgb_encode(c) : clamp(c, 0.0, 1.0), 1.0);
+  vec3 encoded = u_encode_srgb != 0 ? srgb_encode(c) : clamp(c, 0.0, 1.0);
+  if (u_dither != 0) encoded = clamp(encoded + bayer4(p) / 255.0, 0.0, 1.0);
+  o_color = vec4(encoded, 1.0);
 }

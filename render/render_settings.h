@@ -20,6 +20,14 @@ struct RenderSettings {
   bool sun_disc = true;
   float sun_angular_radius_rad = 0.0047f;  // the real sun: 0.27 deg
   float haze_visual_range_m = 20000.0f;    // 2% contrast distance of the clear air
+  // A painted landing marking on the terrain (terrain.frag), lit frames
+  // only: a white H 4 m long and 3 m wide in strokes of 0.75 m, its long
+  // strokes along `pad_forward` (the approach), in a 1 m ring of 5 m inner
+  // radius. At 100 m from the cockpit's 0.08 degrees a pixel (1280 px over
+  // 100 degrees) the H spans 30 pixels: a pilot picks it out on short final.
+  bool pad_marking = false;
+  Eigen::Vector2f pad_centre = Eigen::Vector2f::Zero();     // world x, y of its centre, m
+  Eigen::Vector2f pad_forward = Eigen::Vector2f(0.0f, 1.0f);  // unit, the approach direction
   bool dither = true;  // lit frames: ordered dithering before the 8-bit write (resolve.frag); unlit never
   // Dust.
   bool exact_dust = false;  // true: every cluster shaded at full resolution (the reference); false:

@@ -46,6 +46,9 @@ void TerrainPass::draw(const Camera& camera, const RenderSettings& s, const SunS
   program_.use();
   set_camera_uniforms(program_, camera);
   set_surface_lighting_uniforms(program_, s);
+  program_.set("u_pad_marking", s.pad_marking ? 1 : 0);
+  program_.set("u_pad_centre", s.pad_centre);
+  program_.set("u_pad_forward", s.pad_forward);
   if (shadow)
     shadow->use(program_);
   else

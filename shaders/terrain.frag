@@ -39,6 +39,28 @@ float detail(vec2 xy, float footprint) {
 }
 layout(location = 1) out float o_distance;
 
+// The landing marking (render_settings.h): coverage 0..1 of the paint at a
+// point, each edge smoothed over the pixel's footprint so it never aliases.
+uniform int u_pad_marking;
+uniform vec2 u_pad_centre;
+uniform vec2 u_pad_forward;
+float inside(float distance_to_edge, float aa) { return 1.0 - smoothstep(-aa, aa, distance_to_edge); }
+float box(vec2 q, vec2 centre, vec2 half_size, float aa) {
+  vec2 d = abs(q - centre) - half_size;
+  return inside(d.x, aa) * inside(d.y, aa);
+}
+float pad_paint(vec2 xy, float footprint) {
+  vec2 d = xy - u_pad_centre;
+  // Across (to the right of the approach) and along it.
+  vec2 q = vec2(dot(d, vec2(u_pad_forward.y, -u_pad_forward.x)), dot(d, u_pad_forward));
+  float aa = 0.5 * footprint + 0.01;
+  float r = length(q);
+  float ring = inside(5.0 - r, aa) * inside(r - 6.0, aa);
+  float h = max(max(box(q, vec2(-1.125, 0.0), vec2(0.375, 2.0), aa), box(q, vec2(1.125, 0.0), vec2(0.375, 2.0), aa)),
+                box(q, vec2(0.0), vec2(1.5, 0.375), aa));
+  return max(ring, h);
+}
+
 void main() {
   float distance_m = length(v_world - u_eye);
   // The fragment lies on its pixel's view ray: this is the ray parameter of
@@ -52,6 +74,7 @@ void main() {
   if (!gl_FrontFacing) n = -n;
   float footprint = length(fwidth(v_world.xy));
   vec3 albedo = v_color * (1.0 + 0.22 * detail(v_world.xy, footprint));
+  if (u_pad_marking != 0) albedo = mix(albedo, vec3(0.85), pad_paint(v_world.xy, footprint));
   vec3 lit = albedo * (u_ambient + u_sun_color * sun_transmittance(v_world) * aircraft_sun(v_world) *
                                max(dot(n, u_sun_direction), 0.0));
   float haze = exp(-u_haze_extinction * distance_m);

@@ -35,6 +35,7 @@ brownout_test(render_tests
   render/rotor_disc_test.cpp
   render/aircraft_shadow_test.cpp
   render/dither_test.cpp
+  render/pad_marking_test.cpp
   render/shader_program_test.cpp
   render/terrain_mesh_test.cpp)
 # Goldens have their own main: it takes --update-goldens.

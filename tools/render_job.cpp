@@ -164,7 +164,11 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
       const render::Camera camera = camera_at(view, k, i);
       std::vector<render::AircraftPose> poses;
       if (view.show_aircraft && sides_[i].aircraft_id >= 0) poses.push_back({sides_[i].aircraft_id, pose_at(k, i)});
-      panels.push_back(renderer_->render(camera, scene_.settings, clusters[i], poses));
+      // Each panel's marking at its own landing point (an offset side lands elsewhere).
+      render::RenderSettings settings = scene_.settings;
+      if (sides_[i].scene->dust)
+        settings.pad_centre = sides_[i].scene->dust->landing_point.head<2>().cast<float>();
+      panels.push_back(renderer_->render(camera, settings, clusters[i], poses));
       if (scene_.overlay) {
         OverlayValues values = overlay[i];
         if (sides_[i].scene->dust) values.landing_in_view = camera.sees(sides_[i].scene->dust->landing_point);

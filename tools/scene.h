@@ -34,6 +34,7 @@ struct TerrainSpec {
   std::filesystem::path mesh;  // resolved against the scene file's folder
   render::TerrainLoadOptions options;
   std::shared_ptr<const render::TerrainMesh> loaded;  // read once by the parser
+  bool pad_marking = true;  // paint the landing marking at the dust section's landing point
 };
 
 // The flow part of a scene: aircraft, where it hovers, the ground, the air.

@@ -206,6 +206,7 @@ void read_terrain(YamlMap& root, Scene& scene, const std::filesystem::path& dir)
   spec.mesh = dir / t.string("mesh");
   spec.options.up_axis = read_up_axis(t, "up_axis", spec.mesh);
   spec.options.default_color = t.color("color", spec.options.default_color);
+  spec.pad_marking = t.boolean("pad_marking", spec.pad_marking);
   t.finish();
   require_file(t, "mesh", spec.mesh);
   // Read once here: the physics casts rays against it, the renderer draws it.
@@ -676,6 +677,16 @@ Scene build_scene(const YAML::Node& root_node, const std::string& label,
   read_dust(root, scene, dir);
   read_flow(root, scene, dir);
   read_ground_cover(root, scene, dir);
+  // The landing marking: at the landing point, along the aircraft's
+  // heading where its flight ends (the approach's course).
+  if (scene.terrain && scene.terrain->pad_marking && scene.dust) {
+    render::RenderSettings& s = scene.settings;
+    s.pad_marking = true;
+    s.pad_centre = scene.dust->landing_point.head<2>().cast<float>();
+    const double end = scene.flow->trajectory ? scene.flow->trajectory->end() : 0.0;
+    const double heading = scene.flow->state_at(end).heading;  // clockwise from north (+y)
+    s.pad_forward = Eigen::Vector2f(float(std::sin(heading)), float(std::cos(heading)));
+  }
   // Frames far past the flight only re-simulate a parked aircraft (frame
   // 9,999,999 at 30 fps would re-run 333,333 s of physics).
   if (root.has("frames")) {

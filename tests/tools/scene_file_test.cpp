@@ -79,6 +79,30 @@ TEST(SceneFile, KeysGivenTwiceAreErrorsAtTheSecond) {
   EXPECT_NE(error_of("a: &x {k: 1}\nb: [*x, *x, {k: 1, k: 2}]\n").find("b[2].k: given twice"), std::string::npos);
 }
 
+TEST(SceneFile, TheLandingMarkingLiesAtTheLandingPointAlongTheFinalHeading) {
+  const std::string flight =
+      "terrain: {mesh: quad.obj}\n"
+      "aircraft: {preset: UH-60M}\n"
+      "trajectory:\n"
+      "  keyframes:\n"
+      "    - {t: 0, position: [0, 0, 8], heading_deg: 0}\n"
+      "    - {t: 1.5, position: [0, 0, 3], heading_deg: 90}\n"
+      "ground_cover: {preset: fine_dust}\n"
+      "simulation: {landing_point: [3, 4, 0]}\n";
+  const Scene s = parse_scene(flight, "s.yaml", kData);
+  EXPECT_TRUE(s.settings.pad_marking);
+  EXPECT_FLOAT_EQ(s.settings.pad_centre.x(), 3.0f);
+  EXPECT_FLOAT_EQ(s.settings.pad_centre.y(), 4.0f);
+  // Heading 90 degrees (clockwise from north): the approach runs east.
+  EXPECT_NEAR(s.settings.pad_forward.x(), 1.0f, 1e-6f);
+  EXPECT_NEAR(s.settings.pad_forward.y(), 0.0f, 1e-6f);
+  std::string off = flight;
+  off.replace(off.find("{mesh: quad.obj}"), 16, "{mesh: quad.obj, pad_marking: false}");
+  EXPECT_FALSE(parse_scene(off, "s.yaml", kData).settings.pad_marking);
+  // No ground cover, no landing point: no marking.
+  EXPECT_FALSE(parse_scene("terrain: {mesh: quad.obj}\n", "s.yaml", kData).settings.pad_marking);
+}
+
 // yaml-cpp 0.7's LoadAll never returns on these (each read of the "next
 // document" consumes nothing); each must end in an error naming its line.
 TEST(SceneFile, AStrayCommaAtTheTopOfADocumentIsAnErrorNotAHang) {

@@ -64,9 +64,16 @@ void main() {
 
   // Radiance: albedo x (ambient x sky weight + sun x sum over scattering
   // orders of 4 pi p_HG(c^i g) x the order's weight), 4 pi p = 1 when
-  // isotropic (render/cluster_lighting.h).
+  // isotropic (render/cluster_lighting.h). The cluster's colour is the
+  // dust's bulk colour R, the reflectance of a deep layer of it (the ground
+  // cover's colour); scattering in the air needs the single-scattering
+  // albedo, for isotropic scatterers R = (1 - y) / (1 + y), y = sqrt(1 - w)
+  // (Hapke 1981), so w = 1 - ((1 - R) / (1 + R))^2: soil of R = 0.55 is dust
+  // of w = 0.92, as measured for mineral dust (docs/sources.md).
   vec3 radiance = a_color_tau.rgb;
   if (u_lit != 0) {
+    vec3 bulk = clamp(a_color_tau.rgb, 0.0, 1.0);
+    vec3 albedo = 1.0 - (1.0 - bulk) * (1.0 - bulk) / ((1.0 + bulk) * (1.0 + bulk));
     float g = u_phase_g;
     float cos_theta = dot(w, u_sun_direction);
     float sun = 0.0;
@@ -75,7 +82,7 @@ void main() {
       sun += phase4pi * a_sun[i];
       g *= u_octave_eccentricity;
     }
-    radiance = a_color_tau.rgb * (u_ambient * a_sky + u_sun_color * sun);
+    radiance = albedo * (u_ambient * a_sky + u_sun_color * sun);
   }
   v_radiance_tau = vec4(radiance, tau0);
 

@@ -123,6 +123,41 @@ TEST(ClusterLighting, ThickDustSeenFromTheSunIsBrighterThanSingleScatteringMakes
   EXPECT_GT(lit, flat + 5.0);
 }
 
+TEST(ClusterLighting, AThickCloudSeenFromTheSunSideIsBrighterThanTheGroundBesideIt) {
+  // The look check: dust of the ground's own colour, tau(0) = 4
+  // through each cluster's centre, seen from the sun's side; the sunlit
+  // cloud must stand out brighter than the sunlit ground beside it (single
+  // scattering alone made it darker: mineral dust scatters forward).
+  const Eigen::Vector3f soil(0.55f, 0.47f, 0.36f);
+  const TerrainMesh ground = testing::flat_ground(400, 0.0, soil);
+  FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), 320, 180, &ground);
+  RenderSettings s;
+  const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();
+  std::vector<Cluster> cloud;
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j) cloud.push_back(testing::cluster_with_depth({3.0 * i, 3.0 * j, 6}, 3.0, 4.0, soil));
+  // From the sun's side, 45 degrees round from it, 40 m out.
+  const Eigen::Vector3d target(0, 0, 6);
+  const Eigen::Vector3d from = Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()) * sun;
+  Camera camera = look_at(target + 40.0 * Eigen::Vector3d(from.x(), from.y(), 0.6).normalized(), target);
+  camera.width = 320;
+  camera.height = 180;
+  camera.vertical_fov_rad = 50.0 * M_PI / 180.0;
+  const Image im = renderer.render(camera, s, cloud);
+  auto grey = [&](const Eigen::Vector3d& world) {
+    const Eigen::Vector4f clip = camera.view_projection() * world.cast<float>().homogeneous();
+    const int px = int((clip.x() / clip.w() + 1.0f) * 0.5f * 320.0f), py = int((1.0f - clip.y() / clip.w()) * 0.5f * 180.0f);
+    const size_t k = (size_t(py) * 320 + size_t(px)) * 4;
+    return (im.rgba[k] + im.rgba[k + 1] + im.rgba[k + 2]) / 3.0;
+  };
+  // The ground beside the cloud, off its shadow (which falls away from the sun).
+  const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(Eigen::Vector3d(from.x(), from.y(), 0).normalized());
+  const double cloud_grey = grey(target), ground_grey = grey(20.0 * across);
+  std::printf("sunlit cloud of the ground's colour, tau(0) = 4: grey %.1f; the ground beside it %.1f\n", cloud_grey,
+              ground_grey);
+  EXPECT_GT(cloud_grey, ground_grey);
+}
+
 // The clouds' shadow (SunShadow): its optical depth at ground points under
 // the demo cloud against the exact column, converging as the grid is refined.
 double shadow_transmittance_error(const std::vector<Cluster>& cloud, int cells) {

@@ -1,0 +1,6 @@
+# terrain.pad_marking takes true or false, not a size.
+image: {width: 64, height: 36}
+camera: {position: [0, -50, 10], look_at: [0, 0, 0]}
+terrain:
+  mesh: ../data/quad.obj
+  pad_marking: 10 m

@@ -168,6 +168,7 @@ void AircraftPass::set_uniforms(const Camera& camera, const RenderSettings& s, c
   set_camera_uniforms(program_, camera);
   program_.set("u_model", model);
   set_surface_lighting_uniforms(program_, s);
+  program_.set("u_sun_depth", SunShadowTexture::kUnit);  // its own unit, shadow or not
   if (shadow)
     shadow->use(program_);
   else

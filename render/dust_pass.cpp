@@ -248,7 +248,20 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
   };
   if (region) gl_.Enable(GL_SCISSOR_TEST);
 
-  // Distance ranges, each level from the one below.
+  // Distance ranges, each level from the one below. With a region, each
+  // level's range pass reads twice its margin from the level below, past
+  // that level's own scissor: every range starts as "no surface" (-1),
+  // right outside the region, where the region's own surfaces (the discs)
+  // are not.
+  if (region) {
+    gl_.Disable(GL_SCISSOR_TEST);
+    const float none[4] = {-1, -1, -1, -1};
+    for (int l = 1; l <= top; ++l) {
+      levels_[size_t(l)].range->bind();
+      gl_.ClearBufferfv(GL_COLOR, 0, none);
+    }
+    gl_.Enable(GL_SCISSOR_TEST);
+  }
   depth_range_.use();
   depth_range_.set("u_source", 0);
   gl_.BindVertexArray(empty_vao_);

@@ -45,6 +45,7 @@ class FrameRenderer {
   // Renders one frame; camera.width/height must match the renderer's size.
   Image render(const Camera& camera, const RenderSettings& settings,
                std::span<const physics::Cluster> clusters, std::span<const AircraftPose> aircraft = {});
+  // The frame's main dust pass (not the second one over the rotor discs).
   const DustDrawStats& last_dust_stats() const { return dust_stats_; }
 
  private:

@@ -1,8 +1,9 @@
 // The aircraft's shadow on the terrain (render/aircraft_shadow_map.h): 1
 // where the sun reaches the point past the airframes, 0 in their shadow,
 // filtered over 2 x 2 texels of the map (2 cm each) at the edge. The bias
-// (4 mm of the map's 60 m of depth for the UH-60M) keeps a surface from
-// shadowing itself; the terrain is never the map's occluder anyway.
+// (1e-4 of the map's depth span of two radii: 2 mm for the UH-60M's 21 m)
+// keeps a surface from shadowing itself; the terrain is never the map's
+// occluder anyway.
 uniform int u_aircraft_shadowed;
 uniform mat4 u_aircraft_shadow_from_world;
 uniform sampler2DShadow u_aircraft_shadow;

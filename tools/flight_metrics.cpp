@@ -19,7 +19,9 @@ std::vector<MetricsRow> fly_and_measure(const Scene& scene,
     job.advance_to(t);
     const double alt = job.state().position.z() - scene.flow->ground_below(job.state().position);
     rows.push_back({t, job.metrics(), alt, job.simulation().airborne_mass_by_cover()});
-    if (deadline && std::chrono::steady_clock::now() > *deadline) {
+    // Past the deadline with frames still to fly (a flight that has flown
+    // its last frame is done, however long it took).
+    if (deadline && k + 1 < scene.frame_count && std::chrono::steady_clock::now() > *deadline) {
       char what[160];
       std::snprintf(what, sizeof what, "stopped at t = %.3f s of its %.3f s flight (frame %d of %d)", t,
                     (scene.frame_count - 1) / scene.fps, k + 1, scene.frame_count);

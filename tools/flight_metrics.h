@@ -21,7 +21,8 @@ class FlightTimeLimit : public std::runtime_error {
 };
 
 // Flies the scene (flow and dust sections) and measures every frame. With
-// a deadline, checked after each frame, FlightTimeLimit once it has passed.
+// a deadline, checked after each frame but the last, FlightTimeLimit once
+// it has passed.
 std::vector<MetricsRow> fly_and_measure(
     const Scene& scene, std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
 

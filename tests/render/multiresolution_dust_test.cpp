@@ -170,6 +170,43 @@ TEST(MultiResolutionDust, AircraftInTheCloud) {
   EXPECT_GT(expect_fast_matches_exact(renderer, cam, s, clusters, poses, kSilhouetteMaxDifference), 0u);
 }
 
+TEST(MultiResolutionDust, RotorDiscsInBigDust) {
+  // A chase view of the UH-60M with big clusters (shaded three to five
+  // levels down) in front of, around and behind its disc: the second dust
+  // pass, to the disc's distance, is scissored to the disc's rectangle at
+  // every level, so the rim's coarse cells must still see the disc's
+  // distances only (frame_renderer.cpp, dust_pass.cpp). The airframe is a
+  // speck (a model of one small triangle), so that the silhouette
+  // upsampling of the main pass, whose error through dust this big is up
+  // to 4 levels on the airframe's outline, does not hide the discs'.
+  const TerrainMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.4f, 0.35f, 0.3f));
+  FrameRenderer renderer(shared_context(), shader_dir(), 320, 180, &ground);
+  TerrainMesh speck;
+  speck.positions = {{0, 0, 0}, {0.01f, 0, 0}, {0, 0.01f, 0}};
+  speck.normals.assign(3, Eigen::Vector3f::UnitZ());
+  speck.colors.assign(3, Eigen::Vector3f::Constant(0.2f));
+  speck.indices = {0, 1, 2};
+  const int id = renderer.add_aircraft(
+      tools::load_aircraft_preset("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft"), &speck);
+  physics::AircraftState pose;
+  pose.position = {0, 0, 5};
+  const AircraftPose poses[] = {{id, pose}};
+  std::vector<Cluster> clusters;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 4; ++j)
+      clusters.push_back(cluster({-16.0 + 8.0 * i, -12.0 + 8.0 * j, 3.0 + 3.0 * ((i + j) % 3)}, 6.0 + i % 3, 0.8));
+  Camera cam = look_at({-4, -28, 12}, {0, 0, 7});
+  cam.width = 320;
+  cam.height = 180;
+  cam.vertical_fov_rad = 50.0 * M_PI / 180.0;
+  RenderSettings s;
+  s.lighting_cells = 0;  // one radiance: this checks the geometry
+  EXPECT_GT(expect_fast_matches_exact(renderer, cam, s, clusters, poses, kSilhouetteMaxDifference), 0u);
+  size_t deep = 0;
+  for (size_t l = 3; l < renderer.last_dust_stats().per_level.size(); ++l) deep += renderer.last_dust_stats().per_level[l];
+  EXPECT_GT(deep, 0u) << "no cluster three levels down: the test would not reach the range pyramid";
+}
+
 TEST(MultiResolutionDust, DistantCloud) {
   // The demo cloud from 300 m: nearly every cluster stays at full resolution.
   SceneFrame f("terrain_cloud.yaml");

@@ -15,21 +15,7 @@
 namespace brownout::render {
 namespace {
 
-// Linear brightness (lit frames are sRGB-encoded) of the 5 pixels of the
-// row around a world point.
-double brightness(const Image& im, const Camera& camera, const Eigen::Vector3d& world) {
-  auto linear = [](double v) {
-    v /= 255.0;
-    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
-  };
-  const Eigen::Vector4f clip = camera.view_projection() * world.cast<float>().homogeneous();
-  const int px = int((clip.x() / clip.w() + 1.0f) * 0.5f * float(im.width));
-  const int py = int((1.0f - clip.y() / clip.w()) * 0.5f * float(im.height));
-  double sum = 0;
-  for (int x = px - 2; x <= px + 2; ++x)
-    for (int c = 0; c < 3; ++c) sum += linear(im.rgba[(size_t(py) * size_t(im.width) + size_t(x)) * 4 + size_t(c)]);
-  return sum / 15.0;
-}
+using testing::row_brightness;
 
 TEST(AircraftShadow, TheGroundTheAirframeHidesFromTheSunKeepsTheSkysLightOnly) {
   const TerrainMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
@@ -58,9 +44,9 @@ TEST(AircraftShadow, TheGroundTheAirframeHidesFromTheSunKeepsTheSkysLightOnly) {
   const AircraftPose poses[] = {{id, pose}};
   const Image clear = renderer.render(camera, s, {});
   const Image shaded = renderer.render(camera, s, {}, poses);
-  const double in_shadow = brightness(shaded, camera, under) / brightness(clear, camera, under);
+  const double in_shadow = row_brightness(shaded, camera, under) / row_brightness(clear, camera, under);
   const double beside =
-      brightness(shaded, camera, under + 12.0 * side) / brightness(clear, camera, under + 12.0 * side);
+      row_brightness(shaded, camera, under + 12.0 * side) / row_brightness(clear, camera, under + 12.0 * side);
   // The sky's share of the ground's light: ambient / (ambient + sun cos).
   const double expected = s.ambient.mean() / (s.ambient.mean() + s.sun_color.mean() * sun.z());
   std::printf("ground in the aircraft's shadow %.3f as bright as in the sun (expected %.3f), beside it %.3f\n",
@@ -70,8 +56,8 @@ TEST(AircraftShadow, TheGroundTheAirframeHidesFromTheSunKeepsTheSkysLightOnly) {
 
   // Unlit frames (the measurement mode) have no shadow.
   const RenderSettings unlit = testing::unlit_settings();
-  const double unlit_ratio = brightness(renderer.render(camera, unlit, {}, poses), camera, under) /
-                             brightness(renderer.render(camera, unlit, {}), camera, under);
+  const double unlit_ratio = row_brightness(renderer.render(camera, unlit, {}, poses), camera, under) /
+                             row_brightness(renderer.render(camera, unlit, {}), camera, under);
   EXPECT_NEAR(unlit_ratio, 1.0, 0.01);
 }
 

@@ -145,9 +145,8 @@ TEST(ClusterLighting, AThickCloudSeenFromTheSunSideIsBrighterThanTheGroundBeside
   camera.vertical_fov_rad = 50.0 * M_PI / 180.0;
   const Image im = renderer.render(camera, s, cloud);
   auto grey = [&](const Eigen::Vector3d& world) {
-    const Eigen::Vector4f clip = camera.view_projection() * world.cast<float>().homogeneous();
-    const int px = int((clip.x() / clip.w() + 1.0f) * 0.5f * 320.0f), py = int((1.0f - clip.y() / clip.w()) * 0.5f * 180.0f);
-    const size_t k = (size_t(py) * 320 + size_t(px)) * 4;
+    const Eigen::Vector2i p = testing::pixel_of(camera, world);
+    const size_t k = (size_t(p.y()) * 320 + size_t(p.x())) * 4;
     return (im.rgba[k] + im.rgba[k + 1] + im.rgba[k + 2]) / 3.0;
   };
   // The ground beside the cloud, off its shadow (which falls away from the sun).
@@ -200,24 +199,6 @@ TEST(ClusterLighting, ShadowOnTheGroundConvergesToTheExactColumn) {
   EXPECT_GT(exact_optical_depth(cloud, deep, kSun), 4.0);
 }
 
-// The pixel of a world point, and the mean linear brightness (lit frames
-// are sRGB-encoded) of the 5 pixels of its row around it: a pixel spans
-// 0.2 m across the view and 1.2 m along it on this grazing ground, so a row
-// keeps the shadow's 3.5 m profile unblurred.
-double block_grey(const Image& im, const Camera& camera, const Eigen::Vector3d& world) {
-  auto linear = [](double v) {
-    v /= 255.0;
-    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
-  };
-  const Eigen::Vector4f clip = camera.view_projection() * world.cast<float>().homogeneous();
-  const int px = int((clip.x() / clip.w() + 1.0f) * 0.5f * float(im.width));
-  const int py = int((1.0f - clip.y() / clip.w()) * 0.5f * float(im.height));
-  double sum = 0;
-  for (int x = px - 2; x <= px + 2; ++x)
-    for (int c = 0; c < 3; ++c) sum += linear(im.rgba[(size_t(py) * size_t(im.width) + size_t(x)) * 4 + size_t(c)]);
-  return sum / 15.0;
-}
-
 TEST(ClusterLighting, TheGroundUnderAThickCloudIsInItsShadow) {
   // One cluster 25 m up in the default sun (60 degrees up); the eye low on
   // the far side of its shadow, so that no ray to the ground it compares
@@ -241,8 +222,8 @@ TEST(ClusterLighting, TheGroundUnderAThickCloudIsInItsShadow) {
   for (const double tau : {1.0, 3.0}) {
     const std::vector<Cluster> cloud = {testing::cluster_with_depth(centre, 3.0, tau, kDust)};
     const Image shaded = renderer.render(camera, s, cloud);
-    const double in_shadow = block_grey(shaded, camera, under) / block_grey(clear, camera, under);
-    const double beside = block_grey(shaded, camera, under + 15.0 * side) / block_grey(clear, camera, under + 15.0 * side);
+    const double in_shadow = testing::row_brightness(shaded, camera, under) / testing::row_brightness(clear, camera, under);
+    const double beside = testing::row_brightness(shaded, camera, under + 15.0 * side) / testing::row_brightness(clear, camera, under + 15.0 * side);
     const double expected = (s.ambient.mean() + s.sun_color.mean() * sun.z() * std::exp(-tau)) /
                             (s.ambient.mean() + s.sun_color.mean() * sun.z());
     std::printf("sun optical depth %.0f: ground in the shadow %.3f as bright as clear (expected %.3f), beside it %.3f\n", tau,

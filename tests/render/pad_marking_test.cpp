@@ -11,10 +11,8 @@ namespace brownout::render {
 namespace {
 
 double grey_at(const Image& im, const Camera& camera, const Eigen::Vector2d& xy) {
-  const Eigen::Vector4f clip = camera.view_projection() * Eigen::Vector4f(float(xy.x()), float(xy.y()), 0.0f, 1.0f);
-  const int px = int((clip.x() / clip.w() + 1.0f) * 0.5f * float(im.width));
-  const int py = int((1.0f - clip.y() / clip.w()) * 0.5f * float(im.height));
-  const size_t k = (size_t(py) * size_t(im.width) + size_t(px)) * 4;
+  const Eigen::Vector2i p = testing::pixel_of(camera, Eigen::Vector3d(xy.x(), xy.y(), 0.0));
+  const size_t k = (size_t(p.y()) * size_t(im.width) + size_t(p.x())) * 4;
   return (im.rgba[k] + im.rgba[k + 1] + im.rgba[k + 2]) / 3.0;
 }
 

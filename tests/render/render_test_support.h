@@ -2,11 +2,14 @@
 // Helpers for render tests: one OSMesa context per test binary, a flat
 // ground mesh, and reading transmittance back from unlit pixels.
 
+#include <cmath>
 #include <memory>
 
 #include "physics/cluster.h"
 #include "physics/obscuration.h"
+#include "render/camera.h"
 #include "render/frame_renderer.h"
+#include "render/image.h"
 #include "render/gl_context.h"
 #include "render/terrain_mesh.h"
 
@@ -44,6 +47,31 @@ inline render::TerrainMesh flat_ground(double half, double z, Eigen::Vector3f co
   m.colors.assign(4, color);
   m.indices = {0, 1, 2, 0, 2, 3};
   return m;
+}
+
+// The pixel (column, row from the top, as Image stores them) whose centre
+// region holds the world point's projection.
+inline Eigen::Vector2i pixel_of(const render::Camera& camera, const Eigen::Vector3d& world) {
+  const Eigen::Vector4f clip = camera.view_projection() * world.cast<float>().homogeneous();
+  return {int((clip.x() / clip.w() + 1.0f) * 0.5f * float(camera.width)),
+          int((1.0f - clip.y() / clip.w()) * 0.5f * float(camera.height))};
+}
+
+// An 8-bit sRGB level (lit frames) as linear light, 0..1.
+inline double srgb_to_linear(double level) {
+  const double v = level / 255.0;
+  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+
+// Mean linear brightness (lit, sRGB-encoded frames) of the 5 pixels of the
+// row around a world point: on grazing ground a pixel is much longer along
+// the view than across it, so a row keeps a shadow's profile unblurred.
+inline double row_brightness(const render::Image& im, const render::Camera& camera, const Eigen::Vector3d& world) {
+  const Eigen::Vector2i p = pixel_of(camera, world);
+  double sum = 0;
+  for (int x = p.x() - 2; x <= p.x() + 2; ++x)
+    for (int c = 0; c < 3; ++c) sum += srgb_to_linear(im.rgba[(size_t(p.y()) * size_t(im.width) + size_t(x)) * 4 + size_t(c)]);
+  return sum / 15.0;
 }
 
 // Unlit settings: black background, so a white cluster's pixel is 255 (1 - T).

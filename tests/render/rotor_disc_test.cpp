@@ -21,12 +21,10 @@ constexpr double kDiscAlpha = 0.35;  // aircraft_pass.cpp
 
 // Mean of the red channel (0-1) over the 3 x 3 pixels around a world point.
 double block(const Image& im, const Camera& camera, const Eigen::Vector3d& world) {
-  const Eigen::Vector4f clip = camera.view_projection() * world.cast<float>().homogeneous();
-  const int px = int((clip.x() / clip.w() + 1.0f) * 0.5f * float(im.width));
-  const int py = int((1.0f - clip.y() / clip.w()) * 0.5f * float(im.height));
+  const Eigen::Vector2i p = testing::pixel_of(camera, world);
   double sum = 0;
-  for (int y = py - 1; y <= py + 1; ++y)
-    for (int x = px - 1; x <= px + 1; ++x) sum += im.rgba[(size_t(y) * size_t(im.width) + size_t(x)) * 4];
+  for (int y = p.y() - 1; y <= p.y() + 1; ++y)
+    for (int x = p.x() - 1; x <= p.x() + 1; ++x) sum += im.rgba[(size_t(y) * size_t(im.width) + size_t(x)) * 4];
   return sum / (9.0 * 255.0);
 }
 

@@ -81,6 +81,14 @@ GLuint upload(const Gl& gl, GLuint vao, GLuint buffer, const std::vector<float>&
   return vao;
 }
 
+// Body frame to world for the pose.
+Eigen::Matrix4f model_matrix(const physics::AircraftState& pose) {
+  Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
+  model.topLeftCorner<3, 3>() = pose.world_from_body().cast<float>();
+  model.topRightCorner<3, 1>() = pose.position.cast<float>();
+  return model;
+}
+
 }  // namespace
 
 AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft) {
@@ -161,9 +169,7 @@ AircraftPass::~AircraftPass() {
 
 void AircraftPass::set_uniforms(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
                                 const SunShadowTexture* shadow) const {
-  Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
-  model.topLeftCorner<3, 3>() = pose.world_from_body().cast<float>();
-  model.topRightCorner<3, 1>() = pose.position.cast<float>();
+  const Eigen::Matrix4f model = model_matrix(pose);
   program_.use();
   set_camera_uniforms(program_, camera);
   program_.set("u_model", model);
@@ -210,11 +216,8 @@ void AircraftPass::draw_discs(const Camera& camera, const RenderSettings& s, con
 
 void AircraftPass::draw_depth(const ShaderProgram& depth_program, const Eigen::Matrix4f& light_view_projection,
                               const physics::AircraftState& pose) const {
-  Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
-  model.topLeftCorner<3, 3>() = pose.world_from_body().cast<float>();
-  model.topRightCorner<3, 1>() = pose.position.cast<float>();
   depth_program.use();
-  depth_program.set("u_model", model);
+  depth_program.set("u_model", model_matrix(pose));
   depth_program.set("u_view_projection", light_view_projection);
   gl_.BindVertexArray(vao_[0]);
   gl_.DrawArrays(GL_TRIANGLES, 0, solid_count_);

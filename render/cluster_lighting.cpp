@@ -12,6 +12,29 @@ namespace brownout::render {
 
 namespace {
 
+// Trilinear interpolation of a field of n[0] x n[1] x n[2] values (x
+// fastest) at q, in units of the spacing from the first value; q is
+// clamped to the field, as GL_LINEAR with GL_CLAMP_TO_EDGE does.
+template <typename T>
+double trilinear(const std::vector<T>& field, const std::array<int, 3>& n, const Eigen::Vector3d& q) {
+  std::array<int, 3> i0{};
+  std::array<double, 3> f{};
+  for (int a = 0; a < 3; ++a) {
+    const double c = std::clamp(q[a], 0.0, double(n[size_t(a)] - 1));
+    i0[size_t(a)] = std::min(int(c), n[size_t(a)] - 2);
+    f[size_t(a)] = c - i0[size_t(a)];
+  }
+  double sum = 0;
+  for (int dz = 0; dz < 2; ++dz)
+    for (int dy = 0; dy < 2; ++dy)
+      for (int dx = 0; dx < 2; ++dx) {
+        const double w = (dx ? f[0] : 1 - f[0]) * (dy ? f[1] : 1 - f[1]) * (dz ? f[2] : 1 - f[2]);
+        sum += w * double(field[(size_t(i0[2] + dz) * size_t(n[1]) + size_t(i0[1] + dy)) * size_t(n[0]) +
+                                size_t(i0[0] + dx)]);
+      }
+  return sum;
+}
+
 // A regular grid of the clusters' extinction coefficient (1/m, each cell's
 // exact average of every Gaussian), in an orthonormal frame whose third
 // axis is `axis`: optical depths along the frame's six axis directions are
@@ -139,22 +162,9 @@ class ExtinctionGrid {
   // beyond the grid.
   double at(const std::vector<double>& field, const Eigen::Vector3d& world, double outside = 0) const {
     const Eigen::Vector3d q = (to_grid_ * world - lo_) / h_ - Eigen::Vector3d::Constant(0.5);
-    std::array<int, 3> i0{};
-    std::array<double, 3> f{};
-    for (int a = 0; a < 3; ++a) {
+    for (int a = 0; a < 3; ++a)
       if (q[a] < -0.5 || q[a] > n_[a] - 0.5) return outside;
-      const double fl = std::clamp(std::floor(q[a]), 0.0, double(n_[a] - 2));
-      i0[a] = int(fl);
-      f[a] = std::clamp(q[a] - fl, 0.0, 1.0);
-    }
-    double sum = 0;
-    for (int dz = 0; dz < 2; ++dz)
-      for (int dy = 0; dy < 2; ++dy)
-        for (int dx = 0; dx < 2; ++dx) {
-          const double wt = (dx ? f[0] : 1 - f[0]) * (dy ? f[1] : 1 - f[1]) * (dz ? f[2] : 1 - f[2]);
-          sum += wt * field[index(i0[0] + dx, i0[1] + dy, i0[2] + dz)];
-        }
-    return sum;
+    return trilinear(field, n_, q);
   }
   double extinction(const Eigen::Vector3d& world) const { return at(k_, world); }
 
@@ -197,22 +207,8 @@ double SunShadow::optical_depth(const Eigen::Vector3d& world) const {
   if (empty()) return 0.0;
   // GL_LINEAR with GL_CLAMP_TO_EDGE: texel centres at (i + 1/2) / size.
   const Eigen::Vector4d t = texture_from_world * world.homogeneous();
-  std::array<int, 3> i0{};
-  std::array<double, 3> f{};
-  for (int a = 0; a < 3; ++a) {
-    const double q = std::clamp(t[a] * size[size_t(a)] - 0.5, 0.0, double(size[size_t(a)] - 1));
-    i0[a] = std::min(int(q), size[size_t(a)] - 2);
-    f[a] = q - i0[a];
-  }
-  double sum = 0;
-  for (int dz = 0; dz < 2; ++dz)
-    for (int dy = 0; dy < 2; ++dy)
-      for (int dx = 0; dx < 2; ++dx) {
-        const double w = (dx ? f[0] : 1 - f[0]) * (dy ? f[1] : 1 - f[1]) * (dz ? f[2] : 1 - f[2]);
-        sum += w * depth[(size_t(i0[2] + dz) * size_t(size[1]) + size_t(i0[1] + dy)) * size_t(size[0]) +
-                         size_t(i0[0] + dx)];
-      }
-  return sum;
+  const Eigen::Vector3d q(t[0] * size[0] - 0.5, t[1] * size[1] - 0.5, t[2] * size[2] - 0.5);
+  return trilinear(depth, size, q);
 }
 
 std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clusters,

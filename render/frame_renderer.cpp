@@ -37,22 +37,7 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   if (camera.width != width_ || camera.height != height_)
     throw SystemError("camera size does not match the renderer's");
 
-  // The airframes' shadow map, lit frames with aircraft only.
-  if (settings.lit && !aircraft.empty()) {
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    for (const AircraftPose& a : aircraft) centre += a.state.position;
-    centre /= double(aircraft.size());
-    double radius = 0;
-    for (const AircraftPose& a : aircraft)
-      radius = std::max(radius, (a.state.position - centre).norm() + aircraft_.at(size_t(a.id))->bounding_radius());
-    aircraft_shadow_.begin(settings.sun_direction.cast<double>(), centre, std::max(radius, 1.0));
-    for (const AircraftPose& a : aircraft)
-      aircraft_.at(size_t(a.id))->draw_depth(aircraft_shadow_.depth_program(), aircraft_shadow_.light_view_projection(),
-                                             a.state);
-    aircraft_shadow_.end();
-  } else {
-    aircraft_shadow_.clear();
-  }
+  draw_aircraft_shadow_map(settings, aircraft);
 
   // Scene: sky first (it writes infinite distance), then terrain with depth.
   scene_.bind();
@@ -94,13 +79,10 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   // Dust: optical depth and radiance, summed.
   accumulation_.bind();
   gl_.ClearBufferfv(GL_COLOR, 0, zero);
-  dust_stats_ = settings.exact_dust
-                    ? dust_.draw(camera, settings, clusters, scene_.color_texture(1), false, light)
-                    : dust_.draw_multiresolution(camera, settings, clusters, scene_.color_texture(1),
-                                                 accumulation_, false, light);
-  // The dust in front of the discs, by the frame's dust pass, where they can be:
-  // only clusters with a part nearer the eye than the farthest disc point
-  // (the rest add nothing to it, as the dust pass's own cutoff says).
+  dust_stats_ = draw_dust(camera, settings, clusters, light, scene_.color_texture(1), accumulation_, nullptr);
+  // The dust in front of the discs, where they can be: only clusters with
+  // a part nearer the eye than the farthest disc point (the rest add
+  // nothing to it, as the dust pass's own cutoff says).
   disc_accumulation_.bind();
   gl_.ClearBufferfv(GL_COLOR, 0, zero);
   if (rect[2] > rect[0] && rect[3] > rect[1]) {
@@ -114,15 +96,8 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
       front_clusters_.push_back(c);
       if (!light.empty()) front_light_.push_back(light[i]);
     }
-    if (!front_clusters_.empty() && settings.exact_dust) {
-      gl_.Enable(GL_SCISSOR_TEST);
-      gl_.Scissor(rect[0], rect[1], rect[2] - rect[0], rect[3] - rect[1]);
-      dust_.draw(camera, settings, front_clusters_, discs_.color_texture(1), false, front_light_);
-      gl_.Disable(GL_SCISSOR_TEST);
-    } else if (!front_clusters_.empty()) {
-      dust_.draw_multiresolution(camera, settings, front_clusters_, discs_.color_texture(1), disc_accumulation_,
-                                 false, front_light_, &rect);
-    }
+    if (!front_clusters_.empty())
+      draw_dust(camera, settings, front_clusters_, front_light_, discs_.color_texture(1), disc_accumulation_, &rect);
   }
 
   // Resolve to 8 bits and read back, flipping GL's bottom-up rows.
@@ -130,6 +105,40 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   resolve_.draw(scene_.color_texture(0), accumulation_.color_texture(0), discs_.color_texture(0),
                 disc_accumulation_.color_texture(0), settings.lit, settings.lit && settings.dither);
   return image_from_gl_rows(width_, height_, output_.read_rgba8(0));
+}
+
+void FrameRenderer::draw_aircraft_shadow_map(const RenderSettings& settings, std::span<const AircraftPose> aircraft) {
+  if (!settings.lit || aircraft.empty()) {
+    aircraft_shadow_.clear();
+    return;
+  }
+  // A sphere holding every airframe and its discs.
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const AircraftPose& a : aircraft) centre += a.state.position;
+  centre /= double(aircraft.size());
+  double radius = 1.0;
+  for (const AircraftPose& a : aircraft)
+    radius = std::max(radius, (a.state.position - centre).norm() + aircraft_.at(size_t(a.id))->bounding_radius());
+  aircraft_shadow_.begin(settings.sun_direction.cast<double>(), centre, radius);
+  for (const AircraftPose& a : aircraft)
+    aircraft_.at(size_t(a.id))->draw_depth(aircraft_shadow_.depth_program(), aircraft_shadow_.light_view_projection(),
+                                           a.state);
+  aircraft_shadow_.end();
+}
+
+DustDrawStats FrameRenderer::draw_dust(const Camera& camera, const RenderSettings& settings,
+                                       std::span<const physics::Cluster> clusters, std::span<const ClusterLight> light,
+                                       GLuint distance_texture, const Framebuffer& target,
+                                       const std::array<int, 4>* region) {
+  if (!settings.exact_dust)
+    return dust_.draw_multiresolution(camera, settings, clusters, distance_texture, target, false, light, region);
+  if (region) {
+    gl_.Enable(GL_SCISSOR_TEST);
+    gl_.Scissor((*region)[0], (*region)[1], (*region)[2] - (*region)[0], (*region)[3] - (*region)[1]);
+  }
+  const DustDrawStats stats = dust_.draw(camera, settings, clusters, distance_texture, false, light);
+  if (region) gl_.Disable(GL_SCISSOR_TEST);
+  return stats;
 }
 
 }  // namespace brownout::render

@@ -2,6 +2,7 @@
 // One frame: sky, terrain, dust, resolve, read-back. Owns the render
 // targets for one image size and the passes.
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <span>
@@ -49,6 +50,15 @@ class FrameRenderer {
   const DustDrawStats& last_dust_stats() const { return dust_stats_; }
 
  private:
+  // The airframes' depth from the sun (lit frames with aircraft), or none.
+  void draw_aircraft_shadow_map(const RenderSettings& settings, std::span<const AircraftPose> aircraft);
+  // The frame's dust pass, exact or multi-resolution as the settings say,
+  // into the bound `target` to `distance_texture`; only `region`'s pixels
+  // (frame pixels from the bottom-left) when given.
+  DustDrawStats draw_dust(const Camera& camera, const RenderSettings& settings,
+                          std::span<const physics::Cluster> clusters, std::span<const ClusterLight> light,
+                          GLuint distance_texture, const Framebuffer& target, const std::array<int, 4>* region);
+
   const Gl& gl_;
   int width_, height_;
   Framebuffer scene_;         // colour RGBA32F, ray distance R32F, depth

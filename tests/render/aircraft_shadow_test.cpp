@@ -37,10 +37,8 @@ TEST(AircraftShadow, TheGroundTheAirframeHidesFromTheSunKeepsTheSkysLightOnly) {
   // aircraft lies beyond it, above every ray to the ground compared.
   const Eigen::Vector3d away = -Eigen::Vector3d(sun.x(), sun.y(), 0).normalized();
   const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(away);
-  Camera camera = look_at(under + 20.0 * away + Eigen::Vector3d(0, 0, 5), under);
-  camera.width = 320;
-  camera.height = 180;
-  camera.vertical_fov_rad = 60.0 * M_PI / 180.0;
+  Camera camera =
+      testing::framed_camera(under + 20.0 * away + Eigen::Vector3d(0, 0, 5), under, 320, 180, 60.0);
   const AircraftPose poses[] = {{id, pose}};
   const Image clear = renderer.render(camera, s, {});
   const Image shaded = renderer.render(camera, s, {}, poses);

@@ -139,10 +139,9 @@ TEST(ClusterLighting, AThickCloudSeenFromTheSunSideIsBrighterThanTheGroundBeside
   // From the sun's side, 45 degrees round from it, 40 m out.
   const Eigen::Vector3d target(0, 0, 6);
   const Eigen::Vector3d from = Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()) * sun;
-  Camera camera = look_at(target + 40.0 * Eigen::Vector3d(from.x(), from.y(), 0.6).normalized(), target);
-  camera.width = 320;
-  camera.height = 180;
-  camera.vertical_fov_rad = 50.0 * M_PI / 180.0;
+  Camera camera =
+      testing::framed_camera(target + 40.0 * Eigen::Vector3d(from.x(), from.y(), 0.6).normalized(),
+                             target, 320, 180, 50.0);
   const Image im = renderer.render(camera, s, cloud);
   auto grey = [&](const Eigen::Vector3d& world) {
     const Eigen::Vector2i p = testing::pixel_of(camera, world);
@@ -214,10 +213,7 @@ TEST(ClusterLighting, TheGroundUnderAThickCloudIsInItsShadow) {
   const Eigen::Vector3d under = centre - (centre.z() / sun.z()) * sun;  // the shadow's centre
   const Eigen::Vector3d away = -Eigen::Vector3d(sun.x(), sun.y(), 0).normalized();
   const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(away);
-  Camera camera = look_at(under + 40.0 * away + Eigen::Vector3d(0, 0, 8), under);
-  camera.width = 320;
-  camera.height = 180;
-  camera.vertical_fov_rad = 60.0 * M_PI / 180.0;
+  Camera camera = testing::framed_camera(under + 40.0 * away + Eigen::Vector3d(0, 0, 8), under, 320, 180, 60.0);
   const Image clear = renderer.render(camera, s, {});
   for (const double tau : {1.0, 3.0}) {
     const std::vector<Cluster> cloud = {testing::cluster_with_depth(centre, 3.0, tau, kDust)};

@@ -31,10 +31,9 @@ TEST(Dither, ASmoothSkyKeepsItsFractionsAndShowsNoBands) {
   // 720 rows, a fifth of a level a block.
   FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), 64, 720, nullptr);
   const double up = 20.0 * M_PI / 180.0;
-  Camera camera = look_at({0, 0, 10}, Eigen::Vector3d(0, 0, 10) + Eigen::Vector3d(0, std::cos(up), std::sin(up)));
-  camera.width = 64;
-  camera.height = 720;
-  camera.vertical_fov_rad = 20.0 * M_PI / 180.0;
+  Camera camera = testing::framed_camera(
+      Eigen::Vector3d(0, 0, 10),
+      Eigen::Vector3d(0, 0, 10) + Eigen::Vector3d(0, std::cos(up), std::sin(up)), 64, 720, 20.0);
   RenderSettings s;
   s.sun_disc = false;
   const Image dithered = renderer.render(camera, s, {});

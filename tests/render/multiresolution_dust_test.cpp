@@ -114,10 +114,8 @@ TEST(MultiResolutionDust, EyeNearABigCluster) {
     std::vector<Cluster> clusters = {big};
     for (int i = 0; i < 12; ++i)
       clusters.push_back(cluster({-12.0 + 2.0 * i, 3.0 * std::sin(i), 1.0 + 0.3 * i}, 0.5 + 0.2 * i, 0.4));
-    Camera cam = look_at(big.position + Eigen::Vector3d(0.3, -d * b_max, 0.5), {4, 0, 4});
-    cam.width = 320;
-    cam.height = 180;
-    cam.vertical_fov_rad = 60.0 * M_PI / 180.0;
+    Camera cam = testing::framed_camera(big.position + Eigen::Vector3d(0.3, -d * b_max, 0.5),
+                                        Eigen::Vector3d(4, 0, 4), 320, 180, 60.0);
     SCOPED_TRACE("eye at " + std::to_string(d) + " b_max");
     EXPECT_GT(expect_fast_matches_exact(renderer, cam, RenderSettings{}, clusters), 0u);
   }
@@ -134,11 +132,10 @@ TEST(MultiResolutionDust, TerrainSilhouetteAgainstTheSkyThroughDust) {
   ridge.indices.insert(ridge.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
   FrameRenderer renderer(shared_context(), shader_dir(), 320, 180, &ridge);
   std::vector<Cluster> clusters;
-  for (int i = 0; i < 7; ++i) clusters.push_back(cluster({-15.0 + 5.0 * i, 28.0 + 1.5 * (i % 3), 9.0 + 0.5 * (i % 2)}, 4.0, 0.8));
-  Camera cam = look_at({0, 0, 4}, {0, 30, 8});
-  cam.width = 320;
-  cam.height = 180;
-  cam.vertical_fov_rad = 60.0 * M_PI / 180.0;
+  for (int i = 0; i < 7; ++i)
+    clusters.push_back(
+        cluster({-15.0 + 5.0 * i, 28.0 + 1.5 * (i % 3), 9.0 + 0.5 * (i % 2)}, 4.0, 0.8));
+  Camera cam = testing::framed_camera(Eigen::Vector3d(0, 0, 4), Eigen::Vector3d(0, 30, 8), 320, 180, 60.0);
   EXPECT_GT(expect_fast_matches_exact(renderer, cam, RenderSettings{}, clusters, {}, kSilhouetteMaxDifference), 0u);
 }
 
@@ -157,10 +154,7 @@ TEST(MultiResolutionDust, AircraftInTheCloud) {
   physics::AircraftState pose;
   pose.position = {0, 0, 4};
   const AircraftPose poses[] = {{id, pose}};
-  Camera cam = look_at({-6, -15, 6}, {0, 0, 3});
-  cam.width = 320;
-  cam.height = 180;
-  cam.vertical_fov_rad = 50.0 * M_PI / 180.0;
+  Camera cam = testing::framed_camera(Eigen::Vector3d(-6, -15, 6), Eigen::Vector3d(0, 0, 3), 320, 180, 50.0);
   // One radiance for every cluster (no self-shadowing): this checks the
   // geometry of the silhouette upsampling. With each cluster lit through
   // the others (cluster_lighting.h), neighbouring cells' radiances differ
@@ -195,10 +189,7 @@ TEST(MultiResolutionDust, RotorDiscsInBigDust) {
   for (int i = 0; i < 5; ++i)
     for (int j = 0; j < 4; ++j)
       clusters.push_back(cluster({-16.0 + 8.0 * i, -12.0 + 8.0 * j, 3.0 + 3.0 * ((i + j) % 3)}, 6.0 + i % 3, 0.8));
-  Camera cam = look_at({-4, -28, 12}, {0, 0, 7});
-  cam.width = 320;
-  cam.height = 180;
-  cam.vertical_fov_rad = 50.0 * M_PI / 180.0;
+  Camera cam = testing::framed_camera(Eigen::Vector3d(-4, -28, 12), Eigen::Vector3d(0, 0, 7), 320, 180, 50.0);
   RenderSettings s;
   s.lighting_cells = 0;  // one radiance: this checks the geometry
   EXPECT_GT(expect_fast_matches_exact(renderer, cam, s, clusters, poses, kSilhouetteMaxDifference), 0u);

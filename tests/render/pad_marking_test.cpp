@@ -20,10 +20,8 @@ TEST(PadMarking, PaintsTheHAndTheRingAlongTheApproachAndNothingBetween) {
   const TerrainMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.4f, 0.35f, 0.3f));
   FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), 320, 320, &ground);
   // Straight down from 25 m: 5 cm a pixel, the paint's edges sharp.
-  Camera camera = look_at({0, -0.01, 25}, {0, 0, 0});
-  camera.width = 320;
-  camera.height = 320;
-  camera.vertical_fov_rad = 35.0 * M_PI / 180.0;
+  Camera camera = testing::framed_camera(Eigen::Vector3d(0, -0.01, 25), Eigen::Vector3d(0, 0, 0),
+                                         320, 320, 35.0);
   RenderSettings s;
   s.dither = false;
   const Image plain = renderer.render(camera, s, {});

@@ -49,6 +49,17 @@ inline render::TerrainMesh flat_ground(double half, double z, Eigen::Vector3f co
   return m;
 }
 
+// A camera at `eye` looking at `target`, width x height pixels,
+// `fov_deg` degrees from the top of the frame to the bottom.
+inline render::Camera framed_camera(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, int width, int height,
+                                    double fov_deg) {
+  render::Camera camera = render::look_at(eye, target);
+  camera.width = width;
+  camera.height = height;
+  camera.vertical_fov_rad = fov_deg * M_PI / 180.0;
+  return camera;
+}
+
 // The pixel (column, row from the top, as Image stores them) whose centre
 // region holds the world point's projection.
 inline Eigen::Vector2i pixel_of(const render::Camera& camera, const Eigen::Vector3d& world) {

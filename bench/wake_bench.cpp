@@ -2,8 +2,9 @@
 //   - Biot-Savart segment-point evaluations per second on one core (the
 //     kernel the CPU picked: AVX-512, AVX2 or SSE2);
 //   - simulated seconds per wall second for UH-60M and CH-47F hovering in
-//     ground effect (hub at z/R = 1) at the default resolution (10 deg,
-//     4 revolutions), on all cores.
+//     ground effect (hub at z/R = 1) at the default wake (15 deg, the age
+//     it needs to reach the ground and hand off), on all cores (threads:0)
+//     and on one (threads:1).
 // Run: ./build/bench_wake --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -45,10 +46,13 @@ void BM_BiotSavartKernelOneCore(benchmark::State& state) {
   state.SetLabel(physics::induced_velocity_isa());
 }
 
+// Arg: threads (0: all cores; 1: one core, the issue's measure).
 void hover(benchmark::State& state, const char* preset, double mass_lb) {
   const physics::AircraftSpec a = tools::load_aircraft_preset(
       preset, BROWNOUT_BENCH_SOURCE_DIR "/assets", {"bench", 0}, "aircraft");
-  physics::FreeWake wake(a, mass_lb * 0.45359237, physics::Atmosphere{}, physics::WakeOptions{},
+  physics::WakeOptions options;
+  options.threads = unsigned(state.range(0));
+  physics::FreeWake wake(a, mass_lb * 0.45359237, physics::Atmosphere{}, options,
                          physics::Wind{});
   physics::AircraftState s;
   double hub = 0;
@@ -72,8 +76,8 @@ void BM_Uh60mHoverInGroundEffect(benchmark::State& state) { hover(state, "UH-60M
 void BM_Ch47fHoverInGroundEffect(benchmark::State& state) { hover(state, "CH-47F", 50000); }
 
 BENCHMARK(BM_BiotSavartKernelOneCore)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Uh60mHoverInGroundEffect)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(BM_Ch47fHoverInGroundEffect)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_Uh60mHoverInGroundEffect)->ArgName("threads")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_Ch47fHoverInGroundEffect)->ArgName("threads")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 }  // namespace
 

@@ -42,11 +42,13 @@ namespace {
   const float cz = r1x * r2y - r1y * r2x;
   const float c2 = cx * cx + cy * cy + cz * cz;
   // The tiny term keeps 0/0 out when P sits on an end point (then c = 0).
-  const float inv1 = 1.0f / std::sqrt(r1x * r1x + r1y * r1y + r1z * r1z + 1e-20f);
-  const float inv2 = 1.0f / std::sqrt(r2x * r2x + r2y * r2y + r2z * r2z + 1e-20f);
-  const float f = (bx - ax) * (r1x * inv1 - r2x * inv2) + (by - ay) * (r1y * inv1 - r2y * inv2) +
-                  (bz - az) * (r1z * inv1 - r2z * inv2);
-  const float k = strength * f / (std::sqrt(core + c2 * c2) + 1e-30f);
+  const float n1 = std::sqrt(r1x * r1x + r1y * r1y + r1z * r1z + 1e-20f);
+  const float n2 = std::sqrt(r2x * r2x + r2y * r2y + r2z * r2z + 1e-20f);
+  // r0 . (r1/|r1| - r2/|r2|) = g / (|r1| |r2|): one division per segment
+  // instead of three (division and square root dominate the kernel).
+  const float r0x = bx - ax, r0y = by - ay, r0z = bz - az;
+  const float g = (r0x * r1x + r0y * r1y + r0z * r1z) * n2 - (r0x * r2x + r0y * r2y + r0z * r2z) * n1;
+  const float k = strength * g / (n1 * n2 * std::sqrt(core + c2 * c2) + 1e-30f);
   vx += k * cx;
   vy += k * cy;
   vz += k * cz;

@@ -86,11 +86,16 @@ struct Fixture {
     gl.Finish();
   }
 
-  render::DustDrawStats draw(render::DustPass& pass, bool count) {
+  // `whole_frame`: as the frame renderer draws the exact pass, with the
+  // terrain's nearest distances read first (DustPass::read_terrain_nearest).
+  render::DustDrawStats draw(render::DustPass& pass, bool count, bool whole_frame = false) {
+    const render::TerrainNearest nearest =
+        whole_frame ? pass.read_terrain_nearest(camera, scene->color_texture(1)) : render::TerrainNearest{};
     accumulation->bind();
     const float zero[4] = {0, 0, 0, 0};
     context->gl().ClearBufferfv(GL_COLOR, 0, zero);
-    const render::DustDrawStats s = pass.draw(camera, settings, clusters, scene->color_texture(1), count);
+    const render::DustDrawStats s =
+        pass.draw(camera, settings, clusters, scene->color_texture(1), count, {}, whole_frame ? &nearest : nullptr);
     context->gl().Finish();
     return s;
   }
@@ -101,11 +106,11 @@ Fixture& fixture() {
   return f;
 }
 
-void run_billboards(benchmark::State& state, const char* fragment_shader) {
+void run_billboards(benchmark::State& state, const char* fragment_shader, bool whole_frame) {
   Fixture& f = fixture();
   render::DustPass pass(f.context->gl(), kShaders, fragment_shader);
-  const render::DustDrawStats counted = f.draw(pass, true);
-  for (auto _ : state) f.draw(pass, false);
+  const render::DustDrawStats counted = f.draw(pass, true, whole_frame);
+  for (auto _ : state) f.draw(pass, false, whole_frame);
   state.counters["fragments"] = double(counted.fragments);
   state.counters["overdraw"] = double(counted.fragments) / (kWidth * kHeight);
   state.counters["Mfragments_per_s"] =
@@ -113,7 +118,9 @@ void run_billboards(benchmark::State& state, const char* fragment_shader) {
 }
 
 void BM_DustPass(benchmark::State& state) {
-  run_billboards(state, "dust.frag");
+  // The exact pass as a frame draws it: its cost includes reading where the
+  // terrain lies.
+  run_billboards(state, "dust.frag", true);
   // Fragments a perfect cover would shade: those with tau(b) > epsilon.
   Fixture& f = fixture();
   render::DustPass count_pass(f.context->gl(), kShaders, "dust_count.frag");
@@ -122,7 +129,10 @@ void BM_DustPass(benchmark::State& state) {
   state.counters["shaded_over_needed"] = state.counters["fragments"] / needed;
 }
 
-void BM_FillBoundConstantShader(benchmark::State& state) { run_billboards(state, "fill_constant.frag"); }
+// The same billboards at the cheapest fragment, nothing read first.
+void BM_FillBoundConstantShader(benchmark::State& state) {
+  run_billboards(state, "fill_constant.frag", false);
+}
 
 void BM_WholeFrame(benchmark::State& state) {
   Fixture& f = fixture();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "physics/obscuration.h"
 #include "render/camera_uniforms.h"
@@ -19,6 +20,10 @@ constexpr double kOctagonCorner = 1.0823922002923940;
 // of the pixel's distance still serves it: a terrain slope continues into
 // the next cell.
 constexpr float kDepthSlack = 0.02f;
+// The level whose nearest distances decide which clusters lie wholly in
+// front of the terrain: 16-pixel cells (82 x 47 at 1280 x 720), small to
+// read back, fine enough that only clusters near a surface miss out.
+constexpr int kUnclippedLevel = 4;
 
 // Frame NDC of a level's target, border cells included, and the map from
 // frame NDC to the target's own (dust.vert's u_target_bounds, u_ndc_to_target).
@@ -41,6 +46,58 @@ LevelMapping level_mapping(int width, int height, int level) {
     m.ndc_to_target[2 + a] = float(scale + 2.0 / texels - 1.0);
   }
   return m;
+}
+
+// Whether every ray the billboard of a cluster (centre c, spread sigma,
+// cutoff b_max) covers meets the terrain past what it needs of it.
+bool in_front_of_terrain(const TerrainNearest* nearest, const Eigen::Matrix4d& vp, const Camera& camera,
+                         const Eigen::Vector3d& c, double sigma, double b_max) {
+  if (nearest == nullptr || nearest->cells.empty()) return false;
+  // The billboard's pixels lie inside the bounding box of its octagon's
+  // corners (dust.vert: the octagon itself, or that box clipped to the
+  // screen), widened by 1% and a pixel. Eye-outside clusters have every
+  // corner between the near and far planes.
+  const Eigen::Vector3d to_centre = c - camera.position;
+  const double L = to_centre.norm();
+  const double h = b_max * L / std::sqrt(std::max(L * L - b_max * b_max, 1e-30));
+  const Eigen::Vector3d w = to_centre / L;
+  Eigen::Vector3d u = w.cross(camera.up);
+  if (u.squaredNorm() < 1e-8) u = w.cross(camera.right());
+  u.normalize();
+  const Eigen::Vector3d v = u.cross(w);
+  double lo[2] = {1e30, 1e30}, hi[2] = {-1e30, -1e30};
+  for (int k = 0; k < 8; ++k) {
+    const double a = (k + 0.5) * std::numbers::pi / 4.0;
+    const Eigen::Vector3d p = c + 1.01 * h * kOctagonCorner * (std::cos(a) * u + std::sin(a) * v);
+    const Eigen::Vector4d q = vp * Eigen::Vector4d(p.x(), p.y(), p.z(), 1.0);
+    if (!(q.w() > camera.near_m)) return false;
+    const double px[2] = {(q.x() / q.w() + 1.0) * 0.5 * camera.width, (q.y() / q.w() + 1.0) * 0.5 * camera.height};
+    for (int a2 = 0; a2 < 2; ++a2) {
+      lo[a2] = std::min(lo[a2], px[a2] - 1.0);
+      hi[a2] = std::max(hi[a2], px[a2] + 1.0);
+    }
+  }
+  // Off the screen's edge the shader draws the box clipped to the screen.
+  lo[0] = std::max(lo[0], 0.0);
+  lo[1] = std::max(lo[1], 0.0);
+  hi[0] = std::min(hi[0], double(camera.width) - 1e-3);
+  hi[1] = std::min(hi[1], double(camera.height) - 1e-3);
+  if (!(hi[0] >= lo[0] && hi[1] >= lo[1])) return false;
+  // Every ray it covers has its closest approach at s_c <= L and needs the
+  // terrain no nearer than s_c + 5.5 sigma (then Phi(5.5) = 1 - 2e-8 of its
+  // line depth is in front): the nearest terrain over the cells must lie
+  // beyond L + 5.5 sigma.
+  const double cell = std::ldexp(1.0, kUnclippedLevel);
+  const int x0 = int(lo[0] / cell) + 1, x1 = int(hi[0] / cell) + 1;
+  const int y0 = int(lo[1] / cell) + 1, y1 = int(hi[1] / cell) + 1;
+  if ((x1 - x0 + 1) * (y1 - y0 + 1) > 1024) return false;  // a big billboard: not worth the look
+  const float needed = float(L + kTailSigmas * sigma);
+  for (int y = y0; y <= std::min(y1, nearest->height - 1); ++y)
+    for (int x = x0; x <= std::min(x1, nearest->width - 1); ++x) {
+      const float d = nearest->cells[size_t(y) * size_t(nearest->width) + size_t(x)];
+      if (!(d >= needed)) return false;
+    }
+  return true;
 }
 
 }  // namespace
@@ -73,6 +130,7 @@ DustPass::DustPass(const Gl& gl, const std::filesystem::path& shader_dir,
     : gl_(gl),
       eye_outside_(gl, shader_dir, vertex_file, fragment_file, {"EYE_OUTSIDE"}),
       eye_near_(gl, shader_dir, vertex_file, fragment_file),
+      unclipped_(gl, shader_dir, vertex_file, fragment_file, {"EYE_OUTSIDE", "UNCLIPPED"}),
       coarse_eye_outside_(gl, shader_dir, vertex_file, "dust.frag", {"EYE_OUTSIDE", "COARSE"}),
       coarse_eye_near_(gl, shader_dir, vertex_file, "dust.frag", {"COARSE"}),
       depth_range_(gl, shader_dir, "fullscreen.vert", "dust_depth_range.frag"),
@@ -110,7 +168,7 @@ void DustPass::point_attributes(size_t first) const {
 
 DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
                                std::span<const physics::Cluster> clusters, bool levels,
-                               std::span<const ClusterLight> given_light) {
+                               std::span<const ClusterLight> given_light, const TerrainNearest* nearest) {
   // Keep only clusters whose central optical depth can reach epsilon and
   // that are not wholly behind the eye, and sort them by level and by
   // whether a ray they are drawn for can see their eye-side tail.
@@ -127,6 +185,7 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
   const std::span<const ClusterLight> light = given_light;
   size_t index = 0;
   const double pixels_per_radian = 0.5 * camera.height / std::tan(0.5 * camera.vertical_fov_rad);
+  const Eigen::Matrix4d view_projection = camera.view_projection().cast<double>();
   for (const physics::Cluster& c : clusters) {
     const ClusterLight& l = light[index++];
     const double tau0 = physics::central_optical_depth(c);
@@ -155,24 +214,31 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
                     cone2 > std::pow(kTailSigmas * c.sigma, 2);
     }
     const int level = levels ? dust_level(c.sigma, tau0, std::sqrt(L2), pixels_per_radian) : 0;
+    // 0: unclipped, 1: eye outside, 2: eye near.
+    const int kind = !eye_outside ? 2
+                     : level == 0 && in_front_of_terrain(nearest, view_projection, camera, c.position, c.sigma, b_max)
+                         ? 0
+                         : 1;
     const float v[kInstanceFloats] = {float(c.position.x()), float(c.position.y()), float(c.position.z()),
                                       float(c.sigma),        c.color.x(),           c.color.y(),
                                       c.color.z(),           float(tau0),           l.sun[0],
                                       l.sun[1],              l.sun[2],              l.sun[3],
                                       l.sky};
-    auto& target = scratch_[size_t(2 * level + (eye_outside ? 0 : 1))];
+    auto& target = scratch_[size_t(3 * level + kind)];
     target.insert(target.end(), v, v + kInstanceFloats);
     ++stats.drawn;
     ++stats.per_level[size_t(level)];
+    if (kind == 0) ++stats.unclipped;
   }
   instances_.clear();
   for (int l = 0; l < kDustLevels; ++l) {
     Group& g = groups_[size_t(l)];
     g.first = instances_.size() / kInstanceFloats;
-    g.outside = scratch_[size_t(2 * l)].size() / kInstanceFloats;
-    g.near = scratch_[size_t(2 * l + 1)].size() / kInstanceFloats;
-    instances_.insert(instances_.end(), scratch_[size_t(2 * l)].begin(), scratch_[size_t(2 * l)].end());
-    instances_.insert(instances_.end(), scratch_[size_t(2 * l + 1)].begin(), scratch_[size_t(2 * l + 1)].end());
+    g.unclipped = scratch_[size_t(3 * l)].size() / kInstanceFloats;
+    g.outside = scratch_[size_t(3 * l + 1)].size() / kInstanceFloats;
+    g.near = scratch_[size_t(3 * l + 2)].size() / kInstanceFloats;
+    for (int k = 0; k < 3; ++k)
+      instances_.insert(instances_.end(), scratch_[size_t(3 * l + k)].begin(), scratch_[size_t(3 * l + k)].end());
   }
   if (stats.drawn == 0) return stats;
   gl_.BindVertexArray(vao_);
@@ -182,10 +248,50 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
   return stats;
 }
 
+void DustPass::build_ranges(int first, int last, const Camera& camera, GLuint distance_texture) {
+  if (first > last) return;
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Disable(GL_BLEND);
+  depth_range_.use();
+  depth_range_.set("u_source", 0);
+  gl_.BindVertexArray(empty_vao_);
+  gl_.ActiveTexture(GL_TEXTURE0);
+  for (int l = first; l <= last; ++l) {
+    Level& level = levels_[size_t(l)];
+    level.range->bind();
+    const bool from_frame = l == 1;
+    gl_.BindTexture(GL_TEXTURE_2D, from_frame ? distance_texture : levels_[size_t(l - 1)].range->color_texture(0));
+    depth_range_.set("u_source_is_frame", from_frame ? 1 : 0);
+    const Level& below = levels_[size_t(l - 1)];
+    depth_range_.set("u_source_cells", from_frame ? Eigen::Vector2f(float(camera.width), float(camera.height))
+                                                  : Eigen::Vector2f(float(below.cells_x), float(below.cells_y)));
+    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+  }
+  gl_.BindVertexArray(0);
+}
+
+TerrainNearest DustPass::read_terrain_nearest(const Camera& camera, GLuint distance_texture) {
+  ensure_levels(camera.width, camera.height, kUnclippedLevel);
+  build_ranges(1, kUnclippedLevel, camera, distance_texture);
+  const Framebuffer& f = *levels_[size_t(kUnclippedLevel)].range;
+  const std::vector<float> rgba = f.read_rgba32f(0);
+  TerrainNearest t;
+  t.frame_width = camera.width;
+  t.frame_height = camera.height;
+  t.width = f.width();
+  t.height = f.height();
+  t.cells.resize(size_t(t.width) * size_t(t.height));
+  for (size_t i = 0; i < t.cells.size(); ++i) t.cells[i] = rgba[4 * i];  // R: nearest (-1: no surface)
+  return t;
+}
+
 DustDrawStats DustPass::draw(const Camera& camera, const RenderSettings& s,
                              std::span<const physics::Cluster> clusters, GLuint distance_texture,
-                             bool count_fragments, std::span<const ClusterLight> light) {
-  DustDrawStats stats = upload(camera, s, clusters, false, light);
+                             bool count_fragments, std::span<const ClusterLight> light,
+                             const TerrainNearest* nearest) {
+  if (nearest && (nearest->frame_width != camera.width || nearest->frame_height != camera.height))
+    nearest = nullptr;
+  DustDrawStats stats = upload(camera, s, clusters, false, light, nearest);
   if (stats.drawn == 0) return stats;
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D, distance_texture);
@@ -219,7 +325,7 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
                                              GLuint distance_texture, const Framebuffer& target,
                                              bool count_fragments, std::span<const ClusterLight> light,
                                              const std::array<int, 4>* region) {
-  DustDrawStats stats = upload(camera, s, clusters, true, light);
+  DustDrawStats stats = upload(camera, s, clusters, true, light, nullptr);
   target.bind();
   if (stats.drawn == 0) return stats;
   int top = 0;
@@ -347,7 +453,7 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
 unsigned long long DustPass::draw_level(int level, const Camera& camera, const RenderSettings& s,
                                         bool count_fragments) {
   const Group& g = groups_[size_t(level)];
-  if (g.outside + g.near == 0) return 0;
+  if (g.unclipped + g.outside + g.near == 0) return 0;
   gl_.BindVertexArray(vao_);
   // Additive: sum of (tau L, tau) is independent of the drawing order.
   gl_.Disable(GL_DEPTH_TEST);
@@ -356,10 +462,11 @@ unsigned long long DustPass::draw_level(int level, const Camera& camera, const R
   gl_.BlendFunc(GL_ONE, GL_ONE);
   const bool coarse = level > 0;
   unsigned long long n = 0;
-  n += draw_instances(coarse ? coarse_eye_outside_ : eye_outside_, camera, s, level, g.first, g.outside,
-                      count_fragments);
-  n += draw_instances(coarse ? coarse_eye_near_ : eye_near_, camera, s, level, g.first + g.outside, g.near,
-                      count_fragments);
+  n += draw_instances(unclipped_, camera, s, level, g.first, g.unclipped, count_fragments);
+  n += draw_instances(coarse ? coarse_eye_outside_ : eye_outside_, camera, s, level, g.first + g.unclipped,
+                      g.outside, count_fragments);
+  n += draw_instances(coarse ? coarse_eye_near_ : eye_near_, camera, s, level,
+                      g.first + g.unclipped + g.outside, g.near, count_fragments);
   gl_.Disable(GL_BLEND);
   return n;
 }

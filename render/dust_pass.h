@@ -37,10 +37,20 @@ double dust_samples_per_sigma(double tau0);
 // `pixels_per_radian` at the screen's centre.
 int dust_level(double sigma, double tau0, double distance, double pixels_per_radian);
 
+// The nearest terrain distance (m along the ray; -1: no surface) over
+// cells of 16 x 16 pixels of a frame, a border cell on every side,
+// row-major from the bottom (DustPass::read_terrain_nearest).
+struct TerrainNearest {
+  int frame_width = 0, frame_height = 0;  // pixels of the frame it was read for
+  int width = 0, height = 0;              // cells, borders included
+  std::vector<float> cells;
+};
+
 struct DustDrawStats {
   size_t drawn = 0;                     // clusters with tau(0) > epsilon
   size_t skipped = 0;                   // clusters too faint to matter or behind the eye
   std::array<size_t, kDustLevels> per_level{};  // clusters drawn at each level (0: full resolution)
+  size_t unclipped = 0;                 // drawn without reading the terrain (wholly in front of it)
   unsigned long long fragments = 0;     // fragments that reached the target (when counted)
 };
 
@@ -52,14 +62,26 @@ class DustPass {
            const std::string& vertex_file = "dust.vert");
   ~DustPass();
 
+  // The nearest terrain distance over the 16-pixel cells of a frame (from
+  // its `distance_texture`), read back: with it, draw finds the clusters
+  // wholly in front of the terrain under them and draws them without
+  // reading the distance (same result, about 10% faster). Call before
+  // binding and clearing draw's target: on llvmpipe (Mesa 22.3) another
+  // target drawn between a target's clear and its dust costs more than it
+  // saves (measured: the dust pass 1.7x slower).
+  TerrainNearest read_terrain_nearest(const Camera& camera, GLuint distance_texture);
+
   // The exact pass: uploads the clusters that matter and draws each at
   // every pixel it covers, into the bound target. `distance_texture` holds
   // each pixel's ray parameter of the terrain (1e30 for sky).
   // Lit, each cluster takes `light` (light_clusters' for these clusters),
-  // or computes it when `light` is empty.
+  // or computes it when `light` is empty. `nearest`: read_terrain_nearest's
+  // for this frame's distances (none where they are not a whole frame's,
+  // such as the discs' layer with its "no surface" pixels).
   DustDrawStats draw(const Camera& camera, const RenderSettings& settings,
                      std::span<const physics::Cluster> clusters, GLuint distance_texture,
-                     bool count_fragments = false, std::span<const ClusterLight> light = {});
+                     bool count_fragments = false, std::span<const ClusterLight> light = {},
+                     const TerrainNearest* nearest = nullptr);
 
   // The fast pass: clusters shaded at their level (dust_level), the coarse
   // levels upsampled into `target` (full resolution, cleared by the caller)
@@ -76,9 +98,14 @@ class DustPass {
  private:
   // Sorts the clusters that matter into instances_ by level and, within a
   // level, eye-outside ones first; fills groups_. `levels` false: all at 0.
+  // `nearest` (may be null): clusters at level 0 wholly in front of the
+  // terrain go into their own group, drawn unclipped.
   DustDrawStats upload(const Camera& camera, const RenderSettings& settings,
                        std::span<const physics::Cluster> clusters, bool levels,
-                       std::span<const ClusterLight> light);
+                       std::span<const ClusterLight> light, const TerrainNearest* nearest);
+  // Builds the distance ranges of levels [first, last] (each from the one
+  // below; level 1 from `distance_texture`), unscissored.
+  void build_ranges(int first, int last, const Camera& camera, GLuint distance_texture);
   // Draws level l's groups with the bound target spanning that level.
   unsigned long long draw_level(int level, const Camera& camera, const RenderSettings& settings,
                                 bool count_fragments);
@@ -98,6 +125,8 @@ class DustPass {
   // terrain end of their visible segment; the rest need both ends.
   ShaderProgram eye_outside_;
   ShaderProgram eye_near_;
+  // Eye outside and wholly in front of the terrain: no distance to read.
+  ShaderProgram unclipped_;
   // The same for coarse levels: optical depth to a cell's nearest and
   // farthest terrain, into two targets.
   ShaderProgram coarse_eye_outside_;
@@ -109,10 +138,12 @@ class DustPass {
   GLuint instance_buffer_ = 0;
   GLuint query_ = 0;
   struct Group {
-    size_t first = 0, outside = 0, near = 0;  // instance ranges in instances_
+    size_t first = 0, unclipped = 0, outside = 0, near = 0;  // instance ranges in instances_, in this order
   };
   std::array<Group, kDustLevels> groups_;
-  std::array<std::vector<float>, 2 * kDustLevels> scratch_;  // 8 floats a cluster, per (level, near)
+  // Instance floats per level and kind (unclipped, eye outside, eye near).
+  std::array<std::vector<float>, 3 * kDustLevels> scratch_;
+
   std::vector<float> instances_;
   struct Level {
     int cells_x = 0, cells_y = 0;  // on-screen cells; the targets have a border cell more each side

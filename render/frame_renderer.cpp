@@ -76,7 +76,11 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
     farthest_disc = std::max(farthest_disc, e.farthest_m);
   }
 
-  // Dust: optical depth and radiance, summed.
+  // Dust: optical depth and radiance, summed. The exact pass first reads
+  // where the terrain lies (before the target is bound and cleared, see
+  // DustPass::read_terrain_nearest).
+  terrain_nearest_ = settings.exact_dust ? dust_.read_terrain_nearest(camera, scene_.color_texture(1))
+                                         : TerrainNearest{};
   accumulation_.bind();
   gl_.ClearBufferfv(GL_COLOR, 0, zero);
   dust_stats_ = draw_dust(camera, settings, clusters, light, scene_.color_texture(1), accumulation_, nullptr);
@@ -136,7 +140,9 @@ DustDrawStats FrameRenderer::draw_dust(const Camera& camera, const RenderSetting
     gl_.Enable(GL_SCISSOR_TEST);
     gl_.Scissor((*region)[0], (*region)[1], (*region)[2] - (*region)[0], (*region)[3] - (*region)[1]);
   }
-  const DustDrawStats stats = dust_.draw(camera, settings, clusters, distance_texture, false, light);
+  // The terrain's nearest distances are the frame's, not the discs' layer's.
+  const DustDrawStats stats =
+      dust_.draw(camera, settings, clusters, distance_texture, false, light, region ? nullptr : &terrain_nearest_);
   if (region) gl_.Disable(GL_SCISSOR_TEST);
   return stats;
 }

@@ -71,6 +71,7 @@ class FrameRenderer {
   std::vector<std::unique_ptr<AircraftPass>> aircraft_;
   std::filesystem::path shader_dir_;
   DustPass dust_;
+  TerrainNearest terrain_nearest_;  // the frame's, for the exact dust pass
   SunShadowTexture sun_shadow_;
   AircraftShadowMap aircraft_shadow_;
   ResolvePass resolve_;

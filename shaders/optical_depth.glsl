@@ -82,6 +82,10 @@ vec2 visible_optical_depth_range() {
   // Most cells see one distance (all sky, or one surface at this scale).
   return vec2(near, range.y > range.x ? visible_optical_depth_to(g, range.y) : near);
 }
+#elif defined(UNCLIPPED)
+// The depth test has found the terrain beyond everything this ray needs
+// (dust.vert, u_depth_plane): the whole line, no terrain to read.
+float visible_optical_depth() { return ray_geometry().line_tau; }
 #else
 float visible_optical_depth() {
   float s_end = texelFetch(u_distance, ivec2(gl_FragCoord.xy), 0).r;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <vector>
 
@@ -249,6 +250,34 @@ TEST(DustPass, ClusterOnTheGroundIsHalfHidden) {
   const Comparison cmp = compare_all_pixels(image, cam, clusters, 1e-3, 0.0);
   EXPECT_GT(cmp.checked, 5000);
   EXPECT_LE(cmp.max_error, kTolerance);
+}
+
+TEST(DustPass, OnlyClustersWhollyInFrontOfTheTerrainSkipReadingIt) {
+  // A column of clusters from the ground up, seen obliquely over flat
+  // ground and against the sky: those whose every ray meets the ground (or
+  // nothing) past 5.5 sigma beyond their closest approach are drawn without
+  // reading the terrain's distance; the ones the ground cuts are clipped.
+  // Either way every pixel matches the closed form with the ground.
+  const TerrainMesh ground = testing::flat_ground(500, 0.0, Eigen::Vector3f::Zero());
+  std::vector<Cluster> clusters;
+  for (int k = 0; k < 6; ++k) clusters.push_back(white_cluster({6.0 * k - 15, 0, 0.5 + 4.0 * k}, 1.0, 0.6));
+  Camera cam = look_at({0, -70, 12}, {0, 0, 8});
+  cam.width = 320;
+  cam.height = 240;
+  cam.vertical_fov_rad = 0.6;
+  FrameRenderer renderer(shared_context(), shader_dir(), cam.width, cam.height, &ground);
+  const Image image = renderer.render(cam, testing::unlit_settings(), clusters);
+  const DustDrawStats& stats = renderer.last_dust_stats();
+  EXPECT_EQ(stats.drawn, clusters.size());
+  // The ground cuts the lowest (0.5 m up, sigma 1 m): clipped. The top ones
+  // stand against the ground 60 m or more behind them, or the sky.
+  EXPECT_GE(stats.unclipped, 3u);
+  EXPECT_LT(stats.unclipped, clusters.size());
+  const Comparison cmp = compare_all_pixels(image, cam, clusters, 1e-3, 0.0);
+  EXPECT_GT(cmp.checked, 2000);
+  EXPECT_LE(cmp.max_error, kTolerance);
+  std::printf("unclipped %zu of %zu, max error %.2f levels over %d pixels\n", stats.unclipped, stats.drawn,
+              cmp.max_error, cmp.checked);
 }
 
 TEST(DustPass, OverlappingClustersMultiplyInEitherOrder) {

@@ -326,8 +326,14 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
                                              bool count_fragments, std::span<const ClusterLight> light,
                                              const std::array<int, 4>* region) {
   DustDrawStats stats = upload(camera, s, clusters, true, light, nullptr);
-  target.bind();
-  if (stats.drawn == 0) return stats;
+  // The target is cleared here, after the coarse levels and right before
+  // its own draws (see the header).
+  const float zero[4] = {0, 0, 0, 0};
+  if (stats.drawn == 0) {
+    target.bind();
+    gl_.ClearBufferfv(GL_COLOR, 0, zero);
+    return stats;
+  }
   int top = 0;
   for (int l = 0; l < kDustLevels; ++l)
     if (stats.per_level[size_t(l)] > 0) top = l;
@@ -387,7 +393,6 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
 
   // Coarse levels, every one from 1 to the top (the upsampling passes
   // through each), then the full-resolution one into the target.
-  const float zero[4] = {0, 0, 0, 0};
   for (int l = 1; l <= top; ++l) {
     Level& level = levels_[size_t(l)];
     level.accumulation->bind();
@@ -403,6 +408,9 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
     stats.fragments += draw_level(l, camera, s, count_fragments);
   }
   target.bind();
+  if (region) gl_.Disable(GL_SCISSOR_TEST);
+  gl_.ClearBufferfv(GL_COLOR, 0, zero);
+  if (region) gl_.Enable(GL_SCISSOR_TEST);
   scissor(0);
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D, distance_texture);

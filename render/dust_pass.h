@@ -84,8 +84,10 @@ class DustPass {
                      const TerrainNearest* nearest = nullptr);
 
   // The fast pass: clusters shaded at their level (dust_level), the coarse
-  // levels upsampled into `target` (full resolution, cleared by the caller)
-  // along the terrain distance. Leaves `target` bound. `region` (frame
+  // levels upsampled into `target` (full resolution; cleared here, after
+  // the coarse levels are drawn: on llvmpipe a target bound away from
+  // between its clear and its draws makes them slower, measured 15-25% of
+  // the in-cloud frame) along the terrain distance. Leaves `target` bound. `region` (frame
   // pixels {x0, y0, x1, y1} from the bottom-left), when given: only the
   // target's pixels inside it are needed (every level is scissored to it
   // with a margin for the upsampling; the rest of the target is undefined).

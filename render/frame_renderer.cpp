@@ -81,14 +81,11 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   // DustPass::read_terrain_nearest).
   terrain_nearest_ = settings.exact_dust ? dust_.read_terrain_nearest(camera, scene_.color_texture(1))
                                          : TerrainNearest{};
-  accumulation_.bind();
-  gl_.ClearBufferfv(GL_COLOR, 0, zero);
   dust_stats_ = draw_dust(camera, settings, clusters, light, scene_.color_texture(1), accumulation_, nullptr);
   // The dust in front of the discs, where they can be: only clusters with
   // a part nearer the eye than the farthest disc point (the rest add
   // nothing to it, as the dust pass's own cutoff says).
-  disc_accumulation_.bind();
-  gl_.ClearBufferfv(GL_COLOR, 0, zero);
+  bool front_drawn = false;
   if (rect[2] > rect[0] && rect[3] > rect[1]) {
     front_clusters_.clear();
     front_light_.clear();
@@ -100,8 +97,14 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
       front_clusters_.push_back(c);
       if (!light.empty()) front_light_.push_back(light[i]);
     }
-    if (!front_clusters_.empty())
+    if (!front_clusters_.empty()) {
       draw_dust(camera, settings, front_clusters_, front_light_, discs_.color_texture(1), disc_accumulation_, &rect);
+      front_drawn = true;
+    }
+  }
+  if (!front_drawn) {
+    disc_accumulation_.bind();
+    gl_.ClearBufferfv(GL_COLOR, 0, zero);
   }
 
   // Resolve to 8 bits and read back, flipping GL's bottom-up rows.
@@ -134,8 +137,13 @@ DustDrawStats FrameRenderer::draw_dust(const Camera& camera, const RenderSetting
                                        std::span<const physics::Cluster> clusters, std::span<const ClusterLight> light,
                                        GLuint distance_texture, const Framebuffer& target,
                                        const std::array<int, 4>* region) {
+  // Each pass clears its target: the fast one between its coarse levels
+  // and its own draws, the exact one here.
   if (!settings.exact_dust)
     return dust_.draw_multiresolution(camera, settings, clusters, distance_texture, target, false, light, region);
+  target.bind();
+  const float zero[4] = {0, 0, 0, 0};
+  gl_.ClearBufferfv(GL_COLOR, 0, zero);
   if (region) {
     gl_.Enable(GL_SCISSOR_TEST);
     gl_.Scissor((*region)[0], (*region)[1], (*region)[2] - (*region)[0], (*region)[3] - (*region)[1]);

@@ -2,8 +2,8 @@
 
 namespace brownout::render {
 
-AircraftShadowMap::AircraftShadowMap(const Gl& gl, const std::filesystem::path& shader_dir)
-    : gl_(gl), map_(gl, kSize, kSize, {}, true), depth_program_(gl, shader_dir, "aircraft.vert", "depth_only.frag") {
+AircraftShadowMap::AircraftShadowMap(const Gl& gl, const std::filesystem::path& shader_dir, int size)
+    : gl_(gl), map_(gl, size, size, {}, true), depth_program_(gl, shader_dir, "aircraft.vert", "depth_only.frag") {
   // Compared in the shader (sampler2DShadow), filtered over 2 x 2 texels.
   gl_.BindTexture(GL_TEXTURE_2D, map_.depth_texture());
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);

@@ -16,10 +16,15 @@ namespace brownout::render {
 
 class AircraftShadowMap {
  public:
-  static constexpr int kSize = 1024;  // texels a side: 2 cm each over the UH-60M's 21 m sphere
+  // Texels a side: 2 cm each over the UH-60M's 21 m sphere. The shadow's
+  // area converges with the size (its edge is within a texel): 1.45%,
+  // 1.04% and 0.20% from 4096's at 256, 512 and 1024
+  // (tests/render/aircraft_shadow_test.cpp).
+  static constexpr int kSize = 1024;
   static constexpr int kUnit = 4;     // texture unit the terrain shader reads it from
 
-  AircraftShadowMap(const Gl& gl, const std::filesystem::path& shader_dir);
+  AircraftShadowMap(const Gl& gl, const std::filesystem::path& shader_dir, int size = kSize);
+  int size() const { return map_.width(); }
 
   // Starts a frame's map: the view along `sun` (unit, towards the sun) of
   // the sphere (centre, radius), bound and cleared. Draw each airframe with

@@ -24,8 +24,12 @@ FrameRenderer::FrameRenderer(const GlContext& context, const std::filesystem::pa
       shader_dir_(shader_dir),
       dust_(gl_, shader_dir),
       sun_shadow_(gl_),
-      aircraft_shadow_(gl_, shader_dir),
+      aircraft_shadow_(std::make_unique<AircraftShadowMap>(gl_, shader_dir)),
       resolve_(gl_, shader_dir) {}
+
+void FrameRenderer::set_aircraft_shadow_texels(int size) {
+  aircraft_shadow_ = std::make_unique<AircraftShadowMap>(gl_, shader_dir_, size);
+}
 
 int FrameRenderer::add_aircraft(const physics::AircraftSpec& aircraft, const TerrainMesh* model) {
   aircraft_.push_back(std::make_unique<AircraftPass>(gl_, shader_dir_, aircraft, model));
@@ -52,7 +56,7 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
     light = light_clusters(clusters, settings.sun_direction.cast<double>(), camera.position,
                            LightingGrid{settings.lighting_cells, settings.epsilon}, &shadow);
   sun_shadow_.upload(shadow);
-  if (terrain_) terrain_->draw(camera, settings, &sun_shadow_, &aircraft_shadow_);
+  if (terrain_) terrain_->draw(camera, settings, &sun_shadow_, aircraft_shadow_.get());
   for (const AircraftPose& a : aircraft) aircraft_.at(size_t(a.id))->draw(camera, settings, a.state, &sun_shadow_);
 
   // Rotor discs: a layer of their own against the scene's depth, and the
@@ -116,7 +120,7 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
 
 void FrameRenderer::draw_aircraft_shadow_map(const RenderSettings& settings, std::span<const AircraftPose> aircraft) {
   if (!settings.lit || aircraft.empty()) {
-    aircraft_shadow_.clear();
+    aircraft_shadow_->clear();
     return;
   }
   // A sphere holding every airframe and its discs.
@@ -126,11 +130,11 @@ void FrameRenderer::draw_aircraft_shadow_map(const RenderSettings& settings, std
   double radius = 1.0;
   for (const AircraftPose& a : aircraft)
     radius = std::max(radius, (a.state.position - centre).norm() + aircraft_.at(size_t(a.id))->bounding_radius());
-  aircraft_shadow_.begin(settings.sun_direction.cast<double>(), centre, radius);
+  aircraft_shadow_->begin(settings.sun_direction.cast<double>(), centre, radius);
   for (const AircraftPose& a : aircraft)
-    aircraft_.at(size_t(a.id))->draw_depth(aircraft_shadow_.depth_program(), aircraft_shadow_.light_view_projection(),
+    aircraft_.at(size_t(a.id))->draw_depth(aircraft_shadow_->depth_program(), aircraft_shadow_->light_view_projection(),
                                            a.state);
-  aircraft_shadow_.end();
+  aircraft_shadow_->end();
 }
 
 DustDrawStats FrameRenderer::draw_dust(const Camera& camera, const RenderSettings& settings,

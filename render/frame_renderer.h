@@ -39,6 +39,10 @@ class FrameRenderer {
   FrameRenderer(const GlContext& context, const std::filesystem::path& shader_dir, int width,
                 int height, const TerrainMesh* terrain);
 
+  // The aircraft shadow map's texels a side (AircraftShadowMap::kSize by
+  // default), for its convergence study.
+  void set_aircraft_shadow_texels(int size);
+
   // Makes an aircraft drawable; returns its id for AircraftPose.
   // `model`: an assimp mesh to draw instead of the built outline (may be null).
   int add_aircraft(const physics::AircraftSpec& aircraft, const TerrainMesh* model = nullptr);
@@ -73,7 +77,7 @@ class FrameRenderer {
   DustPass dust_;
   TerrainNearest terrain_nearest_;  // the frame's, for the exact dust pass
   SunShadowTexture sun_shadow_;
-  AircraftShadowMap aircraft_shadow_;
+  std::unique_ptr<AircraftShadowMap> aircraft_shadow_;
   ResolvePass resolve_;
   DustDrawStats dust_stats_;
   // The clusters in front of the discs and their light, kept between

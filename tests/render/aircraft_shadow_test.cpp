@@ -59,5 +59,57 @@ TEST(AircraftShadow, TheGroundTheAirframeHidesFromTheSunKeepsTheSkysLightOnly) {
   EXPECT_NEAR(unlit_ratio, 1.0, 0.01);
 }
 
+TEST(AircraftShadow, ItsAreaConvergesWithTheMapsResolution) {
+  // Seen from straight above, the ground the UH-60M shades: its area in
+  // shadow-map texels of 4 sizes around the default. The edge is within a
+  // texel, so the area errs as 1/size; the default must sit within 1% of the
+  // finest.
+  const TerrainMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
+  const int size_px = 480;
+  FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), size_px, size_px, &ground);
+  const physics::AircraftSpec spec =
+      tools::load_aircraft_preset("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
+  const int id = renderer.add_aircraft(spec);
+  // The aircraft 40 m up, the eye 20 m up over its shadow looking straight
+  // down (22 m of ground across): the airframe and its discs are above the
+  // eye, out of the view, and only the shadow is seen.
+  physics::AircraftState pose;
+  pose.position = {0, 0, 40};
+  RenderSettings s;
+  const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();
+  const Eigen::Vector3d under = pose.position - (pose.position.z() / sun.z()) * sun;
+  Camera camera = look_at(under + Eigen::Vector3d(0, 0.001, 20), under);
+  camera.width = camera.height = size_px;
+  camera.vertical_fov_rad = 2.0 * std::atan(11.0 / 20.0);
+  const AircraftPose poses[] = {{id, pose}};
+  const Image clear = renderer.render(camera, s, {});
+  auto shaded_pixels = [&](int texels) {
+    renderer.set_aircraft_shadow_texels(texels);
+    const Image shaded = renderer.render(camera, s, {}, poses);
+    // Shadowed: darker than halfway between the sky's share and full sun.
+    const double expected = s.ambient.mean() / (s.ambient.mean() + s.sun_color.mean() * sun.z());
+    const double threshold = 0.5 * (1.0 + expected);
+    int n = 0;
+    for (int y = 0; y < size_px; ++y)
+      for (int x = 0; x < size_px; ++x) {
+        const double lit = testing::srgb_to_linear(clear.pixel(x, y)[1]);
+        const double here = testing::srgb_to_linear(shaded.pixel(x, y)[1]);
+        if (lit > 0 && here < threshold * lit) ++n;
+      }
+    return double(n);
+  };
+  const double a256 = shaded_pixels(256), a512 = shaded_pixels(512);
+  const double a1024 = shaded_pixels(AircraftShadowMap::kSize), a4096 = shaded_pixels(4096);
+  const double m2 = std::pow(22.0 / size_px, 2);  // ground per pixel
+  std::printf("aircraft shadow area: %.2f / %.2f / %.2f / %.2f m^2 at 256 / 512 / 1024 / 4096 texels "
+              "(%+.2f%% / %+.2f%% / %+.2f%% against 4096)\n",
+              a256 * m2, a512 * m2, a1024 * m2, a4096 * m2, 100 * (a256 / a4096 - 1), 100 * (a512 / a4096 - 1),
+              100 * (a1024 / a4096 - 1));
+  EXPECT_GT(a4096 * m2, 5.0);  // the cabin and boom: several square metres
+  EXPECT_LT(std::abs(a1024 / a4096 - 1), 0.01);
+  // Converging: the coarser maps err more.
+  EXPECT_GT(std::abs(a256 / a4096 - 1), std::abs(a1024 / a4096 - 1));
+}
+
 }  // namespace
 }  // namespace brownout::render

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 #include "physics/obscuration.h"
@@ -248,7 +249,8 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
   return stats;
 }
 
-void DustPass::build_ranges(int first, int last, const Camera& camera, GLuint distance_texture) {
+void DustPass::build_ranges(int first, int last, const Camera& camera, GLuint distance_texture,
+                            const std::function<void(int)>& before_level) {
   if (first > last) return;
   gl_.Disable(GL_DEPTH_TEST);
   gl_.Disable(GL_BLEND);
@@ -259,6 +261,7 @@ void DustPass::build_ranges(int first, int last, const Camera& camera, GLuint di
   for (int l = first; l <= last; ++l) {
     Level& level = levels_[size_t(l)];
     level.range->bind();
+    if (before_level) before_level(l);
     const bool from_frame = l == 1;
     gl_.BindTexture(GL_TEXTURE_2D, from_frame ? distance_texture : levels_[size_t(l - 1)].range->color_texture(0));
     depth_range_.set("u_source_is_frame", from_frame ? 1 : 0);
@@ -374,22 +377,7 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
     }
     gl_.Enable(GL_SCISSOR_TEST);
   }
-  depth_range_.use();
-  depth_range_.set("u_source", 0);
-  gl_.BindVertexArray(empty_vao_);
-  gl_.ActiveTexture(GL_TEXTURE0);
-  for (int l = 1; l <= top; ++l) {
-    Level& level = levels_[size_t(l)];
-    level.range->bind();
-    scissor(l);
-    const bool from_frame = l == 1;
-    gl_.BindTexture(GL_TEXTURE_2D, from_frame ? distance_texture : levels_[size_t(l - 1)].range->color_texture(0));
-    depth_range_.set("u_source_is_frame", from_frame ? 1 : 0);
-    const Level& below = levels_[size_t(l - 1)];
-    depth_range_.set("u_source_cells", from_frame ? Eigen::Vector2f(float(camera.width), float(camera.height))
-                                                  : Eigen::Vector2f(float(below.cells_x), float(below.cells_y)));
-    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
-  }
+  build_ranges(1, top, camera, distance_texture, scissor);
 
   // Coarse levels, every one from 1 to the top (the upsampling passes
   // through each), then the full-resolution one into the target.

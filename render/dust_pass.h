@@ -7,6 +7,7 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -106,8 +107,10 @@ class DustPass {
                        std::span<const physics::Cluster> clusters, bool levels,
                        std::span<const ClusterLight> light, const TerrainNearest* nearest);
   // Builds the distance ranges of levels [first, last] (each from the one
-  // below; level 1 from `distance_texture`), unscissored.
-  void build_ranges(int first, int last, const Camera& camera, GLuint distance_texture);
+  // below; level 1 from `distance_texture`); `before_level(l)`, when given,
+  // runs with level l's target bound (a scissor).
+  void build_ranges(int first, int last, const Camera& camera, GLuint distance_texture,
+                    const std::function<void(int)>& before_level = {});
   // Draws level l's groups with the bound target spanning that level.
   unsigned long long draw_level(int level, const Camera& camera, const RenderSettings& settings,
                                 bool count_fragments);

@@ -66,10 +66,10 @@ class DustPass {
   // The nearest terrain distance over the 16-pixel cells of a frame (from
   // its `distance_texture`), read back: with it, draw finds the clusters
   // wholly in front of the terrain under them and draws them without
-  // reading the distance (same result, about 10% faster). Call before
-  // binding and clearing draw's target: on llvmpipe (Mesa 22.3) another
-  // target drawn between a target's clear and its dust costs more than it
-  // saves (measured: the dust pass 1.7x slower).
+  // reading the distance (same result; the bench's exact pass 18% faster).
+  // Call before binding and clearing draw's target: on llvmpipe (Mesa
+  // 22.3) another target drawn between a target's clear and its dust costs
+  // more than it saves (measured: the dust pass 1.7x slower).
   TerrainNearest read_terrain_nearest(const Camera& camera, GLuint distance_texture);
 
   // The exact pass: uploads the clusters that matter and draws each at
@@ -88,10 +88,11 @@ class DustPass {
   // levels upsampled into `target` (full resolution; cleared here, after
   // the coarse levels are drawn: on llvmpipe a target bound away from
   // between its clear and its draws makes them slower, measured 15-25% of
-  // the in-cloud frame) along the terrain distance. Leaves `target` bound. `region` (frame
-  // pixels {x0, y0, x1, y1} from the bottom-left), when given: only the
-  // target's pixels inside it are needed (every level is scissored to it
-  // with a margin for the upsampling; the rest of the target is undefined).
+  // the in-cloud frame) along the terrain distance. Leaves `target` bound.
+  // `region` (frame pixels {x0, y0, x1, y1} from the bottom-left), when
+  // given: only the target's pixels inside it are needed (every level is
+  // scissored to it with a margin for the upsampling; the rest of the
+  // target is undefined).
   DustDrawStats draw_multiresolution(const Camera& camera, const RenderSettings& settings,
                                      std::span<const physics::Cluster> clusters,
                                      GLuint distance_texture, const Framebuffer& target,
@@ -148,7 +149,6 @@ class DustPass {
   std::array<Group, kDustLevels> groups_;
   // Instance floats per level and kind (unclipped, eye outside, eye near).
   std::array<std::vector<float>, 3 * kDustLevels> scratch_;
-
   std::vector<float> instances_;
   struct Level {
     int cells_x = 0, cells_y = 0;  // on-screen cells; the targets have a border cell more each side

@@ -49,16 +49,16 @@ LevelMapping level_mapping(int width, int height, int level) {
   return m;
 }
 
-// Whether every ray the billboard of a cluster (centre c, spread sigma,
-// cutoff b_max) covers meets the terrain past what it needs of it.
+// Whether every ray the billboard of a cluster (centre c, `to_centre` from
+// the eye, spread sigma, cutoff b_max) covers meets the terrain past what
+// it needs of it.
 bool in_front_of_terrain(const TerrainNearest* nearest, const Eigen::Matrix4d& vp, const Camera& camera,
-                         const Eigen::Vector3d& c, double sigma, double b_max) {
+                         const Eigen::Vector3d& c, const Eigen::Vector3d& to_centre, double sigma, double b_max) {
   if (nearest == nullptr || nearest->cells.empty()) return false;
   // The billboard's pixels lie inside the bounding box of its octagon's
   // corners (dust.vert: the octagon itself, or that box clipped to the
   // screen), widened by 1% and a pixel. Eye-outside clusters have every
   // corner between the near and far planes.
-  const Eigen::Vector3d to_centre = c - camera.position;
   const double L = to_centre.norm();
   const double h = b_max * L / std::sqrt(std::max(L * L - b_max * b_max, 1e-30));
   const Eigen::Vector3d w = to_centre / L;
@@ -217,7 +217,7 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
     const int level = levels ? dust_level(c.sigma, tau0, std::sqrt(L2), pixels_per_radian) : 0;
     // 0: unclipped, 1: eye outside, 2: eye near.
     const int kind = !eye_outside ? 2
-                     : level == 0 && in_front_of_terrain(nearest, view_projection, camera, c.position, c.sigma, b_max)
+                     : level == 0 && in_front_of_terrain(nearest, view_projection, camera, c.position, to_centre, c.sigma, b_max)
                          ? 0
                          : 1;
     const float v[kInstanceFloats] = {float(c.position.x()), float(c.position.y()), float(c.position.z()),

@@ -83,9 +83,10 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   // Dust: optical depth and radiance, summed. The exact pass first reads
   // where the terrain lies (before the target is bound and cleared, see
   // DustPass::read_terrain_nearest).
-  terrain_nearest_ = settings.exact_dust ? dust_.read_terrain_nearest(camera, scene_.color_texture(1))
-                                         : TerrainNearest{};
-  dust_stats_ = draw_dust(camera, settings, clusters, light, scene_.color_texture(1), accumulation_, nullptr);
+  const TerrainNearest nearest =
+      settings.exact_dust ? dust_.read_terrain_nearest(camera, scene_.color_texture(1)) : TerrainNearest{};
+  dust_stats_ =
+      draw_dust(camera, settings, clusters, light, scene_.color_texture(1), accumulation_, nullptr, &nearest);
   // The dust in front of the discs, where they can be: only clusters with
   // a part nearer the eye than the farthest disc point (the rest add
   // nothing to it, as the dust pass's own cutoff says).
@@ -140,7 +141,7 @@ void FrameRenderer::draw_aircraft_shadow_map(const RenderSettings& settings, std
 DustDrawStats FrameRenderer::draw_dust(const Camera& camera, const RenderSettings& settings,
                                        std::span<const physics::Cluster> clusters, std::span<const ClusterLight> light,
                                        GLuint distance_texture, const Framebuffer& target,
-                                       const std::array<int, 4>* region) {
+                                       const std::array<int, 4>* region, const TerrainNearest* nearest) {
   // Each pass clears its target: the fast one between its coarse levels
   // and its own draws, the exact one here.
   if (!settings.exact_dust)
@@ -152,9 +153,7 @@ DustDrawStats FrameRenderer::draw_dust(const Camera& camera, const RenderSetting
     gl_.Enable(GL_SCISSOR_TEST);
     gl_.Scissor((*region)[0], (*region)[1], (*region)[2] - (*region)[0], (*region)[3] - (*region)[1]);
   }
-  // The terrain's nearest distances are the frame's, not the discs' layer's.
-  const DustDrawStats stats =
-      dust_.draw(camera, settings, clusters, distance_texture, false, light, region ? nullptr : &terrain_nearest_);
+  const DustDrawStats stats = dust_.draw(camera, settings, clusters, distance_texture, false, light, nearest);
   if (region) gl_.Disable(GL_SCISSOR_TEST);
   return stats;
 }

@@ -57,11 +57,13 @@ class FrameRenderer {
   // The airframes' depth from the sun (lit frames with aircraft), or none.
   void draw_aircraft_shadow_map(const RenderSettings& settings, std::span<const AircraftPose> aircraft);
   // The frame's dust pass, exact or multi-resolution as the settings say,
-  // into the bound `target` to `distance_texture`; only `region`'s pixels
-  // (frame pixels from the bottom-left) when given.
+  // into `target` (cleared) to `distance_texture`; only `region`'s pixels
+  // (frame pixels from the bottom-left) when given. `nearest`: the exact
+  // pass's read_terrain_nearest for these distances (may be null).
   DustDrawStats draw_dust(const Camera& camera, const RenderSettings& settings,
                           std::span<const physics::Cluster> clusters, std::span<const ClusterLight> light,
-                          GLuint distance_texture, const Framebuffer& target, const std::array<int, 4>* region);
+                          GLuint distance_texture, const Framebuffer& target, const std::array<int, 4>* region,
+                          const TerrainNearest* nearest = nullptr);
 
   const Gl& gl_;
   int width_, height_;
@@ -75,7 +77,6 @@ class FrameRenderer {
   std::vector<std::unique_ptr<AircraftPass>> aircraft_;
   std::filesystem::path shader_dir_;
   DustPass dust_;
-  TerrainNearest terrain_nearest_;  // the frame's, for the exact dust pass
   SunShadowTexture sun_shadow_;
   std::unique_ptr<AircraftShadowMap> aircraft_shadow_;
   ResolvePass resolve_;

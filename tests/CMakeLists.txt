@@ -1,5 +1,8 @@
 # Tests mirror the source tree: physics/, render/, tools/. All run through ctest.
 include(GoogleTest)
+# yaml-cpp only for the tests: the goldens' JSON sidecars, and the YAML reader
+# checked against it (tests/tools/yaml_document_test.cpp).
+find_package(yaml-cpp REQUIRED)
 
 add_library(brownout_test_support INTERFACE)
 target_include_directories(brownout_test_support INTERFACE ${PROJECT_SOURCE_DIR})
@@ -40,7 +43,7 @@ brownout_test(render_tests
   render/terrain_mesh_test.cpp)
 # Goldens have their own main: it takes --update-goldens.
 add_executable(golden_tests golden/golden_test.cpp)
-target_link_libraries(golden_tests PRIVATE brownout_io brownout_test_support GTest::gtest)
+target_link_libraries(golden_tests PRIVATE brownout_io brownout_test_support GTest::gtest yaml-cpp)
 gtest_discover_tests(golden_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
 brownout_test(tools_tests
   tools/briefing_overlay_test.cpp
@@ -53,7 +56,9 @@ brownout_test(tools_tests
   tools/physics_file_test.cpp
   tools/png_write_queue_test.cpp
   tools/sweep_test.cpp
-  tools/write_failure_test.cpp)
+  tools/write_failure_test.cpp
+  tools/yaml_document_test.cpp)
+target_link_libraries(tools_tests PRIVATE yaml-cpp)
 add_dependencies(tools_tests brownout)
 
 # The C API through libbrownout itself: error paths, and what it hands out

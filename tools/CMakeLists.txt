@@ -26,10 +26,11 @@ add_library(brownout_io
   trajectory_csv.cpp
   wind_table.cpp
   work_queue.cpp
+  yaml_document.cpp
   yaml_reader.cpp
 )
 target_include_directories(brownout_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(brownout_io PUBLIC brownout_render brownout_physics yaml-cpp Threads::Threads PRIVATE PkgConfig::STB)
+target_link_libraries(brownout_io PUBLIC brownout_render brownout_physics Threads::Threads PRIVATE PkgConfig::STB)
 # Where tools/data_dirs.cpp finds shaders/ and assets/: PREFIX/share/brownout
 # at the same place relative to the installed program (bin/) and library
 # (lib/) under any prefix, else the source tree.

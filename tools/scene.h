@@ -23,10 +23,7 @@
 #include "render/render_settings.h"
 #include "render/terrain_mesh.h"
 #include "tools/briefing_overlay.h"
-
-namespace YAML {
-class Node;
-}
+#include "tools/yaml_document.h"
 
 namespace brownout::tools {
 
@@ -150,7 +147,7 @@ Scene parse_scene(const std::string& text, const std::string& file_label,
 
 // The same from a parsed document (a sweep's base scene with a case's
 // values set in it); `label` names it in errors.
-Scene scene_from_yaml(const YAML::Node& root, const std::string& label, const std::filesystem::path& dir);
+Scene scene_from_yaml(const YamlNode& root, const std::string& label, const std::filesystem::path& dir);
 
 // Checks an image size (from the scene or the command line) against the
 // limits above; `where` labels the error.

@@ -655,7 +655,7 @@ void read_ground_cover(YamlMap& root, Scene& scene, const std::filesystem::path&
   scene.dust = std::move(dust);
 }
 
-Scene build_scene(const YAML::Node& root_node, const std::string& label,
+Scene build_scene(const YamlNode& root_node, const std::string& label,
                   const std::filesystem::path& dir) {
   Scene scene;
   scene.file = label;
@@ -763,29 +763,17 @@ void validate_render_memory(const Scene& scene, const FileLoc& where, const std:
                          std::to_string(kMaxRenderBytes >> 20) + " MiB)");
 }
 
-// yaml-cpp throws its own exceptions for shapes no getter expected (a
-// mapping used as a key, say): they are bad input too, located by its mark.
-Scene build_scene_checked(const YAML::Node& root, const std::string& label,
-                          const std::filesystem::path& dir) {
-  try {
-    return build_scene(root, label, dir);
-  } catch (const YAML::Exception& e) {
-    throw InputError({label, e.mark.line >= 0 ? e.mark.line + 1 : 0}, "", "YAML: " + e.msg);
-  }
-}
-
 Scene load_scene(const std::filesystem::path& file) {
-  const YAML::Node root = YamlMap::load_file(file);
-  return build_scene_checked(root, file.string(), file.parent_path());
+  return build_scene(YamlMap::load_file(file), file.string(), file.parent_path());
 }
 
-Scene scene_from_yaml(const YAML::Node& root, const std::string& label, const std::filesystem::path& dir) {
-  return build_scene_checked(root, label, dir);
+Scene scene_from_yaml(const YamlNode& root, const std::string& label, const std::filesystem::path& dir) {
+  return build_scene(root, label, dir);
 }
 
 Scene parse_scene(const std::string& text, const std::string& file_label,
                   const std::filesystem::path& dir) {
-  return build_scene_checked(YamlMap::parse_text(text, file_label), file_label, dir);
+  return build_scene(YamlMap::parse_text(text, file_label), file_label, dir);
 }
 
 }  // namespace brownout::tools

@@ -13,8 +13,6 @@
 namespace brownout::tools {
 namespace {
 
-int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
-
 // FNV-1a, 64 bits: a fingerprint, not a defence against tampering.
 std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h = 1469598103934665603ull) {
   for (const unsigned char c : bytes) {
@@ -31,32 +29,18 @@ std::string file_text(const std::filesystem::path& p) {
   return s.str();
 }
 
-// A deep copy without source marks: a value from the sweep file set in the
-// base scene would otherwise carry the sweep file's line numbers into
-// messages that name the scene file.
-YAML::Node unmarked_copy(const YAML::Node& n) {
-  if (n.IsScalar()) return YAML::Node(n.Scalar());
-  if (n.IsSequence()) {
-    YAML::Node out(YAML::NodeType::Sequence);
-    for (const YAML::Node& e : n) out.push_back(unmarked_copy(e));
-    return out;
-  }
-  if (n.IsMap()) {
-    YAML::Node out(YAML::NodeType::Map);
-    for (const auto& kv : n) out[unmarked_copy(kv.first)] = unmarked_copy(kv.second);
-    return out;
-  }
-  return YAML::Node(YAML::NodeType::Null);
+// A deep copy without lines: a value from the sweep file set in the base
+// scene would otherwise carry the sweep file's line numbers into messages
+// that name the scene file.
+YamlNode unmarked_copy(const YamlNode& n) {
+  auto doc = std::make_shared<YamlDocument>();
+  const std::uint32_t root = doc->copy_in(n, false);
+  return {doc, root};
 }
 
 // A value as one CSV cell shows it: a scalar as written, anything else in
 // YAML flow style.
-std::string label_of(const YAML::Node& n) {
-  if (n.IsScalar()) return n.Scalar();
-  YAML::Emitter out;
-  out << YAML::Flow << n;
-  return out.c_str();
-}
+std::string label_of(const YamlNode& n) { return n.is_scalar() ? std::string(n.scalar()) : flow_text(n); }
 
 // "trajectory.manoeuvres[0].glide_slope_deg" -> its steps.
 std::vector<KeyStep> parse_key_path(const std::string& key, const FileLoc& loc, const std::string& where) {
@@ -86,37 +70,53 @@ std::vector<KeyStep> parse_key_path(const std::string& key, const FileLoc& loc, 
   return steps;
 }
 
-// Sets `value` at `path` in `root`, creating missing mappings on the way;
+// Sets `value` at `path` in `doc`, creating missing mappings on the way;
 // a list item must exist in the base scene. Returns why it cannot, or "".
-std::string set_at(YAML::Node root, const std::vector<KeyStep>& path, const YAML::Node& value) {
-  YAML::Node at;
-  at.reset(root);
+std::string set_at(const std::shared_ptr<YamlDocument>& doc, const std::vector<KeyStep>& path, const YamlNode& value) {
+  std::uint32_t at = doc->root();
   for (size_t i = 0; i < path.size(); ++i) {
     const KeyStep& s = path[i];
     const bool last = i + 1 == path.size();
-    if (!at.IsMap()) return "the base scene has a value, not a mapping, above '" + s.name + "'";
+    const YamlNode here(doc, at);
+    if (!here.is_map()) return "the base scene has a value, not a mapping, above '" + s.name + "'";
+    size_t slot = here.size();
+    for (size_t j = 0; j < here.size(); ++j)
+      if (here.key(j).scalar() == s.name) slot = j;
+    // Puts `node` under s.name in `here`, as a new entry or in place of the old value.
+    auto put = [&](std::uint32_t node) {
+      if (slot == here.size()) doc->append_entry(at, s.name, node);
+      else doc->set_child(at, slot, node);
+    };
     if (s.index < 0) {
       if (last) {
-        at[s.name] = value;
+        put(doc->copy_in(value, false));
         return "";
       }
-      if (!at[s.name]) at[s.name] = YAML::Node(YAML::NodeType::Map);
-      YAML::Node next = at[s.name];
-      at.reset(next);
+      if (slot == here.size() || here.value(slot).is_null()) {
+        const std::uint32_t section = doc->add_map();
+        put(section);
+        at = section;
+      } else {
+        at = here.value(slot).index();
+      }
       continue;
     }
-    YAML::Node list = at[s.name];
-    if (!list || !list.IsSequence() || size_t(s.index) >= list.size())
+    const YamlNode list = slot == here.size() ? YamlNode() : here.value(slot);
+    if (!list.is_sequence() || size_t(s.index) >= list.size())
       return "the base scene has no item " + std::to_string(s.index) + " in a list '" + s.name + "'" +
-             (list && list.IsSequence() ? " (it has " + std::to_string(list.size()) + ")" : "");
+             (list.is_sequence() ? " (it has " + std::to_string(list.size()) + ")" : "");
     if (last) {
-      list[size_t(s.index)] = value;
+      doc->set_child(list.index(), size_t(s.index), doc->copy_in(value, false));
       return "";
     }
-    YAML::Node next = list[size_t(s.index)];
-    at.reset(next);
+    at = list.item(size_t(s.index)).index();
   }
   return "";
+}
+
+// A copy of the base scene's document, to set a case's values in.
+std::shared_ptr<YamlDocument> base_copy(const SweepSpec& sweep) {
+  return std::make_shared<YamlDocument>(*sweep.base.document());
 }
 
 // An axis's values: a list, or a range {from, to, step} or {from, to,
@@ -126,11 +126,11 @@ std::vector<SweepValue> read_axis_values(YamlMap& axis, const std::string& where
   if (axis.has("values") == axis.has("range"))
     axis.fail("values", "give either values (a list) or range (from, to and step or count)");
   if (axis.has("values")) {
-    const YAML::Node list = axis.node("values");
-    if (!list.IsSequence()) axis.fail("values", "must be a list");
+    const YamlNode list = axis.node("values");
+    if (!list.is_sequence()) axis.fail("values", "must be a list");
     if (list.size() == 0) axis.fail("values", "is empty: an axis needs at least one value");
     for (size_t i = 0; i < list.size(); ++i)
-      values.push_back({unmarked_copy(list[i]), label_of(list[i]), {axis.file(), line_of(list[i])},
+      values.push_back({unmarked_copy(list.item(i)), label_of(list.item(i)), {axis.file(), list.item(i).line()},
                         where + ".values[" + std::to_string(i) + "]"});
     return values;
   }
@@ -162,7 +162,7 @@ std::vector<SweepValue> read_axis_values(YamlMap& axis, const std::string& where
     char text[64];
     std::snprintf(text, sizeof text, "%.10g", std::abs(v) < 1e-12 * std::max(std::abs(from), std::abs(to)) ? 0.0 : v);
     const std::string label = unit.empty() ? std::string(text) : std::string(text) + " " + unit;
-    values.push_back({YAML::Node(label), label, axis.loc("range"), where + ".range"});
+    values.push_back({YamlDocument::scalar_document(label), label, axis.loc("range"), where + ".range"});
   }
   return values;
 }
@@ -226,21 +226,21 @@ SweepSpec load_sweep(const std::filesystem::path& file) {
       sweep.cases.push_back(std::move(one));
     }
   } else {
-    const YAML::Node cases = root.node("cases");
-    if (!cases.IsSequence()) root.fail("cases", "must be a list of mappings (key path: value)");
+    const YamlNode cases = root.node("cases");
+    if (!cases.is_sequence()) root.fail("cases", "must be a list of mappings (key path: value)");
     if (cases.size() == 0) root.fail("cases", "is empty: give at least one case");
     if (cases.size() > kMaxSweepCases) root.fail("cases", "more than " + std::to_string(kMaxSweepCases) + " cases");
     for (size_t c = 0; c < cases.size(); ++c) {
-      const YAML::Node item = cases[c];
+      const YamlNode item = cases.item(c);
       const std::string where = "cases[" + std::to_string(c) + "]";
-      const FileLoc loc{file.string(), line_of(item)};
-      if (!item.IsMap() || item.size() == 0) throw InputError(loc, where, "must be a mapping of key paths to values");
+      const FileLoc loc{file.string(), item.line()};
+      if (!item.is_map() || item.size() == 0) throw InputError(loc, where, "must be a mapping of key paths to values");
       // Every case sets the same keys: one column each.
       std::vector<SweepValue> one(sweep.keys.size());
       std::set<std::string> seen;
-      for (const auto& kv : item) {
-        const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
-        const FileLoc key_loc{file.string(), line_of(kv.first)};
+      for (size_t e = 0; e < item.size(); ++e) {
+        const std::string key(item.key(e).scalar());
+        const FileLoc key_loc{file.string(), item.key(e).line()};
         if (c == 0) {
           add_key(key, key_loc, where);
           one.emplace_back();
@@ -250,7 +250,7 @@ SweepSpec load_sweep(const std::filesystem::path& file) {
         if (column == sweep.keys.size())
           throw InputError(key_loc, where, "sets '" + key + "', which cases[0] does not (every case sets the same keys)");
         if (!seen.insert(key).second) throw InputError(key_loc, where, "sets '" + key + "' twice");
-        one[column] = {unmarked_copy(kv.second), label_of(kv.second), key_loc, where + "." + key};
+        one[column] = {unmarked_copy(item.value(e)), label_of(item.value(e)), key_loc, where + "." + key};
       }
       if (seen.size() != sweep.keys.size())
         for (const std::string& k : sweep.keys)
@@ -269,15 +269,14 @@ SweepSpec load_sweep(const std::filesystem::path& file) {
   return sweep;
 }
 
-YAML::Node case_document(const SweepSpec& sweep, size_t index) {
-  const std::lock_guard<std::mutex> lock(*sweep.copy_mutex);
-  YAML::Node doc = YAML::Clone(sweep.base);
+YamlNode case_document(const SweepSpec& sweep, size_t index) {
+  const std::shared_ptr<YamlDocument> doc = base_copy(sweep);
   for (size_t k = 0; k < sweep.keys.size(); ++k) {
     const SweepValue& v = sweep.cases[index][k];
-    const std::string why = set_at(doc, sweep.paths[k], YAML::Clone(v.value));
+    const std::string why = set_at(doc, sweep.paths[k], v.value);
     if (!why.empty()) throw InputError(v.loc, v.where, sweep.keys[k] + ": " + why);
   }
-  return doc;
+  return {doc, doc->root()};
 }
 
 Scene case_scene(const SweepSpec& sweep, size_t index) {
@@ -304,11 +303,12 @@ void validate_sweep(const SweepSpec& sweep) {
     for (size_t c = 0; c < sweep.cases.size(); ++c) {
       const SweepValue& v = sweep.cases[c][k];
       if (!tried.insert(v.where + "\n" + v.label).second) continue;  // a range's values share `where`
-      YAML::Node doc = YAML::Clone(sweep.base);
-      if (const std::string why = set_at(doc, sweep.paths[k], YAML::Clone(v.value)); !why.empty())
+      const std::shared_ptr<YamlDocument> doc = base_copy(sweep);
+      if (const std::string why = set_at(doc, sweep.paths[k], v.value); !why.empty())
         throw InputError(v.loc, v.where, sweep.keys[k] + ": " + why);
       try {
-        const Scene scene = scene_from_yaml(doc, sweep.scene_file.string(), sweep.scene_file.parent_path());
+        const Scene scene = scene_from_yaml(YamlNode(doc, doc->root()), sweep.scene_file.string(),
+                                            sweep.scene_file.parent_path());
       } catch (const InputError& e) {
         const std::string message = about_swept_key(e.what(), sweep.scene_file.string(), sweep.keys[k]);
         // A key the scene does not know is the key's fault, not the value's.

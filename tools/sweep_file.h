@@ -5,18 +5,16 @@
 // like any scene file, so every key the scene format knows can be swept and
 // every value is checked the same way.
 
-#include <yaml-cpp/yaml.h>
-
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
 #include "physics/error.h"
 #include "tools/scene.h"
+#include "tools/yaml_document.h"
 
 namespace brownout::tools {
 
@@ -32,7 +30,7 @@ struct KeyStep {
 
 // One value a case sets: where the sweep file gave it, and how the CSV shows it.
 struct SweepValue {
-  YAML::Node value;   // a copy without source marks (errors then point at the sweep file)
+  YamlNode value;     // a copy without lines (errors then point at the sweep file)
   std::string label;  // the scalar as written, or the list in flow style
   FileLoc loc;        // in the sweep file
   std::string where;  // its key in the sweep file ("axes[1].values[2]", "cases[3]")
@@ -41,7 +39,7 @@ struct SweepValue {
 struct SweepSpec {
   std::filesystem::path file;        // the sweep file
   std::filesystem::path scene_file;  // the base scene, resolved against the sweep file's folder
-  YAML::Node base;                   // the base scene's document
+  YamlNode base;                     // the base scene's document
   std::vector<std::string> keys;     // the key paths set, one CSV column each
   std::vector<std::vector<KeyStep>> paths;  // keys, parsed
   std::vector<FileLoc> key_locs;            // where each key is named in the sweep file
@@ -51,10 +49,6 @@ struct SweepSpec {
   // The wall time one case may take (case_time_limit_s); a case still
   // flying then fails with that reason and the sweep goes on. None: no limit.
   std::optional<double> case_time_limit_s;
-  // Held while a case's document is copied from `base` and the values:
-  // yaml-cpp does not promise that reading one node from several threads
-  // is safe, and cases are built on the worker threads.
-  std::shared_ptr<std::mutex> copy_mutex = std::make_shared<std::mutex>();
   // A hash of the sweep and the base scene's text: a resumed sweep must be
   // the one that was interrupted.
   std::uint64_t fingerprint = 0;
@@ -66,7 +60,7 @@ SweepSpec load_sweep(const std::filesystem::path& file);
 
 // The base scene with case `index`'s values set: a document, and the scene
 // parsed from it (InputError as the scene reader reports it).
-YAML::Node case_document(const SweepSpec& sweep, size_t index);
+YamlNode case_document(const SweepSpec& sweep, size_t index);
 Scene case_scene(const SweepSpec& sweep, size_t index);
 
 // "case 3 (aircraft.preset=CH-47F, aircraft.weight=50000 lb)".

@@ -1,85 +1,86 @@
 #include "tools/yaml_reader.h"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
-#include <map>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
-
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/mark.h>
-#include <yaml-cpp/parser.h>
 
 #include "render/input_file.h"
 
 namespace brownout::tools {
 namespace {
 
-int line_of(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
-
-// What yaml-cpp accepts silently but a scene must not hold: a key given
-// twice in one mapping (yaml-cpp keeps the first, so a later correction is
-// dropped) and a NUL inside a string (a path would end there). Aliased
-// nodes are visited once (by their position in the text), so an alias
-// bomb costs nothing here.
-void check_nodes(const YAML::Node& node, const std::string& label, const std::string& path,
-                 std::set<std::pair<int, int>>& visited, size_t& nodes) {
-  ++nodes;
-  const std::string where = path.empty() ? "document" : path;
-  if (node.IsScalar()) {
-    if (node.Scalar().find('\0') != std::string::npos)
-      throw InputError({label, line_of(node)}, where, "contains a NUL character");
-    return;
+// A YAML 1.2 number: [+-] digits [. digits] [e [+-] digits], or .inf, .nan
+// in their three spellings. Quoted or not, as yaml-cpp read them before.
+bool decode_double(std::string_view text, double& out) {
+  std::string_view t = text;
+  const bool negative = !t.empty() && t[0] == '-';
+  if (!t.empty() && (t[0] == '+' || t[0] == '-')) t.remove_prefix(1);
+  if (t == ".inf" || t == ".Inf" || t == ".INF") {
+    out = negative ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+    return true;
   }
-  if (!node.IsMap() && !node.IsSequence()) return;
-  if (!visited.insert({node.Mark().line, node.Mark().column}).second) return;
-  if (node.IsSequence()) {
-    size_t i = 0;
-    for (const YAML::Node& item : node) check_nodes(item, label, where + "[" + std::to_string(i++) + "]", visited, nodes);
-    return;
+  if (text == ".nan" || text == ".NaN" || text == ".NAN") {
+    out = std::numeric_limits<double>::quiet_NaN();
+    return true;
   }
-  std::map<std::string, int> first_line;
-  for (const auto& kv : node) {
-    if (kv.first.IsScalar()) {
-      const std::string& key = kv.first.Scalar();
-      const std::string name = path.empty() ? key : path + "." + key;
-      if (key.find('\0') != std::string::npos)
-        throw InputError({label, line_of(kv.first)}, name, "the key contains a NUL character");
-      const auto [it, fresh] = first_line.emplace(key, line_of(kv.first));
-      if (!fresh)
-        throw InputError({label, line_of(kv.first)}, name,
-                         "given twice in one mapping (first at line " + std::to_string(it->second) + ")");
-      check_nodes(kv.second, label, name, visited, nodes);
-    } else {
-      check_nodes(kv.second, label, where, visited, nodes);
-    }
+  size_t i = 0, digits = 0;
+  while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i, ++digits;
+  if (i < t.size() && t[i] == '.') {
+    ++i;
+    while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i, ++digits;
   }
+  if (digits == 0) return false;
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    size_t exponent = 0;
+    while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i, ++exponent;
+    if (exponent == 0) return false;
+  }
+  if (i != t.size()) return false;
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (ec == std::errc::result_out_of_range) v = std::numeric_limits<double>::infinity();  // then "must be finite"
+  else if (ec != std::errc() || end != t.data() + t.size()) return false;
+  out = negative ? -v : v;
+  return true;
 }
 
-// Counts a text's documents without building them, stopping at the second.
-// yaml-cpp 0.7's LoadAll never returns on a ',' outside any bracket at the
-// top of a document (",", "--- ,", "[a] ,"): each call to read the next
-// document consumes nothing and yields another empty one, so it loops and
-// fills memory. Parsing document by document with a limit ends that loop;
-// the start of the second document says where the stray text is.
-class DocumentCounter : public YAML::EventHandler {
- public:
-  std::vector<YAML::Mark> starts;
-  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-};
+// [+-] digits, within a long.
+bool decode_long(std::string_view text, long& out) {
+  std::string_view t = text;
+  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+  if (t.empty() || t == "-") return false;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
+  return ec == std::errc() && end == t.data() + t.size();
+}
+
+// YAML 1.1's booleans, as yaml-cpp read them: true/false, yes/no, on/off,
+// y/n, each in lower case, Capitalised or UPPER CASE.
+bool decode_bool(std::string_view text, bool& out) {
+  static const char* const kTrue[] = {"true", "yes", "on", "y"};
+  static const char* const kFalse[] = {"false", "no", "off", "n"};
+  auto spelled = [&](const char* word) {
+    const std::string lower(word);
+    std::string upper = lower, capital = lower;
+    for (char& c : upper) c = char(std::toupper(static_cast<unsigned char>(c)));
+    capital[0] = upper[0];
+    return text == lower || text == upper || text == capital;
+  };
+  for (const char* w : kTrue)
+    if (spelled(w)) return out = true, true;
+  for (const char* w : kFalse)
+    if (spelled(w)) return out = false, true;
+  return false;
+}
 
 // A number written with a leading zero ("020000"): YAML 1.1 and yaml-cpp
 // read integers like that as octal, so refused rather than guessed.
-bool leading_zero(const std::string& text) {
+bool leading_zero(std::string_view text) {
   size_t i = (!text.empty() && (text[0] == '+' || text[0] == '-')) ? 1 : 0;
   return text.size() > i + 1 && text[i] == '0' && (std::isdigit(static_cast<unsigned char>(text[i + 1])) ||
                                                    text[i + 1] == 'x' || text[i + 1] == 'X' ||
@@ -98,14 +99,14 @@ std::string format_number(double value) {
   return buf;
 }
 
-YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string path)
-    : node_(node), file_(std::move(file)), path_(std::move(path)) {
-  if (!node_.IsMap())
-    throw InputError({file_, line_of(node_)}, path_.empty() ? "document" : path_,
+YamlMap::YamlMap(YamlNode node, std::string file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
+  if (!node_.is_map())
+    throw InputError({file_, node_.line()}, path_.empty() ? "document" : path_,
                      "must be a mapping of keys to values");
 }
 
-YAML::Node YamlMap::load_file(const std::filesystem::path& file) {
+YamlNode YamlMap::load_file(const std::filesystem::path& file) {
   if (const std::string why = render::unreadable_reason(file); !why.empty())
     throw InputError({file.string(), 0}, "", why);
   // The size cap is checked before the file is read.
@@ -120,74 +121,10 @@ YAML::Node YamlMap::load_file(const std::filesystem::path& file) {
   return parse_text(text.str(), file.string());
 }
 
-YAML::Node YamlMap::parse_text(const std::string& text, const std::string& label) {
-  // yaml-cpp's parser recurses once per nesting level: refuse depths no
-  // scene needs before it can run out of stack. Flow brackets and block
-  // indentation are both counted (roughly; quotes are not parsed here).
-  // The same pass counts the values the text can hold (an upper bound:
-  // every separator, bracket, list dash and line may start one), so that
-  // the memory yaml-cpp would need is known before it is spent.
+YamlNode YamlMap::parse_text(const std::string& text, const std::string& label) {
   if (text.size() > kMaxYamlBytes) throw InputError({label, 0}, "", too_large_message(text.size()));
-  size_t values = 0;
-  {
-    int depth = 0, line = 1, deepest_line = 0;
-    size_t indent = 0;
-    bool at_line_start = true;
-    for (char ch : text) {
-      if (ch == '\n') {
-        ++line;
-        if (!at_line_start) ++values;
-        at_line_start = true;
-        indent = 0;
-        continue;
-      }
-      if (at_line_start && (ch == ' ' || ch == '-')) {
-        values += ch == '-';
-        if (++indent > 256 && !deepest_line) deepest_line = line;
-        continue;
-      }
-      at_line_start = false;
-      values += ch == ',' || ch == ':' || ch == '[' || ch == '{';
-      if (ch == '[' || ch == '{') {
-        if (++depth > 64 && !deepest_line) deepest_line = line;
-      } else if ((ch == ']' || ch == '}') && depth > 0) {
-        --depth;
-      }
-    }
-    if (deepest_line) throw InputError({label, deepest_line}, "", "nesting too deep (more than 64 levels)");
-  }
-  if (values > kMaxYamlValues)
-    throw InputError({label, 0}, "",
-                     "holds up to " + std::to_string(values) + " values; at most " + std::to_string(kMaxYamlValues) +
-                         " are read (yaml-cpp keeps about " + std::to_string(kYamlBytesPerValue) +
-                         " bytes a value: this would need about " +
-                         std::to_string(values * kYamlBytesPerValue >> 20) +
-                         " MiB; long data belongs in a CSV: trajectory.csv, dust.clusters)");
-  YAML::Node document;
-  try {
-    // The rest of a file after a second "---" would be silently ignored.
-    std::istringstream in(text);
-    YAML::Parser parser(in);
-    DocumentCounter counter;
-    while (counter.starts.size() < 2 && parser.HandleNextDocument(counter)) {
-    }
-    if (counter.starts.size() > 1) {
-      const YAML::Mark& second = counter.starts[1];
-      const bool stray_comma = second.pos >= 0 && static_cast<size_t>(second.pos) < text.size() &&
-                               text[static_cast<size_t>(second.pos)] == ',';
-      throw InputError({label, second.line >= 0 ? second.line + 1 : 0}, "",
-                       stray_comma ? "a ',' outside any [ ] or { } list"
-                                   : "holds more than one YAML document (separated by ---); a scene is one document");
-    }
-    document = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError({label, e.mark.line >= 0 ? e.mark.line + 1 : 0}, "",
-                     "YAML syntax error: " + e.msg);
-  }
-  if (!document || document.IsNull()) throw InputError({label, 0}, "", "the file is empty");
-  size_t nodes = 0;
-  std::set<std::pair<int, int>> visited;
-  check_nodes(document, label, "", visited, nodes);
+  const YamlNode document = YamlDocument::parse(text, label);
+  if (document.is_null()) throw InputError({label, 0}, "", "the file is empty");
   return document;
 }
 
@@ -196,54 +133,56 @@ std::string YamlMap::name(const std::string& key) const {
 }
 
 FileLoc YamlMap::loc(const std::string& key) const {
-  const YAML::Node value = node_[key];
-  return {file_, value ? line_of(value) : line_of(node_)};
+  const YamlNode value = node_.get(key);
+  return {file_, value ? value.line() : node_.line()};
 }
 
 void YamlMap::fail(const std::string& key, const std::string& what) const {
   throw InputError(loc(key), name(key), what);
 }
 
-bool YamlMap::has(const std::string& key) const { return bool(node_[key]); }
+bool YamlMap::has(const std::string& key) const { return bool(node_.get(key)); }
 
-bool YamlMap::is_map(const std::string& key) const {
-  const YAML::Node n = node_[key];
-  return n && n.IsMap();
-}
+bool YamlMap::is_map(const std::string& key) const { return node_.get(key).is_map(); }
 
 std::vector<std::string> YamlMap::keys() const {
   std::vector<std::string> out;
-  for (const auto& kv : node_) {
-    if (!kv.first.IsScalar())
-      throw InputError({file_, line_of(kv.first)}, path_.empty() ? "document" : path_,
-                       "keys must be plain names, not lists or mappings");
-    out.push_back(kv.first.Scalar());
-  }
+  for (size_t i = 0; i < node_.size(); ++i) out.emplace_back(node_.key(i).scalar());
   return out;
 }
 
-std::optional<YAML::Node> YamlMap::find_required(const std::string& key, bool has_fallback) {
-  std::optional<YAML::Node> n = find(key);
+YamlNode YamlMap::find_required(const std::string& key, bool has_fallback) {
+  YamlNode n = find(key);
   if (!n && !has_fallback) fail(key, "required key is missing");
   return n;
 }
 
-std::optional<YAML::Node> YamlMap::find(const std::string& key) {
+YamlNode YamlMap::find(const std::string& key) {
   used_.insert(key);
-  YAML::Node found = node_[key];
-  if (!found || found.IsNull()) return std::nullopt;
+  YamlNode found = node_.get(key);
+  if (found.is_null()) return {};
   return found;
 }
 
+namespace {
+// How a value that is not a scalar shows in a message.
+std::string shown(const YamlNode& n) {
+  if (!n.is_scalar()) return "a list or mapping";
+  std::string out(1, '\'');
+  out.append(n.scalar());
+  out += '\'';
+  return out;
+}
+}  // namespace
+
 double YamlMap::number(const std::string& key, std::optional<double> fallback) {
-  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  const YamlNode n = find_required(key, fallback.has_value());
   if (!n) return *fallback;
   double v = 0.0;
-  if (n->IsScalar() && leading_zero(n->Scalar()))
-    fail(key, "must be a plain decimal number (got '" + n->Scalar() + "'; a leading zero reads as octal in YAML)");
-  if (!n->IsScalar() || !YAML::convert<double>::decode(*n, v))
-    fail(key, "must be a number (got " + (n->IsScalar() ? "'" + n->Scalar() + "'" : "a list or mapping") + ")");
-  if (!std::isfinite(v)) fail(key, "must be finite (got " + n->Scalar() + ")");
+  if (n.is_scalar() && leading_zero(n.scalar()))
+    fail(key, "must be a plain decimal number (got " + shown(n) + "; a leading zero reads as octal in YAML)");
+  if (!n.is_scalar() || !decode_double(n.scalar(), v)) fail(key, "must be a number (got " + shown(n) + ")");
+  if (!std::isfinite(v)) fail(key, "must be finite (got " + std::string(n.scalar()) + ")");
   return v;
 }
 
@@ -256,11 +195,11 @@ const std::vector<std::pair<std::string, double>> kSpeedUnits = {
     {"m/s", 1.0}, {"kt", 1852.0 / 3600.0}, {"km/h", 1.0 / 3.6}};  // knot: 1852 m/h, exact
 }  // namespace
 
-double YamlMap::quantity(const std::string& key, const YAML::Node& node,
+double YamlMap::quantity(const std::string& key, const YamlNode& node,
                          const std::vector<std::pair<std::string, double>>& units,
                          const char* example) {
-  if (!node.IsScalar()) fail(key, std::string("must be a number such as ") + example);
-  const std::string text = node.Scalar();
+  if (!node.is_scalar()) fail(key, std::string("must be a number such as ") + example);
+  const std::string text(node.scalar());
   double value = 0.0;
   int consumed = 0;
   if (leading_zero(text))
@@ -288,69 +227,67 @@ double YamlMap::quantity(const std::string& key, const YAML::Node& node,
 }
 
 double YamlMap::length_m(const std::string& key, std::optional<double> fallback) {
-  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  const YamlNode n = find_required(key, fallback.has_value());
   if (!n) return *fallback;
-  return quantity(key, *n, kLengthUnits, "12 or \"40 ft\"");
+  return quantity(key, n, kLengthUnits, "12 or \"40 ft\"");
 }
 
 double YamlMap::mass_kg(const std::string& key, std::optional<double> fallback) {
-  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  const YamlNode n = find_required(key, fallback.has_value());
   if (!n) return *fallback;
-  return quantity(key, *n, kMassUnits, "9979 or \"22000 lb\"");
+  return quantity(key, n, kMassUnits, "9979 or \"22000 lb\"");
 }
 
 double YamlMap::speed_mps(const std::string& key, std::optional<double> fallback) {
-  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  const YamlNode n = find_required(key, fallback.has_value());
   if (!n) return *fallback;
-  return quantity(key, *n, kSpeedUnits, "5 or \"10 kt\"");
+  return quantity(key, n, kSpeedUnits, "5 or \"10 kt\"");
 }
 
 Eigen::Vector3d YamlMap::length_vector3(const std::string& key,
                                         std::optional<Eigen::Vector3d> fallback) {
-  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  const YamlNode n = find_required(key, fallback.has_value());
   if (!n) return *fallback;
-  if (!n->IsSequence() || n->size() != 3) fail(key, "must be a list of three lengths [x, y, z]");
+  if (!n.is_sequence() || n.size() != 3) fail(key, "must be a list of three lengths [x, y, z]");
   Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) v[i] = quantity(key, (*n)[i], kLengthUnits, "12 or \"40 ft\"");
+  for (int i = 0; i < 3; ++i) v[i] = quantity(key, n.item(size_t(i)), kLengthUnits, "12 or \"40 ft\"");
   return v;
 }
 
 long YamlMap::integer(const std::string& key, std::optional<long> fallback) {
-  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  const YamlNode n = find_required(key, fallback.has_value());
   if (!n) return *fallback;
   long v = 0;
-  if (n->IsScalar() && leading_zero(n->Scalar()))
-    fail(key, "must be a whole number in plain decimal (got '" + n->Scalar() +
-                  "'; a leading zero would read as octal or hex)");
-  if (!n->IsScalar() || !YAML::convert<long>::decode(*n, v))
-    fail(key, "must be a whole number (got " + (n->IsScalar() ? "'" + n->Scalar() + "'" : "a list or mapping") + ")");
+  if (n.is_scalar() && leading_zero(n.scalar()))
+    fail(key, "must be a whole number in plain decimal (got " + shown(n) +
+                  "; a leading zero would read as octal or hex)");
+  if (!n.is_scalar() || !decode_long(n.scalar(), v)) fail(key, "must be a whole number (got " + shown(n) + ")");
   return v;
 }
 
 bool YamlMap::boolean(const std::string& key, std::optional<bool> fallback) {
-  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  const YamlNode n = find_required(key, fallback.has_value());
   if (!n) return *fallback;
   bool v = false;
-  if (!n->IsScalar() || !YAML::convert<bool>::decode(*n, v))
-    fail(key, "must be true or false");
+  if (!n.is_scalar() || !decode_bool(n.scalar(), v)) fail(key, "must be true or false");
   return v;
 }
 
 std::string YamlMap::string(const std::string& key, std::optional<std::string> fallback) {
-  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  const YamlNode n = find_required(key, fallback.has_value());
   if (!n) return *fallback;
-  if (!n->IsScalar()) fail(key, "must be a string");
-  return n->Scalar();
+  if (!n.is_scalar()) fail(key, "must be a string");
+  return std::string(n.scalar());
 }
 
 Eigen::Vector3d YamlMap::vector3(const std::string& key, std::optional<Eigen::Vector3d> fallback) {
-  const std::optional<YAML::Node> n = find_required(key, fallback.has_value());
+  const YamlNode n = find_required(key, fallback.has_value());
   if (!n) return *fallback;
-  if (!n->IsSequence() || n->size() != 3) fail(key, "must be a list of three numbers [x, y, z]");
+  if (!n.is_sequence() || n.size() != 3) fail(key, "must be a list of three numbers [x, y, z]");
   Eigen::Vector3d v;
   for (int i = 0; i < 3; ++i) {
-    const YAML::Node e = (*n)[i];
-    if (!e.IsScalar() || leading_zero(e.Scalar()) || !YAML::convert<double>::decode(e, v[i]))
+    const YamlNode e = n.item(size_t(i));
+    if (!e.is_scalar() || leading_zero(e.scalar()) || !decode_double(e.scalar(), v[i]))
       fail(key, "element " + std::to_string(i + 1) + " must be a number");
     if (!std::isfinite(v[i])) fail(key, "element " + std::to_string(i + 1) + " must be finite");
   }
@@ -371,55 +308,53 @@ Eigen::Vector3f YamlMap::color(const std::string& key, std::optional<Eigen::Vect
 
 YamlMap YamlMap::map(const std::string& key) {
   used_.insert(key);
-  const YAML::Node n = node_[key];
+  const YamlNode n = node_.get(key);
   if (!n) fail(key, "required section is missing");
-  if (!n.IsMap()) fail(key, "must be a mapping of keys to values");
+  if (!n.is_map()) fail(key, "must be a mapping of keys to values");
   return YamlMap(n, file_, name(key));
 }
 
 std::vector<Eigen::Vector2d> YamlMap::length_pairs(const std::string& key, size_t min_count) {
-  const std::optional<YAML::Node> n = find(key);
+  const YamlNode n = find(key);
   if (!n) fail(key, "required key is missing");
-  if (!n->IsSequence() || n->size() < min_count)
+  if (!n.is_sequence() || n.size() < min_count)
     fail(key, "must be a list of at least " + std::to_string(min_count) + " [x, y] points");
   std::vector<Eigen::Vector2d> out;
-  for (size_t i = 0; i < n->size(); ++i) {
-    const YAML::Node p = (*n)[i];
-    if (!p.IsSequence() || p.size() != 2) fail(key, "point " + std::to_string(i + 1) + " must be [x, y]");
-    out.emplace_back(quantity(key, p[0], kLengthUnits, "12 or \"40 ft\""),
-                     quantity(key, p[1], kLengthUnits, "12 or \"40 ft\""));
+  for (size_t i = 0; i < n.size(); ++i) {
+    const YamlNode p = n.item(i);
+    if (!p.is_sequence() || p.size() != 2) fail(key, "point " + std::to_string(i + 1) + " must be [x, y]");
+    out.emplace_back(quantity(key, p.item(0), kLengthUnits, "12 or \"40 ft\""),
+                     quantity(key, p.item(1), kLengthUnits, "12 or \"40 ft\""));
   }
   return out;
 }
 
 std::vector<YamlMap> YamlMap::list_of_maps(const std::string& key) {
   used_.insert(key);
-  const YAML::Node n = node_[key];
+  const YamlNode n = node_.get(key);
   if (!n) fail(key, "required key is missing");
-  if (!n.IsSequence()) fail(key, "must be a list");
+  if (!n.is_sequence()) fail(key, "must be a list");
   std::vector<YamlMap> out;
   for (size_t i = 0; i < n.size(); ++i) {
-    if (!n[i].IsMap())
-      throw InputError({file_, line_of(n[i])}, name(key) + "[" + std::to_string(i) + "]",
+    const YamlNode item = n.item(i);
+    if (!item.is_map())
+      throw InputError({file_, item.line()}, name(key) + "[" + std::to_string(i) + "]",
                        "must be a mapping of keys to values");
-    out.emplace_back(n[i], file_, name(key) + "[" + std::to_string(i) + "]");
+    out.emplace_back(item, file_, name(key) + "[" + std::to_string(i) + "]");
   }
   return out;
 }
 
-YAML::Node YamlMap::node(const std::string& key) {
+YamlNode YamlMap::node(const std::string& key) {
   used_.insert(key);
-  return node_[key];
+  return node_.get(key);
 }
 
 void YamlMap::finish() const {
-  for (const auto& kv : node_) {
-    if (!kv.first.IsScalar())
-      throw InputError({file_, line_of(kv.first)}, path_.empty() ? "document" : path_,
-                       "keys must be plain names, not lists or mappings");
-    const std::string key = kv.first.Scalar();
-    if (!used_.count(key))
-      throw InputError({file_, line_of(kv.first)}, name(key), "unknown key");
+  for (size_t i = 0; i < node_.size(); ++i) {
+    const YamlNode k = node_.key(i);
+    const std::string key(k.scalar());
+    if (!used_.count(key)) throw InputError({file_, k.line()}, name(key), "unknown key");
   }
 }
 

@@ -3,8 +3,6 @@
 // file and line into error messages ("scene.yaml:12: camera.near: must be
 // > 0 (got -1)"), and keys nobody asked for are reported as unknown.
 
-#include <yaml-cpp/yaml.h>
-
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -16,28 +14,26 @@
 #include <Eigen/Dense>
 
 #include "physics/error.h"
+#include "tools/yaml_document.h"
 
 namespace brownout::tools {
 
-// Caps on a YAML file, checked before yaml-cpp parses it: 16 MiB of text and
-// 250,000 values. yaml-cpp keeps about 600 bytes a value (measured: a 1 MiB
-// flat list of 262,144 numbers takes 190 MB), so a file at the caps needs
-// about 150 MB; a scene needs a few hundred values, ten thousand keyframes
-// about 60,000.
+// Cap on a YAML file, checked before it is read: 16 MiB of text. The
+// document then holds at most about 11 times its text (YamlDocument), so a
+// file at the cap needs under 200 MB; a scene needs a few kB, ten thousand
+// keyframes about 600 kB.
 inline constexpr std::uintmax_t kMaxYamlBytes = std::uintmax_t(16) << 20;
-inline constexpr size_t kMaxYamlValues = 250'000;
-inline constexpr size_t kYamlBytesPerValue = 600;
 
 class YamlMap {
  public:
   // `path` is the dotted key of this mapping ("" for the document root).
-  YamlMap(const YAML::Node& node, std::string file, std::string path);
+  YamlMap(YamlNode node, std::string file, std::string path);
 
   // Loads a document; throws InputError on syntax errors, an empty file or
   // a document that is not a mapping.
-  static YAML::Node load_file(const std::filesystem::path& file);
+  static YamlNode load_file(const std::filesystem::path& file);
   // The same for text in memory; `label` names it in errors.
-  static YAML::Node parse_text(const std::string& text, const std::string& label);
+  static YamlNode parse_text(const std::string& text, const std::string& label);
 
   bool has(const std::string& key) const;
   // Whether the key holds a mapping (a section) rather than a value.
@@ -72,7 +68,7 @@ class YamlMap {
   std::vector<YamlMap> list_of_maps(const std::string& key);
   // The value itself, whatever its shape (a sweep's axis values are copied
   // into scenes); a null node when the key is absent.
-  YAML::Node node(const std::string& key);
+  YamlNode node(const std::string& key);
 
   // Throws for the first key of this mapping that no getter asked for.
   void finish() const;
@@ -88,13 +84,14 @@ class YamlMap {
   const std::string& file() const { return file_; }
 
  private:
-  std::optional<YAML::Node> find(const std::string& key);
+  // The value under `key`, absent when missing or null; marks the key used.
+  YamlNode find(const std::string& key);
   // find, failing "required key is missing" when absent and there is no fallback.
-  std::optional<YAML::Node> find_required(const std::string& key, bool has_fallback);
+  YamlNode find_required(const std::string& key, bool has_fallback);
   // A scalar with an optional unit suffix from `units` (name -> factor to SI).
-  double quantity(const std::string& key, const YAML::Node& node,
+  double quantity(const std::string& key, const YamlNode& node,
                   const std::vector<std::pair<std::string, double>>& units, const char* example);
-  YAML::Node node_;
+  YamlNode node_;
   std::string file_;
   std::string path_;
   std::set<std::string> used_;

@@ -5,6 +5,7 @@
 #include "physics/entrainment.h"
 #include "physics/error.h"
 #include "tools/scene.h"
+#include "tools/yaml_reader.h"
 
 namespace brownout::tools {
 namespace {
@@ -62,21 +63,23 @@ TEST(SceneFile, UnlitModeAndColours) {
   EXPECT_FLOAT_EQ(s.settings.background.y(), 0.2f);
 }
 
-TEST(SceneFile, YamlValuesBeyondTheCapAreRefusedBeforeParsing) {
-  // A flat list of 300,000 numbers is 1.2 MB of text and would take
-  // yaml-cpp about 180 MB.
+TEST(SceneFile, ALongFileIsReadAndOneOverTheSizeCapIsRefusedBeforeParsing) {
+  // 300,000 values (1.2 MB): yaml-cpp needed about 180 MB for them and was
+  // capped at 250,000; now the scene reader reads them all and names the
+  // key nobody asked for.
   std::string text = "image: {width: 64, height: 36}\nlist:\n";
   for (int i = 0; i < 300'000; ++i) text += "- 1\n";
-  const std::string e = error_of(text);
-  EXPECT_NE(e.find("at most 250000 are read"), std::string::npos) << e;
-  EXPECT_NE(e.find("MiB"), std::string::npos) << e;
+  EXPECT_EQ(error_of(text), "s.yaml:2: list: unknown key");
+  text.append(size_t(kMaxYamlBytes), '#');
+  EXPECT_NE(error_of(text).find("s.yaml: larger than 16 MiB"), std::string::npos) << error_of(text);
 }
 
 TEST(SceneFile, KeysGivenTwiceAreErrorsAtTheSecond) {
   EXPECT_EQ(error_of("image: {width: 64, height: 36}\nframes: {count: 2}\nframes: {count: 3}\n"),
             "s.yaml:3: frames: given twice in one mapping (first at line 2)");
-  // In a list item as well, with an alias that refers back (visited once).
-  EXPECT_NE(error_of("a: &x {k: 1}\nb: [*x, *x, {k: 1, k: 2}]\n").find("b[2].k: given twice"), std::string::npos);
+  // In a list item as well.
+  EXPECT_EQ(error_of("a: {k: 1}\nb: [{k: 1}, {k: 1}, {k: 1, k: 2}]\n"),
+            "s.yaml:2: b[2].k: given twice in one mapping (first at line 2)");
 }
 
 TEST(SceneFile, TheLandingMarkingLiesAtTheLandingPointAlongTheFinalHeading) {
@@ -103,17 +106,17 @@ TEST(SceneFile, TheLandingMarkingLiesAtTheLandingPointAlongTheFinalHeading) {
   EXPECT_FALSE(parse_scene("terrain: {mesh: quad.obj}\n", "s.yaml", kData).settings.pad_marking);
 }
 
-// yaml-cpp 0.7's LoadAll never returns on these (each read of the "next
-// document" consumes nothing); each must end in an error naming its line.
+// yaml-cpp 0.7's LoadAll never returned on these (each read of the "next
+// document" consumed nothing); each must end in an error naming its line.
 TEST(SceneFile, AStrayCommaAtTheTopOfADocumentIsAnErrorNotAHang) {
   EXPECT_EQ(error_of(","), "s.yaml:1: a ',' outside any [ ] or { } list");
   EXPECT_EQ(error_of("# a comment\n\n, a"), "s.yaml:3: a ',' outside any [ ] or { } list");
   EXPECT_EQ(error_of("--- ,"), "s.yaml:1: a ',' outside any [ ] or { } list");
   EXPECT_EQ(error_of("{image: {width: 64, height: 36}}\n,\n"), "s.yaml:2: a ',' outside any [ ] or { } list");
-  EXPECT_EQ(error_of("&x\n,"), "s.yaml:2: a ',' outside any [ ] or { } list");
+  EXPECT_EQ(error_of("x\n,"), "s.yaml:2: a ',' outside any [ ] or { } list");
   EXPECT_EQ(error_of("image: {width: 64, height: 36}\n---\n,"), "s.yaml:2: holds more than one YAML document (separated by ---); a scene is one document");
-  // Inside a mapping the same comma is a plain syntax error.
-  EXPECT_NE(error_of("image: {width: 64, height: 36}\n,\n").find("YAML syntax error"), std::string::npos);
+  // Where a mapping's next key should be, as well.
+  EXPECT_EQ(error_of("image: {width: 64, height: 36}\n,\n"), "s.yaml:2: a ',' outside any [ ] or { } list");
 }
 
 }  // namespace

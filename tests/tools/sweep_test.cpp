@@ -150,7 +150,7 @@ TEST(Sweep, FailingCaseReportsItsErrorInItsRowAndTheOthersRun) {
   // A case the physics cannot fly, as if it had passed the checks: its
   // aircraft ends below the ground. The queue must carry on around it.
   tools::SweepSpec sweep = tools::load_sweep(kSource / "tests/data/sweep_cases.yaml");
-  sweep.cases[1][0].value = YAML::Load("[0, 0, -50]");
+  sweep.cases[1][0].value = tools::YamlDocument::parse("[0, 0, -50]", "t.yaml");
   sweep.cases[1][0].label = "[0, 0, -50]";
   const tools::MpiSession world;  // no launcher here: a world of one
   std::map<size_t, std::string> rows;

@@ -1,0 +1,7 @@
+image: {width: 64, height: 36}
+camera:
+  position: [0, -50, 10]
+  look_at: [0, 0, 0]
+terrain:
+  mesh: ../data/
+    quad.obj

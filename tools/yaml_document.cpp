@@ -673,6 +673,8 @@ bool plain_safe(std::string_view text) {
   if (std::string_view("-?:").find(text.front()) != std::string_view::npos && (text.size() == 1 || text[1] == ' '))
     return false;
   if (text.back() == ' ' || text.back() == '\t' || text.back() == ':') return false;
+  // A document marker, or a byte-order mark, at the start of a line.
+  if (text.substr(0, 3) == "---" || text.substr(0, 3) == "..." || text.substr(0, 3) == "\xEF\xBB\xBF") return false;
   for (size_t i = 0; i < text.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
     if (c < 0x20 || c == 0x7f || std::string_view(",[]{}").find(char(c)) != std::string_view::npos) return false;

@@ -220,6 +220,11 @@ TEST(YamlDocument, FlowTextReadsBackAsTheSameValue) {
   ASSERT_EQ(again.get("v").size(), doc.get("v").size());
   for (size_t i = 0; i < doc.get("v").size(); ++i)
     EXPECT_EQ(flow_text(again.get("v").item(i)), flow_text(doc.get("v").item(i)));
+  // What the fuzzer found: text that reads as a document marker or a
+  // byte-order mark at the start of a line is quoted.
+  EXPECT_EQ(flow_text(parse(" ---\n")), "\"---\"");
+  EXPECT_EQ(flow_text(parse(" ...\n")), "\"...\"");
+  EXPECT_EQ(flow_text(parse("\xEF\xBB\xBF\xEF\xBB\xBF")), "\"\xEF\xBB\xBF\"");
 }
 
 // yaml-cpp held about 600 bytes a value, 150-300 times the text of a list of

@@ -6,6 +6,7 @@ add_library(brownout_physics
   ground_cover.cpp
   ground_cover_map.cpp
   cluster_transport.cpp
+  dust_model.cpp
   entrainment.cpp
   simulation.cpp
   manoeuvre.cpp

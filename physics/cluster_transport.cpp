@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "physics/dust_state.h"
 #include "physics/ground_cover.h"
 
 namespace brownout::physics {
@@ -30,6 +31,36 @@ void advance_cluster(DustCluster& c, const Eigen::Vector3d& u, double terminal, 
   c.position += v_eq * dt + dv * (tau * (1.0 - decay));
   c.velocity = v_eq + dv * decay;
   c.age += dt;
+}
+
+void transport_clusters(const DustModel& model, DustState& state, const AirAtDust& air, double dt) {
+  for (size_t i = 0; i < state.clusters.size();) {
+    DustCluster& d = state.clusters[i];
+    const SizeClass& size = model.classes[size_t(d.bin)];
+    const Eigen::Vector3d u = air.at(d.position);
+    advance_cluster(d, u, size.terminal, size.tau, dt);
+    // K: calm air plus the wake's turbulence, growing with the puff.
+    const Eigen::Vector3d wind = model.wind.velocity(d.position.z() - air.ground_z);
+    const double k = model.atmospheric_diffusivity + model.turbulence_coefficient * (u - wind).norm() * d.sigma;
+    if (d.sigma < model.max_sigma) diffuse_cluster(d, k, dt);
+    // A centroid that reaches the ground deposits: none is ever below it.
+    if (d.position.z() <= air.ground_z) {
+      remove_cluster(model, state, i, state.deposited);
+      continue;
+    }
+    ++i;
+  }
+}
+
+void recycle_clusters(const DustModel& model, DustState& state, const Eigen::Vector2d& hub) {
+  const double r2 = std::pow(model.recycle_radius * model.reference_radius, 2);
+  for (size_t i = 0; i < state.clusters.size();) {
+    if ((state.clusters[i].position.head<2>() - hub).squaredNorm() > r2) {
+      remove_cluster(model, state, i, state.removed);
+      continue;
+    }
+    ++i;
+  }
 }
 
 }  // namespace brownout::physics

@@ -46,4 +46,18 @@ inline void diffuse_cluster(DustCluster& c, double diffusivity, double dt) {
   c.sigma = std::sqrt(c.sigma * c.sigma + 2.0 * diffusivity * dt);
 }
 
+struct DustModel;
+struct DustState;
+struct AirAtDust;
+
+// The transport step: every cluster moves under drag and gravity in the air
+// at its centroid, spreads with K = K_air + c |u - wind| sigma (the wake's
+// turbulence growing with the puff) until model.max_sigma, and deposits
+// when its centroid reaches the ground (its mass to state.deposited).
+void transport_clusters(const DustModel& model, DustState& state, const AirAtDust& air, double dt);
+
+// The recycling step: clusters beyond model.recycle_radius R of the hub are
+// removed (their mass to state.removed).
+void recycle_clusters(const DustModel& model, DustState& state, const Eigen::Vector2d& hub);
+
 }  // namespace brownout::physics

@@ -1,7 +1,10 @@
 #include "physics/entrainment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
+
+#include "physics/dust_state.h"
 
 namespace brownout::physics {
 
@@ -77,6 +80,59 @@ double GroundCells::ground_mass() const {
 double GroundCells::pending_mass() const {
   const std::vector<double> m = pending_mass_by_cover();
   return std::accumulate(m.begin(), m.end(), 0.0);
+}
+
+void entrain(const DustModel& model, DustState& state, const AirAtDust& air, const Eigen::Vector2d& hub, double dt) {
+  GroundCells& cells = state.cells;
+  for (const Eigen::Vector2d& c : cells.centres_near(hub, model.active_radius * model.reference_radius)) {
+    GroundCell& cell = cells.at(c);
+    if (cell.cover == GroundCoverMap::kBare) continue;
+    const GroundCover& cover = model.covers.covers()[size_t(cell.cover)];
+    const size_t first = model.first_class[size_t(cell.cover)];
+    const size_t count = model.first_class[size_t(cell.cover) + 1] - first;
+    cell.since_emit += dt;
+    // U at the cell's cover's displacement height, u* by the log law over
+    // its roughness, the flux law per size.
+    const double h = cover.displacement_height;
+    const Eigen::Vector3d p(c.x(), c.y(), air.ground_z + h);
+    const double u = air.at(p).head<2>().norm();
+    const double u_star = friction_velocity(u, h, cover.roughness);
+    bool any_pending = false;
+    for (size_t b = 0; b < count; ++b) {
+      if (cell.mass[b] > 0) {
+        const double flux = vertical_dust_flux(model.classes[first + b].at_size, model.air, u_star);
+        const double lifted = std::min(cell.mass[b], flux * cells.cell_area() * dt);
+        cell.mass[b] -= lifted;
+        cell.pending[b] += lifted;
+      }
+      any_pending |= cell.pending[b] > 0;
+    }
+    // Release what was lifted as one cluster per size now and then (a
+    // cluster per cell per step would exhaust any budget).
+    if (!any_pending || cell.since_emit < model.emission_interval) continue;
+    for (size_t b = 0; b < count; ++b) {
+      if (!(cell.pending[b] > 0)) continue;
+      DustCluster d;
+      d.diameter = model.classes[first + b].diameter;
+      d.density = cover.particle_density;
+      d.bin = int(first + b);
+      d.mass = cell.pending[b];
+      d.sigma = 0.5 * cells.cell_size();
+      d.position = {c.x(), c.y(), air.ground_z + std::max(h, 0.5 * d.sigma)};
+      d.velocity = air.at(d.position);
+      std::vector<DustCluster>& clusters = state.clusters;
+      if (clusters.size() >= model.cluster_budget) {
+        // At the budget: the cluster farthest from the aircraft makes room.
+        const auto far = std::max_element(clusters.begin(), clusters.end(), [&](const DustCluster& a, const DustCluster& o) {
+          return (a.position.head<2>() - hub).squaredNorm() < (o.position.head<2>() - hub).squaredNorm();
+        });
+        remove_cluster(model, state, size_t(far - clusters.begin()), state.removed);
+      }
+      clusters.push_back(d);
+      cell.pending[b] = 0;
+    }
+    cell.since_emit = 0;
+  }
 }
 
 }  // namespace brownout::physics

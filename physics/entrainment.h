@@ -55,4 +55,16 @@ class GroundCells {
   std::vector<double> initial_;  // per cover, kg
 };
 
+struct DustModel;
+struct DustState;
+struct AirAtDust;
+
+// The entrainment step: the cells within model.active_radius R of the hub
+// lift what the flux law gives at their cover's displacement height (the
+// air from `air`, u* by the log law over the cover's roughness), and every
+// emission_interval release what they lifted as one cluster per size. At
+// the cluster budget the cluster farthest from the hub makes room (its mass
+// to state.removed).
+void entrain(const DustModel& model, DustState& state, const AirAtDust& air, const Eigen::Vector2d& hub, double dt);
+
 }  // namespace brownout::physics

@@ -12,6 +12,10 @@
 // samples the flow on a grid around the aircraft, lifts dust where the
 // threshold passes, moves, spreads, deposits and recycles clusters, and
 // keeps the mass budget exact. No OpenGL, no files.
+//
+// Inside, a thin wrapper: the dust's const model (DustModel) and state
+// (DustState), advanced by the steps entrain (entrainment.h),
+// transport_clusters and recycle_clusters (cluster_transport.h).
 
 #include <memory>
 #include <vector>
@@ -21,30 +25,17 @@
 #include "physics/aircraft_state.h"
 #include "physics/cluster.h"
 #include "physics/cluster_transport.h"
+#include "physics/dust_model.h"
+#include "physics/dust_state.h"
 #include "physics/entrainment.h"
 #include "physics/free_wake.h"
 #include "physics/ground_cover.h"
 #include "physics/ground_cover_map.h"
+#include "physics/simulation_options.h"
 #include "physics/velocity_grid.h"
 #include "physics/visibility.h"
 
 namespace brownout::physics {
-
-struct SimulationOptions {
-  Atmosphere air;
-  Wind wind;
-  WakeOptions wake;                        // the wake's own defaults
-  const ExternalFlow* external = nullptr;  // not owned
-  size_t cluster_budget = 20000;           // clusters at most
-  double cell_size = 0.0;                  // ground cell side, m; 0: R / 2
-  double active_radius = 5.0;              // cells within this many R of the hub can lift
-  double recycle_radius = 12.0;            // clusters beyond this many R are removed
-  double emission_interval = 0.25;         // a cell releases its lifted mass as a cluster this often, s
-  double grid_interval = 1.0 / 30.0;       // the flow grid is resampled this often, s
-  double atmospheric_diffusivity = 0.05;   // K of calm air, m^2/s
-  double turbulence_coefficient = 0.02;    // K_wake = c |u_wake| sigma: 10% intensity x 0.2 sigma mixing length
-  double max_sigma = 40.0;                 // spread stops growing here, m
-};
 
 // What an image generator needs per cluster (the seed's run-time protocol).
 struct ClusterView {
@@ -101,49 +92,34 @@ class Simulation {
   // VisibilityMetrics::airborne_mass).
   std::vector<double> airborne_mass_by_cover() const;
   // The cover a cluster was lifted from (index into covers().covers()).
-  int source_cover(const DustCluster& d) const { return bins_[size_t(d.bin)].cover; }
+  int source_cover(const DustCluster& d) const { return model_.source_cover(d); }
   const StageTimes& stage_times() const { return times_; }
   // Visibility from the pilot's eye (body-frame offset) towards the landing
   // point, and the cloud's size.
   VisibilityMetrics metrics(const Eigen::Vector3d& eye_body, const Eigen::Vector3d& landing_point) const;
   double time() const { return time_; }
   const FreeWake& wake() const { return *wake_; }
-  const GroundCoverMap& covers() const { return covers_; }
-  const GroundCells& ground() const { return cells_; }
-  const std::vector<DustCluster>& dust() const { return dust_; }
+  const GroundCoverMap& covers() const { return model_.covers; }
+  const GroundCells& ground() const { return dust_.cells; }
+  const std::vector<DustCluster>& dust() const { return dust_.clusters; }
+  // What stays fixed over the flight, and what the dust steps advance.
+  const DustModel& dust_model() const { return model_; }
+  const DustState& dust_state() const { return dust_; }
   const VelocityGrid& flow_grid() const { return grid_; }
   const VelocityGridSpec& flow_grid_spec() const { return grid_spec_; }
   double ground_height() const { return wake_->ground_height(); }
 
  private:
-  void entrain(double dt);
-  void transport(double dt);
-  void recycle();
-  Eigen::Vector3d air_velocity(const Eigen::Vector3d& p) const;
-
   AircraftSpec aircraft_;
-  GroundCoverMap covers_;
   SimulationOptions options_;
+  const DustModel model_;
+  DustState dust_;  // its cells point at model_.covers
   std::unique_ptr<FreeWake> wake_;
-  GroundCells cells_;
   VelocityGrid grid_;
   VelocityGridSpec grid_spec_;
-  std::vector<DustCluster> dust_;
   AircraftState state_;
   bool started_ = false;
   double time_ = 0, since_grid_ = 1e9;
-  // Every size bin of every cover, in cover order; a cluster's `bin` indexes
-  // here, so it keeps its size, density and colour whatever cover it flies over.
-  struct Bin {
-    int cover;  // index into covers_
-    double diameter, terminal, tau;
-    GroundCover at_size;  // the cover at this size, for its threshold and flux
-  };
-  std::vector<Bin> bins_;
-  std::vector<size_t> first_bin_;  // per cover, its first entry in bins_; then bins_.size()
-  std::vector<double> deposited_, removed_;  // per cover, kg
-  void remove_cluster_mass(const DustCluster& d) { removed_[size_t(source_cover(d))] += d.mass; }
-  double reference_radius_ = 1;
   StageTimes times_;
 };
 

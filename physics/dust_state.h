@@ -1,0 +1,50 @@
+#pragma once
+// The dust's changing state: ground cells, clusters and the mass ledger.
+// The dust steps advance it (entrain in entrainment.cpp, transport and
+// recycle in cluster_transport.cpp); DustModel is what they read.
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "physics/cluster_transport.h"
+#include "physics/dust_model.h"
+#include "physics/entrainment.h"
+#include "physics/velocity_grid.h"
+
+namespace brownout::physics {
+
+struct DustState {
+  // The cells read their covers from the model, which must outlive them.
+  explicit DustState(const DustModel& model)
+      : cells(model.cell_size, &model.covers),
+        deposited(model.covers.covers().size(), 0.0),
+        removed(model.covers.covers().size(), 0.0) {}
+
+  GroundCells cells;
+  std::vector<DustCluster> clusters;
+  // Airborne (clusters and cells' pending mass) + ground + deposited +
+  // removed = the cells' initial mass, per cover, kg.
+  std::vector<double> deposited;  // settled back on the ground
+  std::vector<double> removed;    // recycled far from the aircraft, or evicted at the budget
+};
+
+// Takes cluster i out (the last takes its place: order is not kept), its
+// mass entered in `ledger` (state.deposited or state.removed) under its cover.
+inline void remove_cluster(const DustModel& model, DustState& state, size_t i, std::vector<double>& ledger) {
+  ledger[size_t(model.source_cover(state.clusters[i]))] += state.clusters[i].mass;
+  state.clusters[i] = state.clusters.back();
+  state.clusters.pop_back();
+}
+
+// The air as the dust reads it: the flow grid, and outside it the wind
+// alone (the wake's far field is small there).
+struct AirAtDust {
+  const VelocityGrid& grid;
+  const Wind& wind;
+  double ground_z;  // m
+  Eigen::Vector3d at(const Eigen::Vector3d& p) const { return grid.at(p, wind.velocity(p.z() - ground_z)); }
+};
+
+}  // namespace brownout::physics

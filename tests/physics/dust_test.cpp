@@ -4,8 +4,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <thread>
 
 #include "physics/cluster_transport.h"
+#include "physics/dust_model.h"
+#include "physics/dust_state.h"
 #include "physics/ground_cover.h"
 #include "physics/simulation.h"
 #include "physics/trajectory.h"
@@ -197,6 +201,61 @@ TEST(Dust, FlowGridMatchesDirectSum) {
   // mean flow. A broken grid (indexing, levels, centring) gives ~100%.
   EXPECT_LT(rms[0], 0.3);
   EXPECT_LT(rms[1], 0.6);
+}
+
+// The dust steps read the model and write only the state they are given:
+// two states of one model, stepped at the same time from two threads
+// through one flow, end bit for bit as each does stepped alone.
+TEST(DustSteps, TwoStatesOfOneModelSteppedFromTwoThreadsEndAsEachSteppedAlone) {
+  const AircraftSpec a = testing::preset("UH-60M");
+  GroundCover cover;
+  ASSERT_TRUE(ground_cover_preset("fine_dust", &cover));
+  SimulationOptions o;
+  o.cluster_budget = 200;  // the budget's eviction runs too
+  o.recycle_radius = 3.0;   // and the distance recycling
+  const DustModel model = build_dust_model(a, testing::kMassUh60, GroundCoverMap(cover), o);
+  // One flow for both: the wake after 2 s of hover at 1 R, on the flow grid.
+  FreeWake wake(a, testing::kMassUh60, o.air, o.wake, o.wind, nullptr);
+  const AircraftState s = testing::hover_state(a, 1.0);
+  wake.reset(s, s.position.z(), 0.0);
+  while (wake.time() < 2.0) wake.step(s, s.position.z());
+  VelocityGridSpec spec;
+  spec.half_width = (o.active_radius + 1.0) * model.reference_radius;
+  spec.spacing = model.reference_radius / 2.5;
+  VelocityGrid grid;
+  grid.sample(wake, wake.hub(0), spec);
+  const AirAtDust air{grid, model.wind, wake.ground_height()};
+  // Two states lifting around different points, so they differ.
+  const Eigen::Vector2d hubs[2] = {wake.hub(0).head<2>(), wake.hub(0).head<2>() + Eigen::Vector2d(3.0, -2.0)};
+  auto fly = [&](DustState& state, const Eigen::Vector2d& hub) {
+    for (int k = 0; k < 4 * 60; ++k) {
+      entrain(model, state, air, hub, 1.0 / 60);
+      transport_clusters(model, state, air, 1.0 / 60);
+      recycle_clusters(model, state, hub);
+    }
+  };
+  DustState alone0(model), alone1(model), together0(model), together1(model);
+  fly(alone0, hubs[0]);
+  fly(alone1, hubs[1]);
+  std::thread t0([&] { fly(together0, hubs[0]); });
+  std::thread t1([&] { fly(together1, hubs[1]); });
+  t0.join();
+  t1.join();
+  auto same = [](const DustState& x, const DustState& y) {
+    if (x.clusters.size() != y.clusters.size() || x.deposited != y.deposited || x.removed != y.removed) return false;
+    for (size_t i = 0; i < x.clusters.size(); ++i) {
+      const DustCluster &p = x.clusters[i], &q = y.clusters[i];
+      if (p.position != q.position || p.velocity != q.velocity || p.sigma != q.sigma || p.mass != q.mass ||
+          p.bin != q.bin)
+        return false;
+    }
+    return x.cells.ground_mass_by_cover() == y.cells.ground_mass_by_cover();
+  };
+  EXPECT_TRUE(same(alone0, together0));
+  EXPECT_TRUE(same(alone1, together1));
+  EXPECT_FALSE(same(alone0, alone1));  // the test can tell two states apart
+  EXPECT_GE(alone0.clusters.size(), o.cluster_budget * 9 / 10);  // at the budget
+  EXPECT_GT(alone0.removed[0], 0.0);
 }
 
 struct DescentResult {

@@ -56,7 +56,7 @@ std::vector<physics::Cluster> make_cloud() {
 
 struct Fixture {
   std::unique_ptr<render::GlContext> context = render::create_gl_context(render::GlBackend::kOsmesa);
-  render::TerrainMesh terrain = render::load_terrain_mesh(
+  render::TriangleMesh terrain = render::load_mesh(
       BROWNOUT_BENCH_SOURCE_DIR "/assets/terrain/landing_zone.ply", {});
   render::Camera camera;
   render::RenderSettings settings;

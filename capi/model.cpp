@@ -4,7 +4,7 @@
 
 #include "capi/handles.h"
 #include "capi/status.h"
-#include "physics/error.h"
+#include "common/error.h"
 #include "tools/aircraft_file.h"
 #include "tools/data_dirs.h"
 #include "tools/flight_job.h"

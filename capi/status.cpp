@@ -4,7 +4,7 @@
 #include <new>
 #include <stdexcept>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "physics/free_wake.h"
 
 namespace brownout::capi {

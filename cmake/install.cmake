@@ -28,6 +28,10 @@ foreach(component physics render)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${component}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/brownout/${component}
     COMPONENT ${component} FILES_MATCHING PATTERN "*.h")
 endforeach()
+# The error types the renderer's headers name (the physics reports with
+# std::invalid_argument).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/common/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/brownout/common
+  COMPONENT render FILES_MATCHING PATTERN "*.h")
 
 # The program and the data it and the library read.
 install(TARGETS brownout RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT program)

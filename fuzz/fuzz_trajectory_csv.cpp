@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "tools/trajectory_csv.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "tools/yaml_document.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {

@@ -5,7 +5,7 @@
 // query looks at a handful of them.
 //
 // Physics never sees a mesh file: the caller hands over positions and
-// triangle indices (render::TerrainMesh has both).
+// triangle indices (render::TriangleMesh has both).
 
 #include <cstdint>
 #include <optional>

@@ -127,7 +127,7 @@ AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft) {
 }
 
 AircraftPass::AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir,
-                           const physics::AircraftSpec& aircraft, const TerrainMesh* model)
+                           const physics::AircraftSpec& aircraft, const TriangleMesh* model)
     : gl_(gl), program_(gl, shader_dir, "aircraft.vert", "aircraft.frag") {
   const AircraftMesh mesh = build_aircraft_mesh(aircraft);
   // Interleaved position, normal, colour (9 floats a vertex).

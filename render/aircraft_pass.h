@@ -18,7 +18,7 @@
 #include "render/render_settings.h"
 #include "render/shader_program.h"
 #include "render/sun_shadow_texture.h"
-#include "render/terrain_mesh.h"
+#include "render/triangle_mesh.h"
 
 namespace brownout::render {
 
@@ -36,7 +36,7 @@ class AircraftPass {
   // its origin at the wheels' contact point (the body origin). Its colours
   // are its own; the rotor discs are still drawn.
   AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir, const physics::AircraftSpec& aircraft,
-               const TerrainMesh* model = nullptr);
+               const TriangleMesh* model = nullptr);
   ~AircraftPass();
   AircraftPass(const AircraftPass&) = delete;
   AircraftPass& operator=(const AircraftPass&) = delete;

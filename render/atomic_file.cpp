@@ -7,7 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "render/interrupt_cleanup.h"
 
 namespace brownout::render {

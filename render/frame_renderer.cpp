@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <array>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "physics/obscuration.h"
 #include "render/gl_context.h"
 
 namespace brownout::render {
 
 FrameRenderer::FrameRenderer(const GlContext& context, const std::filesystem::path& shader_dir,
-                             int width, int height, const TerrainMesh* terrain)
+                             int width, int height, const TriangleMesh* terrain)
     : gl_(context.gl()),
       width_(width),
       height_(height),
@@ -31,7 +31,7 @@ void FrameRenderer::set_aircraft_shadow_texels(int size) {
   aircraft_shadow_ = std::make_unique<AircraftShadowMap>(gl_, shader_dir_, size);
 }
 
-int FrameRenderer::add_aircraft(const physics::AircraftSpec& aircraft, const TerrainMesh* model) {
+int FrameRenderer::add_aircraft(const physics::AircraftSpec& aircraft, const TriangleMesh* model) {
   aircraft_.push_back(std::make_unique<AircraftPass>(gl_, shader_dir_, aircraft, model));
   return int(aircraft_.size()) - 1;
 }

@@ -20,7 +20,7 @@
 #include "render/resolve_pass.h"
 #include "render/sky_pass.h"
 #include "render/sun_shadow_texture.h"
-#include "render/terrain_mesh.h"
+#include "render/triangle_mesh.h"
 #include "render/terrain_pass.h"
 
 namespace brownout::render {
@@ -37,7 +37,7 @@ class FrameRenderer {
  public:
   // `terrain` may be null (sky and dust only).
   FrameRenderer(const GlContext& context, const std::filesystem::path& shader_dir, int width,
-                int height, const TerrainMesh* terrain);
+                int height, const TriangleMesh* terrain);
 
   // The aircraft shadow map's texels a side (AircraftShadowMap::kSize by
   // default), for its convergence study.
@@ -45,7 +45,7 @@ class FrameRenderer {
 
   // Makes an aircraft drawable; returns its id for AircraftPose.
   // `model`: an assimp mesh to draw instead of the built outline (may be null).
-  int add_aircraft(const physics::AircraftSpec& aircraft, const TerrainMesh* model = nullptr);
+  int add_aircraft(const physics::AircraftSpec& aircraft, const TriangleMesh* model = nullptr);
 
   // Renders one frame; camera.width/height must match the renderer's size.
   Image render(const Camera& camera, const RenderSettings& settings,

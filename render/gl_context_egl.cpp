@@ -6,7 +6,7 @@
 #include <cstring>
 #include <string>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "render/gl_context.h"
 
 namespace brownout::render {

@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "physics/error.h"
+#include "common/error.h"
 
 namespace brownout::render {
 namespace {

@@ -9,7 +9,7 @@
 #include <system_error>
 #include <vector>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "render/atomic_file.h"
 #include "render/input_file.h"
 

@@ -4,7 +4,7 @@
 #include <regex>
 #include <sstream>
 
-#include "physics/error.h"
+#include "common/error.h"
 
 namespace brownout::render {
 namespace {

@@ -8,7 +8,7 @@
 namespace brownout::render {
 
 TerrainPass::TerrainPass(const Gl& gl, const std::filesystem::path& shader_dir,
-                         const TerrainMesh& mesh)
+                         const TriangleMesh& mesh)
     : gl_(gl), program_(gl, shader_dir, "terrain.vert", "terrain.frag") {
   // Interleave position, normal, colour: 9 floats a vertex.
   std::vector<float> vertices;

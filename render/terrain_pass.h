@@ -9,13 +9,13 @@
 #include "render/shader_program.h"
 #include "render/aircraft_shadow_map.h"
 #include "render/sun_shadow_texture.h"
-#include "render/terrain_mesh.h"
+#include "render/triangle_mesh.h"
 
 namespace brownout::render {
 
 class TerrainPass {
  public:
-  TerrainPass(const Gl& gl, const std::filesystem::path& shader_dir, const TerrainMesh& mesh);
+  TerrainPass(const Gl& gl, const std::filesystem::path& shader_dir, const TriangleMesh& mesh);
   ~TerrainPass();
   // `shadow`: the clouds' shadow on the sunlit terrain, `aircraft_shadow`
   // the airframes' (none when null).

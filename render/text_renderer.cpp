@@ -10,7 +10,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "physics/error.h"
+#include "common/error.h"
 
 namespace brownout::render {
 

@@ -14,7 +14,7 @@
 #include <system_error>
 #include <vector>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "render/atomic_file.h"
 
 extern char** environ;

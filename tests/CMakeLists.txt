@@ -40,7 +40,7 @@ brownout_test(render_tests
   render/dither_test.cpp
   render/pad_marking_test.cpp
   render/shader_program_test.cpp
-  render/terrain_mesh_test.cpp)
+  render/triangle_mesh_test.cpp)
 # Goldens have their own main: it takes --update-goldens.
 add_executable(golden_tests golden/golden_test.cpp)
 target_link_libraries(golden_tests PRIVATE brownout_io brownout_test_support GTest::gtest yaml-cpp)

@@ -3,7 +3,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "physics/error.h"
+#include "common/error.h"
 
 namespace brownout::tools {
 

@@ -1,7 +1,7 @@
 // brownout diff A.png B.png [--diff-out D.png]
 #include <iostream>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "render/image_compare.h"
 #include "render/png_writer.h"
 #include "tools/cli_args.h"

@@ -1,7 +1,7 @@
 // brownout metrics SCENE --out metrics.csv [--plot metrics.png]
 #include <iostream>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "render/png_writer.h"
 #include "tools/cli_args.h"
 #include "tools/commands.h"

@@ -5,7 +5,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "physics/free_wake.h"
 #include "physics/wake_probes.h"
 #include "tools/cli_args.h"

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <optional>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "render/atomic_file.h"
 #include "render/png_writer.h"
 #include "render/video_writer.h"

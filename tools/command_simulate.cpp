@@ -1,7 +1,7 @@
 // brownout simulate SCENE --out physics.bin
 #include <iostream>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "tools/cli_args.h"
 #include "tools/commands.h"
 #include "tools/flight_job.h"

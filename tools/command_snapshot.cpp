@@ -3,7 +3,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "tools/cli_args.h"
 #include "tools/commands.h"
 #include "tools/flight_job.h"

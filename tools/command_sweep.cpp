@@ -7,7 +7,7 @@
 #include <sstream>
 #include <thread>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "render/png_writer.h"
 #include "tools/cli_args.h"
 #include "tools/commands.h"

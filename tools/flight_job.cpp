@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "physics/error.h"
+#include "common/error.h"
 
 namespace brownout::tools {
 

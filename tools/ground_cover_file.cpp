@@ -60,9 +60,9 @@ int read_mapped_cover(YamlMap& m, const std::string& key, std::vector<GroundCove
 
 // by_material: material name -> cover, `default` for the rest.
 GroundCoverMap read_by_material(YamlMap& g, const std::filesystem::path& mesh_path,
-                                const render::TerrainMesh& mesh,
+                                const render::TriangleMesh& mesh,
                                 std::shared_ptr<const physics::TerrainRaycast> raycast,
-                                std::shared_ptr<const render::TerrainMesh>* painted) {
+                                std::shared_ptr<const render::TriangleMesh>* painted) {
   YamlMap bm = g.map("by_material");
   std::vector<GroundCover> covers;
   std::map<std::string, int> by_preset;
@@ -91,7 +91,7 @@ GroundCoverMap read_by_material(YamlMap& g, const std::filesystem::path& mesh_pa
     of_material[m] = fallback;
   }
   // Materials the file gives no colour show their cover's albedo.
-  auto copy = std::make_shared<render::TerrainMesh>(mesh);
+  auto copy = std::make_shared<render::TriangleMesh>(mesh);
   bool any = false;
   for (size_t m = 0; m < of_material.size(); ++m)
     if (!mesh.material_colored[m] && of_material[m] != GroundCoverMap::kBare) {
@@ -267,10 +267,10 @@ GroundCover read_cover(YamlMap& g) {
 }
 
 physics::GroundCoverMap read_cover_map(YamlMap& g, const std::filesystem::path& mesh_path,
-                                       const render::TerrainMesh* terrain,
+                                       const render::TriangleMesh* terrain,
                                        std::shared_ptr<const physics::TerrainRaycast> raycast,
                                        const std::filesystem::path& dir,
-                                       std::shared_ptr<const render::TerrainMesh>* painted) {
+                                       std::shared_ptr<const render::TriangleMesh>* painted) {
   const bool by_material = g.has("by_material"), by_mask = g.has("mask");
   if (by_material || by_mask) {
     const std::string source = by_material ? "by_material" : "mask";

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "physics/ground_cover_map.h"
-#include "render/terrain_mesh.h"
+#include "render/triangle_mesh.h"
 #include "tools/yaml_reader.h"
 
 namespace brownout::tools {
@@ -21,10 +21,10 @@ physics::GroundCover read_cover(YamlMap& map);
 // returned through `painted` (null when nothing was painted). Relative
 // paths resolve against `dir`.
 physics::GroundCoverMap read_cover_map(YamlMap& g, const std::filesystem::path& mesh_path,
-                                       const render::TerrainMesh* terrain,
+                                       const render::TriangleMesh* terrain,
                                        std::shared_ptr<const physics::TerrainRaycast> raycast,
                                        const std::filesystem::path& dir,
-                                       std::shared_ptr<const render::TerrainMesh>* painted);
+                                       std::shared_ptr<const render::TriangleMesh>* painted);
 
 // Largest cover mask read: 8192 x 8192 pixels (256 MiB decoded).
 inline constexpr long long kMaxMaskPixels = 8192LL * 8192LL;

@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "brownout_version.h"
-#include "physics/error.h"
+#include "common/error.h"
 #include "render/interrupt_cleanup.h"
 #include "tools/commands.h"
 #include "tools/data_dirs.h"

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "physics/wall_jet.h"
 #include "render/png_writer.h"
 #include "tools/csv_table.h"

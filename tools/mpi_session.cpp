@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "physics/error.h"
+#include "common/error.h"
 
 #ifdef BROWNOUT_HAVE_MPI
 #include <mpi.h>

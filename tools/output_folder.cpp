@@ -8,7 +8,7 @@
 #include <string>
 #include <system_error>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "render/atomic_file.h"
 #include "render/interrupt_cleanup.h"
 

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <sstream>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "render/atomic_file.h"
 #include "render/interrupt_cleanup.h"
 

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "tools/briefing_overlay.h"
 #include "tools/comparison_frame.h"
 #include "tools/data_dirs.h"

@@ -18,10 +18,10 @@
 #include "physics/trajectory.h"
 #include "physics/rotor.h"
 #include "physics/wind.h"
-#include "physics/error.h"
+#include "common/error.h"
 #include "render/camera.h"
 #include "render/render_settings.h"
-#include "render/terrain_mesh.h"
+#include "render/triangle_mesh.h"
 #include "tools/briefing_overlay.h"
 #include "tools/yaml_document.h"
 
@@ -29,8 +29,8 @@ namespace brownout::tools {
 
 struct TerrainSpec {
   std::filesystem::path mesh;  // resolved against the scene file's folder
-  render::TerrainLoadOptions options;
-  std::shared_ptr<const render::TerrainMesh> loaded;  // read once by the parser
+  render::MeshLoadOptions options;
+  std::shared_ptr<const render::TriangleMesh> loaded;  // read once by the parser
   bool pad_marking = true;  // paint the landing marking at the dust section's landing point
 };
 
@@ -50,7 +50,7 @@ struct FlowScene {
   // ground at ground_height.
   std::shared_ptr<const physics::TerrainRaycast> terrain;
   // aircraft.model: a mesh drawn instead of the built outline (none: the outline).
-  std::shared_ptr<const render::TerrainMesh> model;
+  std::shared_ptr<const render::TriangleMesh> model;
 
   // Ground height under a point: the terrain's surface below it (cast from
   // 1 m above, so wheels resting on it find it), else the flat ground.
@@ -99,7 +99,7 @@ struct CompareEntry {
   physics::AircraftSpec aircraft;
   double mass_kg = 0;
   std::string label;
-  std::shared_ptr<const render::TerrainMesh> model;  // its `model`, if any
+  std::shared_ptr<const render::TriangleMesh> model;  // its `model`, if any
   // The second entry's `offset`: it flies the trajectory moved this far
   // (and its landing point with it), m; zero for the first.
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();

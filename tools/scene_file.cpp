@@ -39,11 +39,11 @@ render::UpAxis read_up_axis(YamlMap& m, const std::string& key, const std::files
 }
 
 // Reads the mesh `key` names; its own problems are reported at the key.
-std::shared_ptr<const render::TerrainMesh> load_mesh_at(const YamlMap& m, const std::string& key,
+std::shared_ptr<const render::TriangleMesh> load_mesh_at(const YamlMap& m, const std::string& key,
                                                         const std::filesystem::path& path,
-                                                        const render::TerrainLoadOptions& options) {
+                                                        const render::MeshLoadOptions& options) {
   try {
-    return std::make_shared<const render::TerrainMesh>(render::load_terrain_mesh(path, options));
+    return std::make_shared<const render::TriangleMesh>(render::load_mesh(path, options));
   } catch (const InputError& e) {
     throw InputError(m.loc(key), m.name(key), e.what());
   }
@@ -449,13 +449,13 @@ void read_trajectory(YamlMap& root, YamlMap& aircraft, FlowScene& flow, const st
 
 // aircraft.model: a mesh file (any assimp format), axes x forward, y left,
 // z up (y up for glTF unless model_up_axis says), origin at the wheels.
-std::shared_ptr<const render::TerrainMesh> read_aircraft_model(YamlMap& a, const std::filesystem::path& dir) {
+std::shared_ptr<const render::TriangleMesh> read_aircraft_model(YamlMap& a, const std::filesystem::path& dir) {
   if (!a.has("model")) {
     if (a.has("model_up_axis")) a.fail("model_up_axis", "needs a model");
     return nullptr;
   }
   const std::filesystem::path path = dir / a.string("model");
-  render::TerrainLoadOptions options;
+  render::MeshLoadOptions options;
   options.up_axis = read_up_axis(a, "model_up_axis", path);
   options.default_color = Eigen::Vector3f(0.13f, 0.15f, 0.10f);
   require_file(a, "model", path);
@@ -627,7 +627,7 @@ void read_ground_cover(YamlMap& root, Scene& scene, const std::filesystem::path&
   if (!scene.flow) root.fail("ground_cover", "needs an aircraft section");
   YamlMap g = root.map("ground_cover");
   DustScene dust;
-  std::shared_ptr<const render::TerrainMesh> painted;
+  std::shared_ptr<const render::TriangleMesh> painted;
   dust.covers = read_cover_map(g, scene.terrain ? scene.terrain->mesh : std::filesystem::path(),
                                scene.terrain ? scene.terrain->loaded.get() : nullptr, scene.flow->terrain,
                                dir, &painted);

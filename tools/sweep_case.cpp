@@ -3,7 +3,7 @@
 #include <chrono>
 #include <exception>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "tools/flight_metrics.h"
 #include "tools/sweep_table.h"
 #include "tools/yaml_reader.h"

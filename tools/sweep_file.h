@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "tools/scene.h"
 #include "tools/yaml_document.h"
 

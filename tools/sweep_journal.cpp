@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "render/atomic_file.h"
 
 namespace brownout::tools {

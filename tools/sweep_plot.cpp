@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <map>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "tools/plot_canvas.h"
 
 namespace brownout::tools {

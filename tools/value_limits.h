@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "render/terrain_mesh.h"
+#include "render/triangle_mesh.h"
 #include "tools/yaml_reader.h"
 
 namespace brownout::tools {

@@ -7,7 +7,7 @@
 #include <optional>
 #include <thread>
 
-#include "physics/error.h"
+#include "common/error.h"
 
 #ifdef BROWNOUT_HAVE_MPI
 #include <mpi.h>

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "physics/error.h"
+#include "common/error.h"
 
 namespace brownout::tools {
 

@@ -13,7 +13,7 @@
 
 #include <Eigen/Dense>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "tools/yaml_document.h"
 
 namespace brownout::tools {

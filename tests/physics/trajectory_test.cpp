@@ -8,7 +8,7 @@
 #include "physics/manoeuvre.h"
 #include "physics/terrain_raycast.h"
 #include "physics/trajectory.h"
-#include "render/terrain_mesh.h"
+#include "render/triangle_mesh.h"
 
 namespace brownout::physics {
 namespace {
@@ -161,7 +161,7 @@ TEST(Manoeuvre, ChainsHoverTaxiDescentAndTakeOff) {
 }
 
 TEST(TerrainRaycast, MatchesTheMeshHeightUnderTheAircraftWithinOneCentimetre) {
-  const render::TerrainMesh mesh = render::load_terrain_mesh(
+  const render::TriangleMesh mesh = render::load_mesh(
       BROWNOUT_TEST_SOURCE_DIR "/assets/terrain/landing_zone.ply", {});
   const TerrainRaycast ray(mesh.positions, mesh.indices);
   // The mesh height by brute force: every triangle containing (x, y),

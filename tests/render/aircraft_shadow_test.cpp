@@ -18,7 +18,7 @@ namespace {
 using testing::row_brightness;
 
 TEST(AircraftShadow, TheGroundTheAirframeHidesFromTheSunKeepsTheSkysLightOnly) {
-  const TerrainMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
+  const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
   FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), 320, 180, &ground);
   const physics::AircraftSpec spec =
       tools::load_aircraft_preset("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
@@ -64,7 +64,7 @@ TEST(AircraftShadow, ItsAreaConvergesWithTheMapsResolution) {
   // shadow-map texels of 4 sizes around the default. The edge is within a
   // texel, so the area errs as 1/size; the default must sit within 1% of the
   // finest.
-  const TerrainMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
+  const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
   const int size_px = 480;
   FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), size_px, size_px, &ground);
   const physics::AircraftSpec spec =

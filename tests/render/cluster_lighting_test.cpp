@@ -101,7 +101,7 @@ TEST(ClusterLighting, ThickDustSeenFromTheSunIsBrighterThanSingleScatteringMakes
   // came out darker than the ground. With the octaves and the skin it is
   // brighter than single scattering alone made it, and its underside seen
   // from below darker than its top seen from above.
-  const TerrainMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
+  const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
   FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), 160, 90, &ground);
   const std::vector<Cluster> dust = layer();
   RenderSettings s;
@@ -129,7 +129,7 @@ TEST(ClusterLighting, AThickCloudSeenFromTheSunSideIsBrighterThanTheGroundBeside
   // cloud must stand out brighter than the sunlit ground beside it (single
   // scattering alone made it darker: mineral dust scatters forward).
   const Eigen::Vector3f soil(0.55f, 0.47f, 0.36f);
-  const TerrainMesh ground = testing::flat_ground(400, 0.0, soil);
+  const TriangleMesh ground = testing::flat_ground(400, 0.0, soil);
   FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), 320, 180, &ground);
   RenderSettings s;
   const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();
@@ -205,7 +205,7 @@ TEST(ClusterLighting, TheGroundUnderAThickCloudIsInItsShadow) {
   // cluster: the check, ground under a cloud with sun optical depth
   // >= 1 at most 0.6 x as bright as outside its shadow, follows from the
   // sun's share of the light (0.866 of 1.2 here: exp(-1) leaves 0.54).
-  const TerrainMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
+  const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
   FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), 320, 180, &ground);
   RenderSettings s;
   const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();

@@ -70,7 +70,7 @@ Comparison compare_all_pixels(const Image& image, const Camera& cam,
 }
 
 Image render(const Camera& cam, const std::vector<Cluster>& clusters, const RenderSettings& s,
-             const TerrainMesh* terrain = nullptr) {
+             const TriangleMesh* terrain = nullptr) {
   FrameRenderer renderer(shared_context(), shader_dir(), cam.width, cam.height, terrain);
   return renderer.render(cam, s, clusters);
 }
@@ -233,7 +233,7 @@ TEST(DustPass, EyeInsideOffCentreMatchesPhiFactor) {
 
 TEST(DustPass, ClusterOnTheGroundIsHalfHidden) {
   const Cluster c = white_cluster({0, 0, 0}, 4.0, 3.0);
-  const TerrainMesh ground = testing::flat_ground(500, 0.0, Eigen::Vector3f::Zero());
+  const TriangleMesh ground = testing::flat_ground(500, 0.0, Eigen::Vector3f::Zero());
   Camera cam = look_at({0, -60, 25}, c.position);
   cam.width = 160;
   cam.height = 120;
@@ -258,7 +258,7 @@ TEST(DustPass, OnlyClustersWhollyInFrontOfTheTerrainSkipReadingIt) {
   // nothing) past 5.5 sigma beyond their closest approach are drawn without
   // reading the terrain's distance; the ones the ground cuts are clipped.
   // Either way every pixel matches the closed form with the ground.
-  const TerrainMesh ground = testing::flat_ground(500, 0.0, Eigen::Vector3f::Zero());
+  const TriangleMesh ground = testing::flat_ground(500, 0.0, Eigen::Vector3f::Zero());
   std::vector<Cluster> clusters;
   for (int k = 0; k < 6; ++k) clusters.push_back(white_cluster({6.0 * k - 15, 0, 0.5 + 4.0 * k}, 1.0, 0.6));
   Camera cam = look_at({0, -70, 12}, {0, 0, 8});

@@ -106,7 +106,7 @@ TEST(MultiResolutionDust, EyeInsideTheCloud) {
 TEST(MultiResolutionDust, EyeNearABigCluster) {
   // A thick cluster 1.0-2.0 b_max from the eye over flat ground, with
   // smaller ones in front of and behind it, lit.
-  const TerrainMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.4f, 0.35f, 0.3f));
+  const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.4f, 0.35f, 0.3f));
   FrameRenderer renderer(shared_context(), shader_dir(), 320, 180, &ground);
   const Cluster big = cluster({0, 0, 6}, 5.0, 3.0);
   const double b_max = physics::cutoff_impact_parameter(big, 1e-3);
@@ -124,7 +124,7 @@ TEST(MultiResolutionDust, EyeNearABigCluster) {
 TEST(MultiResolutionDust, TerrainSilhouetteAgainstTheSkyThroughDust) {
   // A ridge (a wall 10 m high, 30 m away) across the view with big clusters
   // straddling its crest: coarse cells there span rock and sky.
-  TerrainMesh ridge = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.4f, 0.35f, 0.3f));
+  TriangleMesh ridge = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.4f, 0.35f, 0.3f));
   const uint32_t base = uint32_t(ridge.positions.size());
   ridge.positions.insert(ridge.positions.end(), {{-200, 30, 0}, {200, 30, 0}, {200, 30, 10}, {-200, 30, 10}});
   ridge.normals.insert(ridge.normals.end(), 4, -Eigen::Vector3f::UnitY());
@@ -143,7 +143,7 @@ TEST(MultiResolutionDust, AircraftInTheCloud) {
   // The UH-60M hovering inside the demo cloud, seen from 17 m, with thick
   // clusters just beyond it: coarse cells on its outline span the airframe
   // (in front of them) and what lies behind.
-  const TerrainMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.4f, 0.35f, 0.3f));
+  const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.4f, 0.35f, 0.3f));
   FrameRenderer renderer(shared_context(), shader_dir(), 320, 180, &ground);
   const int id = renderer.add_aircraft(
       tools::load_aircraft_preset("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft"));
@@ -173,9 +173,9 @@ TEST(MultiResolutionDust, RotorDiscsInBigDust) {
   // speck (a model of one small triangle), so that the silhouette
   // upsampling of the main pass, whose error through dust this big is up
   // to 4 levels on the airframe's outline, does not hide the discs'.
-  const TerrainMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.4f, 0.35f, 0.3f));
+  const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.4f, 0.35f, 0.3f));
   FrameRenderer renderer(shared_context(), shader_dir(), 320, 180, &ground);
-  TerrainMesh speck;
+  TriangleMesh speck;
   speck.positions = {{0, 0, 0}, {0.01f, 0, 0}, {0, 0.01f, 0}};
   speck.normals.assign(3, Eigen::Vector3f::UnitZ());
   speck.colors.assign(3, Eigen::Vector3f::Constant(0.2f));

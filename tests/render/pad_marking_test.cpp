@@ -17,7 +17,7 @@ double grey_at(const Image& im, const Camera& camera, const Eigen::Vector2d& xy)
 }
 
 TEST(PadMarking, PaintsTheHAndTheRingAlongTheApproachAndNothingBetween) {
-  const TerrainMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.4f, 0.35f, 0.3f));
+  const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.4f, 0.35f, 0.3f));
   FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), 320, 320, &ground);
   // Straight down from 25 m: 5 cm a pixel, the paint's edges sharp.
   Camera camera = testing::framed_camera(Eigen::Vector3d(0, -0.01, 25), Eigen::Vector3d(0, 0, 0),

@@ -11,7 +11,7 @@
 #include "render/frame_renderer.h"
 #include "render/image.h"
 #include "render/gl_context.h"
-#include "render/terrain_mesh.h"
+#include "render/triangle_mesh.h"
 
 namespace brownout::testing {
 
@@ -39,8 +39,8 @@ inline render::GlContext& shared_context() {
 }
 
 // A square of side 2 * half at height z, colour `color`, two triangles.
-inline render::TerrainMesh flat_ground(double half, double z, Eigen::Vector3f color) {
-  render::TerrainMesh m;
+inline render::TriangleMesh flat_ground(double half, double z, Eigen::Vector3f color) {
+  render::TriangleMesh m;
   const float h = float(half), fz = float(z);
   m.positions = {{-h, -h, fz}, {h, -h, fz}, {h, h, fz}, {-h, h, fz}};
   m.normals.assign(4, Eigen::Vector3f::UnitZ());

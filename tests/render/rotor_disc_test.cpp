@@ -29,7 +29,7 @@ double block(const Image& im, const Camera& camera, const Eigen::Vector3d& world
 }
 
 struct DiscScene {
-  TerrainMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.5f, 0.5f, 0.5f));
+  TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.5f, 0.5f, 0.5f));
   FrameRenderer renderer{testing::shared_context(), testing::shader_dir(), 320, 180, &ground};
   physics::AircraftSpec spec =
       tools::load_aircraft_preset("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");

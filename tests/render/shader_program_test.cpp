@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "render_test_support.h"
 
 namespace brownout::render {

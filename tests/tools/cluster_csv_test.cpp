@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "physics/error.h"
+#include "common/error.h"
 
 namespace brownout::tools {
 namespace {

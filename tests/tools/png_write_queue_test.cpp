@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "physics/error.h"
+#include "common/error.h"
 #include "render/png_writer.h"
 #include "tools/png_write_queue.h"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "physics/entrainment.h"
-#include "physics/error.h"
+#include "common/error.h"
 #include "tools/scene.h"
 #include "tools/yaml_reader.h"
 
@@ -158,7 +158,7 @@ TEST(GroundCoverFromTerrain, MaterialsMapCellsInsideEachAndAtTheBoundaryWithinOn
   EXPECT_LE(std::abs(first_field), 4.09);
   // The terrain shows each: pad in its own colour, field (no colour in the
   // file) in its cover's albedo.
-  const render::TerrainMesh& mesh = *s.terrain->loaded;
+  const render::TriangleMesh& mesh = *s.terrain->loaded;
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
     const Eigen::Vector3f c = mesh.colors[mesh.indices[3 * t]];
     if (mesh.material_names[size_t(mesh.triangle_material[t])] == "pad")

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "physics/error.h"
+#include "common/error.h"
 
 namespace brownout::tools {
 namespace {

@@ -1,4 +1,4 @@
-#include "render/terrain_mesh.h"
+#include "render/triangle_mesh.h"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -12,7 +12,7 @@
 
 #include "render/input_file.h"
 
-#include "physics/error.h"
+#include "common/error.h"
 
 namespace brownout::render {
 
@@ -22,7 +22,7 @@ UpAxis default_up_axis(const std::filesystem::path& path) {
   return (ext == ".gltf" || ext == ".glb") ? UpAxis::kY : UpAxis::kZ;
 }
 
-TerrainMesh load_terrain_mesh(const std::filesystem::path& path, const TerrainLoadOptions& options) {
+TriangleMesh load_mesh(const std::filesystem::path& path, const MeshLoadOptions& options) {
   const FileLoc loc{path.string(), 0};
   const std::string why = unreadable_reason(path);
   if (why == "file not found") throw InputError(loc, "", "mesh file does not exist");
@@ -65,7 +65,7 @@ TerrainMesh load_terrain_mesh(const std::filesystem::path& path, const TerrainLo
   if (scene == nullptr)
     throw InputError(loc, "", std::string("cannot process mesh (") + importer.GetErrorString() + ")");
 
-  TerrainMesh mesh;
+  TriangleMesh mesh;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* am = scene->mMeshes[m];
     if (!(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
@@ -138,7 +138,7 @@ TerrainMesh load_terrain_mesh(const std::filesystem::path& path, const TerrainLo
   return mesh;
 }
 
-void TerrainMesh::paint_material(int m, const Eigen::Vector3f& color) {
+void TriangleMesh::paint_material(int m, const Eigen::Vector3f& color) {
   for (size_t t = 0; t < triangle_count(); ++t)
     if (triangle_material[t] == m)
       for (int k = 0; k < 3; ++k) colors[indices[3 * t + k]] = color;

@@ -25,7 +25,7 @@ inline constexpr double kMaxMeshCoordinate = 1e6;
 inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t(128) << 20;
 inline constexpr std::uintmax_t kMeshBytesPerFileByte = 24;
 
-struct TerrainMesh {
+struct TriangleMesh {
   std::vector<Eigen::Vector3f> positions;  // world frame, m
   std::vector<Eigen::Vector3f> normals;    // unit
   std::vector<Eigen::Vector3f> colors;     // linear albedo 0..1
@@ -44,7 +44,7 @@ struct TerrainMesh {
   void paint_material(int m, const Eigen::Vector3f& color);
 };
 
-struct TerrainLoadOptions {
+struct MeshLoadOptions {
   // glTF's axes are y up by its specification; most terrain tools write z up.
   UpAxis up_axis = UpAxis::kZ;
   // Albedo where the file gives neither vertex colours nor a material colour.
@@ -57,6 +57,6 @@ UpAxis default_up_axis(const std::filesystem::path& path);
 
 // Reads and validates a mesh. Throws InputError naming the file when it is
 // missing, unreadable, not a mesh, has no triangles, or has a non-finite vertex.
-TerrainMesh load_terrain_mesh(const std::filesystem::path& path, const TerrainLoadOptions& options);
+TriangleMesh load_mesh(const std::filesystem::path& path, const MeshLoadOptions& options);
 
 }  // namespace brownout::render

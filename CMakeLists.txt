@@ -41,7 +41,7 @@ if(BROWNOUT_MPI)
 endif()
 
 # Install layout (bin/, lib/, include/, share/): the program and the library
-# find their data relative to it (tools/data_dirs.h).
+# find their data relative to it (tools/scene/data_dirs.h).
 include(GNUInstallDirs)
 
 add_subdirectory(physics)

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "render/image_compare.h"
-#include "tools/render_job.h"
-#include "tools/scene.h"
+#include "tools/job/render_job.h"
+#include "tools/scene/scene.h"
 
 namespace {
 

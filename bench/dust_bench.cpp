@@ -9,7 +9,7 @@
 
 #include "physics/simulation.h"
 #include "physics/trajectory.h"
-#include "tools/aircraft_file.h"
+#include "tools/scene/aircraft_file.h"
 
 int main() {
   using namespace brownout;

@@ -12,7 +12,7 @@
 
 #include "physics/biot_savart.h"
 #include "physics/free_wake.h"
-#include "tools/aircraft_file.h"
+#include "tools/scene/aircraft_file.h"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include "physics/simulation.h"
 #include "render/frame_renderer.h"
 #include "render/gl_context.h"
-#include "tools/scene.h"
+#include "tools/scene/scene.h"
 
 namespace brownout::capi {
 

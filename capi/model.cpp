@@ -5,11 +5,11 @@
 #include "capi/handles.h"
 #include "capi/status.h"
 #include "common/error.h"
-#include "tools/aircraft_file.h"
-#include "tools/data_dirs.h"
-#include "tools/flight_job.h"
-#include "tools/value_limits.h"
-#include "tools/yaml_reader.h"
+#include "tools/scene/aircraft_file.h"
+#include "tools/scene/data_dirs.h"
+#include "tools/job/flight_job.h"
+#include "tools/scene/value_limits.h"
+#include "tools/scene/yaml_reader.h"
 
 using namespace brownout;
 using capi::require_argument;
@@ -58,7 +58,7 @@ brownout_status brownout_model_from_description(const brownout_description* desc
     const brownout_description& d = *description;
     require_pointer(d.aircraft_preset, kFunction, "description->aircraft_preset");
     require_pointer(d.ground_cover_preset, kFunction, "description->ground_cover_preset");
-    // The same bounds as a scene's weight and wind (tools/value_limits.h).
+    // The same bounds as a scene's weight and wind (tools/scene/value_limits.h).
     require_argument(
         std::isfinite(d.mass_kg) && d.mass_kg >= 0 && d.mass_kg <= tools::kMaxMassKg, kFunction,
         "description->mass_kg: must be 0 (the preset's maximum gross weight) or > 0 and at most " +

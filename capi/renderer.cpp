@@ -9,9 +9,9 @@
 #include "capi/status.h"
 #include "render/camera.h"
 #include "render/render_settings.h"
-#include "tools/render_job.h"
-#include "tools/value_limits.h"
-#include "tools/yaml_reader.h"
+#include "tools/job/render_job.h"
+#include "tools/scene/value_limits.h"
+#include "tools/scene/yaml_reader.h"
 
 using namespace brownout;
 using capi::require_argument;
@@ -56,7 +56,7 @@ brownout_status brownout_renderer_create(const brownout_model* model, int width,
     require_pointer(renderer, kFunction, "renderer");
     *renderer = nullptr;
     require_pointer(model, kFunction, "model");
-    // The scene file's image limits (tools/scene.h): beyond them the render
+    // The scene file's image limits (tools/scene/scene.h): beyond them the render
     // targets alone would need gigabytes.
     require_argument(
         width >= 1 && height >= 1 && width <= tools::kMaxImageSide &&

@@ -4,8 +4,8 @@
 
 #include "capi/handles.h"
 #include "capi/status.h"
-#include "tools/value_limits.h"
-#include "tools/yaml_reader.h"
+#include "tools/scene/value_limits.h"
+#include "tools/scene/yaml_reader.h"
 
 using namespace brownout;
 using capi::require_argument;

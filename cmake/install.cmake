@@ -2,7 +2,7 @@
 # physics and off-screen renderer libraries with their headers, the package
 # files find_package(brownout) and pkg-config read, the program, and the
 # data (shaders, aircraft presets, terrain, scenes) under P/share/brownout,
-# where the program and the library look for it (tools/data_dirs.h). Each
+# where the program and the library look for it (tools/scene/data_dirs.h). Each
 # rule names its component (`cmake --install build --component render`).
 include(CMakePackageConfigHelpers)
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "common/error.h"
-#include "tools/scene.h"
+#include "tools/scene/scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

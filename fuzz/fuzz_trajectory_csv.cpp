@@ -4,7 +4,7 @@
 #include <string>
 
 #include "common/error.h"
-#include "tools/trajectory_csv.h"
+#include "tools/scene/trajectory_csv.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   try {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "common/error.h"
-#include "tools/wind_table.h"
+#include "tools/scene/wind_table.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   try {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "common/error.h"
-#include "tools/yaml_document.h"
+#include "tools/scene/yaml_document.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

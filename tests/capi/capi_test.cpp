@@ -13,8 +13,8 @@
 #include "physics/simulation.h"
 #include "render/frame_renderer.h"
 #include "render/gl_context.h"
-#include "tools/flight_job.h"
-#include "tools/scene.h"
+#include "tools/job/flight_job.h"
+#include "tools/scene/scene.h"
 
 namespace {
 

@@ -14,8 +14,8 @@
 
 #include "render/image_compare.h"
 #include "render/png_writer.h"
-#include "tools/render_job.h"
-#include "tools/scene.h"
+#include "tools/job/render_job.h"
+#include "tools/scene/scene.h"
 
 namespace brownout {
 namespace {

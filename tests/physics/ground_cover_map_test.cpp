@@ -130,7 +130,7 @@ TEST(GroundCoverMap, RasterPixelsMapRowZeroToTheSouth) {
 }
 
 // The mixed landing zone of assets/terrain/mixed_landing_zone.obj in
-// outline (tools/make_terrain.cpp): a desert-pavement pad of 35 m radius at
+// outline (tools/programs/make_terrain.cpp): a desert-pavement pad of 35 m radius at
 // the origin, a strip of desert sand 50-70 m west of it, fine dust around.
 constexpr double kPadRadius = 35.0;
 

@@ -7,7 +7,7 @@
 
 #include "physics/free_wake.h"
 #include "physics/wake_probes.h"
-#include "tools/aircraft_file.h"
+#include "tools/scene/aircraft_file.h"
 
 namespace brownout::testing {
 

@@ -11,7 +11,7 @@
 #include "render/cluster_lighting.h"
 #include "render/image_compare.h"
 #include "render_test_support.h"
-#include "tools/cluster_csv.h"
+#include "tools/scene/cluster_csv.h"
 
 namespace brownout::render {
 namespace {

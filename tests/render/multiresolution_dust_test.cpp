@@ -11,10 +11,10 @@
 #include "physics/obscuration.h"
 #include "render/image_compare.h"
 #include "render_test_support.h"
-#include "tools/aircraft_file.h"
-#include "tools/cluster_csv.h"
-#include "tools/data_dirs.h"
-#include "tools/scene.h"
+#include "tools/scene/aircraft_file.h"
+#include "tools/scene/cluster_csv.h"
+#include "tools/scene/data_dirs.h"
+#include "tools/scene/scene.h"
 
 namespace brownout::render {
 namespace {

@@ -9,8 +9,8 @@
 #include <cstdio>
 
 #include "render_test_support.h"
-#include "tools/aircraft_file.h"
-#include "tools/data_dirs.h"
+#include "tools/scene/aircraft_file.h"
+#include "tools/scene/data_dirs.h"
 
 namespace brownout::render {
 namespace {

@@ -2,7 +2,7 @@
 // the landing point is in view.
 #include <gtest/gtest.h>
 
-#include "tools/briefing_overlay.h"
+#include "tools/job/briefing_overlay.h"
 
 namespace brownout::tools {
 namespace {

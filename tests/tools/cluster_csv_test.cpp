@@ -1,4 +1,4 @@
-#include "tools/cluster_csv.h"
+#include "tools/scene/cluster_csv.h"
 
 #include <gtest/gtest.h>
 

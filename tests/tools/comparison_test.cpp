@@ -2,8 +2,8 @@
 // poses every frame) over the same ground and lift different clouds.
 #include <gtest/gtest.h>
 
-#include "tools/render_job.h"
-#include "tools/scene.h"
+#include "tools/job/render_job.h"
+#include "tools/scene/scene.h"
 
 namespace brownout::tools {
 namespace {

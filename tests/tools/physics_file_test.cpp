@@ -9,7 +9,7 @@
 #include <fstream>
 
 #include "run_program.h"
-#include "tools/physics_file.h"
+#include "tools/job/physics_file.h"
 
 namespace brownout {
 namespace {

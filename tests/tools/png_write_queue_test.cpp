@@ -7,7 +7,7 @@
 
 #include "common/error.h"
 #include "render/png_writer.h"
-#include "tools/png_write_queue.h"
+#include "tools/job/png_write_queue.h"
 
 namespace brownout::tools {
 namespace {

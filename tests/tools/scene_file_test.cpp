@@ -4,8 +4,8 @@
 
 #include "physics/entrainment.h"
 #include "common/error.h"
-#include "tools/scene.h"
-#include "tools/yaml_reader.h"
+#include "tools/scene/scene.h"
+#include "tools/scene/yaml_reader.h"
 
 namespace brownout::tools {
 namespace {

@@ -14,12 +14,12 @@
 
 #include "render/png_writer.h"
 #include "run_program.h"
-#include "tools/mpi_session.h"
-#include "tools/sweep_case.h"
-#include "tools/sweep_file.h"
-#include "tools/sweep_journal.h"
-#include "tools/sweep_table.h"
-#include "tools/work_queue.h"
+#include "tools/job/mpi_session.h"
+#include "tools/sweep/sweep_case.h"
+#include "tools/sweep/sweep_file.h"
+#include "tools/sweep/sweep_journal.h"
+#include "tools/sweep/sweep_table.h"
+#include "tools/job/work_queue.h"
 
 namespace brownout {
 namespace {

@@ -1,7 +1,7 @@
-// The YAML reader (tools/yaml_document.h): against yaml-cpp on every YAML
+// The YAML reader (tools/scene/yaml_document.h): against yaml-cpp on every YAML
 // file of the repository, its subset feature by feature, what it refuses and
 // where, and the memory a document holds.
-#include "tools/yaml_document.h"
+#include "tools/scene/yaml_document.h"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>

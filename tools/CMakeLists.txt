@@ -17,7 +17,14 @@ add_library(brownout_io
   job/plot_canvas.cpp
   job/png_write_queue.cpp
   job/render_job.cpp
+  scene/aircraft_reader.cpp
+  scene/dust_reader.cpp
+  scene/ground_cover_reader.cpp
+  scene/lighting_reader.cpp
   scene/scene_file.cpp
+  scene/terrain_reader.cpp
+  scene/trajectory_reader.cpp
+  scene/views_reader.cpp
   sweep/sweep_case.cpp
   sweep/sweep_file.cpp
   sweep/sweep_journal.cpp

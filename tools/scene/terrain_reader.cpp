@@ -1,0 +1,47 @@
+// The scene's terrain, and the mesh files it and the aircraft name (docs/scene-format.md).
+
+#include "render/input_file.h"
+#include "tools/scene/section_readers.h"
+
+namespace brownout::tools::scene_reader {
+
+// A file named by `key` must be there and be a regular file.
+void require_file(const YamlMap& m, const std::string& key, const std::filesystem::path& path) {
+  if (const std::string why = render::unreadable_reason(path); !why.empty()) m.fail(key, why + ": " + path.string());
+}
+
+// `key`: z or y, else the default of the mesh's file type.
+render::UpAxis read_up_axis(YamlMap& m, const std::string& key, const std::filesystem::path& mesh) {
+  if (!m.has(key)) return render::default_up_axis(mesh);
+  const std::string axis = m.string(key);
+  if (axis != "z" && axis != "y") m.fail(key, "must be z or y (got '" + axis + "')");
+  return axis == "y" ? render::UpAxis::kY : render::UpAxis::kZ;
+}
+
+// Reads the mesh `key` names; its own problems are reported at the key.
+std::shared_ptr<const render::TriangleMesh> load_mesh_at(const YamlMap& m, const std::string& key,
+                                                        const std::filesystem::path& path,
+                                                        const render::MeshLoadOptions& options) {
+  try {
+    return std::make_shared<const render::TriangleMesh>(render::load_mesh(path, options));
+  } catch (const InputError& e) {
+    throw InputError(m.loc(key), m.name(key), e.what());
+  }
+}
+
+void read_terrain(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
+  if (!root.has("terrain")) return;
+  YamlMap t = root.map("terrain");
+  TerrainSpec spec;
+  spec.mesh = dir / t.string("mesh");
+  spec.options.up_axis = read_up_axis(t, "up_axis", spec.mesh);
+  spec.options.default_color = t.color("color", spec.options.default_color);
+  spec.pad_marking = t.boolean("pad_marking", spec.pad_marking);
+  t.finish();
+  require_file(t, "mesh", spec.mesh);
+  // Read once here: the physics casts rays against it, the renderer draws it.
+  spec.loaded = load_mesh_at(t, "mesh", spec.mesh, spec.options);
+  scene.terrain = spec;
+}
+
+}  // namespace brownout::tools::scene_reader

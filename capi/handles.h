@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "capi/brownout.h"
+#include "render/airframe.h"
 #include "physics/simulation.h"
 #include "render/frame_renderer.h"
 #include "render/gl_context.h"
@@ -15,6 +16,7 @@ namespace brownout::capi {
 
 struct ModelData {
   physics::AircraftSpec aircraft;
+  render::Airframe airframe;  // what the renderer draws of it
   double mass_kg = 0;
   physics::GroundCoverMap covers;  // which cover lies where (may read the scene's terrain)
   physics::SimulationOptions options;  // `external` points into `scene`

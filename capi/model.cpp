@@ -40,6 +40,7 @@ brownout_status brownout_model_from_scene(const char* scene_path, brownout_model
                            std::string(scene->flow ? "no ground_cover" : "no aircraft") + ")");
     auto data = std::make_shared<capi::ModelData>();
     data->aircraft = scene->flow->aircraft;
+    data->airframe = scene->flow->airframe;
     data->mass_kg = scene->flow->mass_kg;
     data->covers = scene->dust->covers;
     data->options = tools::simulation_options(*scene);
@@ -79,8 +80,10 @@ brownout_status brownout_model_from_description(const brownout_description* desc
                          std::string(d.ground_cover_preset) +
                          "' (known: " + physics::ground_cover_preset_names() + ")");
     data->covers = physics::GroundCoverMap(std::move(cover));
-    data->aircraft = tools::load_aircraft_preset(d.aircraft_preset, tools::default_assets_dir(),
-                                                 {"", 0}, "description->aircraft_preset");
+    tools::AircraftDefinition definition = tools::load_aircraft_definition(
+        d.aircraft_preset, tools::default_assets_dir(), {"", 0}, "description->aircraft_preset");
+    data->aircraft = std::move(definition.spec);
+    data->airframe = definition.airframe;
     data->mass_kg = d.mass_kg > 0 ? d.mass_kg : data->aircraft.max_gross_weight_kg;
     data->options.wind.speed = d.wind_speed_m_s;
     data->options.wind.from_rad = d.wind_from_rad;

@@ -87,7 +87,7 @@ brownout_status brownout_renderer_create(const brownout_model* model, int width,
         *r->context, shaders, width, height,
         scene && scene->terrain ? scene->terrain->loaded.get() : nullptr);
     r->aircraft_id = r->frames->add_aircraft(
-        r->model->aircraft, scene && scene->flow ? scene->flow->model.get() : nullptr);
+        r->model->aircraft, r->model->airframe, scene && scene->flow ? scene->flow->model.get() : nullptr);
     *renderer = r.release();
   });
 }

@@ -30,22 +30,8 @@ struct RotorSpec {
   double disk_area() const { return std::numbers::pi * radius * radius; }  // m^2
 };
 
-// The airframe's outline: a cabin (an ellipsoid) and a tail boom, sized
-// from public figures. Drawn in chase and observer views; the physics does
-// not use it (no fuselage download or blockage is modelled).
-struct Airframe {
-  double cabin_length = 9.0;   // m, along body x, centred at cabin_x
-  double cabin_width = 2.36;   // m
-  double cabin_height = 2.0;   // m, its bottom at cabin_floor above the wheels
-  double cabin_x = 0.5;        // m forward of the body origin
-  double cabin_floor = 0.5;    // m above the wheels
-  double tail_length = 7.0;    // m of boom behind the cabin (0: none)
-  Eigen::Vector3f color = Eigen::Vector3f(0.20f, 0.22f, 0.15f);  // linear albedo
-};
-
 struct AircraftSpec {
   std::string name = "UH-60M";
-  Airframe airframe;
   double max_gross_weight_kg = 9979.0;  // kg
   std::vector<RotorSpec> rotors;
   Eigen::Vector3d pilot_eye_body = Eigen::Vector3d(3.5, 0.6, -2.3);  // pilot's eye, body frame, m

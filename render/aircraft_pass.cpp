@@ -91,10 +91,9 @@ Eigen::Matrix4f model_matrix(const physics::AircraftState& pose) {
 
 }  // namespace
 
-AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft) {
+AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft, const Airframe& f) {
   AircraftMesh mesh;
   Builder b{mesh};
-  const physics::Airframe& f = aircraft.airframe;
   // Body z is down: the cabin's centre is above the wheels.
   const Eigen::Vector3d cabin(f.cabin_x, 0, -(f.cabin_floor + 0.5 * f.cabin_height));
   const Eigen::Vector3d half(0.5 * f.cabin_length, 0.5 * f.cabin_width, 0.5 * f.cabin_height);
@@ -127,9 +126,10 @@ AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft) {
 }
 
 AircraftPass::AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir,
-                           const physics::AircraftSpec& aircraft, const TriangleMesh* model)
+                           const physics::AircraftSpec& aircraft, const Airframe& airframe,
+                           const TriangleMesh* model)
     : gl_(gl), program_(gl, shader_dir, "aircraft.vert", "aircraft.frag") {
-  const AircraftMesh mesh = build_aircraft_mesh(aircraft);
+  const AircraftMesh mesh = build_aircraft_mesh(aircraft, airframe);
   // Interleaved position, normal, colour (9 floats a vertex).
   std::vector<float> solid, discs;
   auto vertex = [](std::vector<float>* out, const Eigen::Vector3f& p, const Eigen::Vector3f& n,
@@ -144,7 +144,7 @@ AircraftPass::AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir
     solid_count_ = GLsizei(model->indices.size());
   } else {
     for (size_t i = 0; i < mesh.positions.size(); ++i)
-      vertex(&solid, mesh.positions[i], mesh.normals[i], aircraft.airframe.color);
+      vertex(&solid, mesh.positions[i], mesh.normals[i], airframe.color);
     solid_count_ = GLsizei(mesh.positions.size());
   }
   // A turning rotor: a dark blur.

@@ -17,6 +17,7 @@
 #include "render/camera.h"
 #include "render/render_settings.h"
 #include "render/shader_program.h"
+#include "render/airframe.h"
 #include "render/sun_shadow_texture.h"
 #include "render/triangle_mesh.h"
 
@@ -27,7 +28,7 @@ struct AircraftMesh {
   std::vector<Eigen::Vector3f> positions, normals;  // solid parts, triangles
   std::vector<Eigen::Vector3f> disc_positions;      // rotor discs, triangles
 };
-AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft);
+AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft, const Airframe& airframe);
 
 class AircraftPass {
  public:
@@ -36,7 +37,7 @@ class AircraftPass {
   // its origin at the wheels' contact point (the body origin). Its colours
   // are its own; the rotor discs are still drawn.
   AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir, const physics::AircraftSpec& aircraft,
-               const TriangleMesh* model = nullptr);
+               const Airframe& airframe, const TriangleMesh* model = nullptr);
   ~AircraftPass();
   AircraftPass(const AircraftPass&) = delete;
   AircraftPass& operator=(const AircraftPass&) = delete;

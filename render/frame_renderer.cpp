@@ -31,8 +31,9 @@ void FrameRenderer::set_aircraft_shadow_texels(int size) {
   aircraft_shadow_ = std::make_unique<AircraftShadowMap>(gl_, shader_dir_, size);
 }
 
-int FrameRenderer::add_aircraft(const physics::AircraftSpec& aircraft, const TriangleMesh* model) {
-  aircraft_.push_back(std::make_unique<AircraftPass>(gl_, shader_dir_, aircraft, model));
+int FrameRenderer::add_aircraft(const physics::AircraftSpec& aircraft, const Airframe& airframe,
+                                const TriangleMesh* model) {
+  aircraft_.push_back(std::make_unique<AircraftPass>(gl_, shader_dir_, aircraft, airframe, model));
   return int(aircraft_.size()) - 1;
 }
 

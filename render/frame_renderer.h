@@ -45,7 +45,7 @@ class FrameRenderer {
 
   // Makes an aircraft drawable; returns its id for AircraftPose.
   // `model`: an assimp mesh to draw instead of the built outline (may be null).
-  int add_aircraft(const physics::AircraftSpec& aircraft, const TriangleMesh* model = nullptr);
+  int add_aircraft(const physics::AircraftSpec& aircraft, const Airframe& airframe, const TriangleMesh* model = nullptr);
 
   // Renders one frame; camera.width/height must match the renderer's size.
   Image render(const Camera& camera, const RenderSettings& settings,

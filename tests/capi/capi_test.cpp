@@ -350,7 +350,7 @@ TEST(CApi, RenderedFrameIsTheRenderersAndRenderersDoNotInterfere) {
   auto context = brownout::render::create_gl_context(brownout::render::GlBackend::kOsmesa);
   brownout::render::FrameRenderer frames(*context, BROWNOUT_TEST_SOURCE_DIR "/shaders", width,
                                          height, nullptr);
-  const int id = frames.add_aircraft(f->scene.flow->aircraft);
+  const int id = frames.add_aircraft(f->scene.flow->aircraft, f->scene.flow->airframe);
   brownout::render::Camera view = brownout::render::look_at({0, -40, 4}, {0, 0, 5});
   view.vertical_fov_rad = camera.vertical_fov_rad;
   view.width = width;

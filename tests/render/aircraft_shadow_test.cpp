@@ -20,13 +20,14 @@ using testing::row_brightness;
 TEST(AircraftShadow, TheGroundTheAirframeHidesFromTheSunKeepsTheSkysLightOnly) {
   const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
   FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), 320, 180, &ground);
-  const physics::AircraftSpec spec =
-      tools::load_aircraft_preset("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
-  const int id = renderer.add_aircraft(spec);
+  const tools::AircraftDefinition uh60 =
+      tools::load_aircraft_definition("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
+  const physics::AircraftSpec& spec = uh60.spec;
+  const int id = renderer.add_aircraft(spec, uh60.airframe);
   physics::AircraftState pose;
   pose.position = {0, 0, 5};
   // The cabin's centroid, and where the sun's ray through it meets the ground.
-  const AircraftMesh mesh = build_aircraft_mesh(spec);
+  const AircraftMesh mesh = build_aircraft_mesh(spec, uh60.airframe);
   Eigen::Vector3d cabin = Eigen::Vector3d::Zero();
   for (const auto& p : mesh.positions) cabin += p.cast<double>();
   cabin = pose.position + pose.world_from_body() * (cabin / double(mesh.positions.size()));
@@ -67,9 +68,10 @@ TEST(AircraftShadow, ItsAreaConvergesWithTheMapsResolution) {
   const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
   const int size_px = 480;
   FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), size_px, size_px, &ground);
-  const physics::AircraftSpec spec =
-      tools::load_aircraft_preset("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
-  const int id = renderer.add_aircraft(spec);
+  const tools::AircraftDefinition uh60 =
+      tools::load_aircraft_definition("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
+  const physics::AircraftSpec& spec = uh60.spec;
+  const int id = renderer.add_aircraft(spec, uh60.airframe);
   // The aircraft 40 m up, the eye 20 m up over its shadow looking straight
   // down (22 m of ground across): the airframe and its discs are above the
   // eye, out of the view, and only the shadow is seen.

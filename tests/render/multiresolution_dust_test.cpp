@@ -145,8 +145,9 @@ TEST(MultiResolutionDust, AircraftInTheCloud) {
   // (in front of them) and what lies behind.
   const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.4f, 0.35f, 0.3f));
   FrameRenderer renderer(shared_context(), shader_dir(), 320, 180, &ground);
-  const int id = renderer.add_aircraft(
-      tools::load_aircraft_preset("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft"));
+  const tools::AircraftDefinition uh60 =
+      tools::load_aircraft_definition("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
+  const int id = renderer.add_aircraft(uh60.spec, uh60.airframe);
   std::vector<Cluster> clusters =
       tools::read_cluster_csv(BROWNOUT_TEST_SOURCE_DIR "/scenes/data/demo_cloud.csv", kDustColor);
   for (int i = 0; i < 6; ++i)
@@ -180,8 +181,9 @@ TEST(MultiResolutionDust, RotorDiscsInBigDust) {
   speck.normals.assign(3, Eigen::Vector3f::UnitZ());
   speck.colors.assign(3, Eigen::Vector3f::Constant(0.2f));
   speck.indices = {0, 1, 2};
-  const int id = renderer.add_aircraft(
-      tools::load_aircraft_preset("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft"), &speck);
+  const tools::AircraftDefinition uh60 =
+      tools::load_aircraft_definition("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
+  const int id = renderer.add_aircraft(uh60.spec, uh60.airframe, &speck);
   physics::AircraftState pose;
   pose.position = {0, 0, 5};
   const AircraftPose poses[] = {{id, pose}};

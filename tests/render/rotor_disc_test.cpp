@@ -31,9 +31,10 @@ double block(const Image& im, const Camera& camera, const Eigen::Vector3d& world
 struct DiscScene {
   TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.5f, 0.5f, 0.5f));
   FrameRenderer renderer{testing::shared_context(), testing::shader_dir(), 320, 180, &ground};
-  physics::AircraftSpec spec =
-      tools::load_aircraft_preset("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
-  int id = renderer.add_aircraft(spec);
+  const tools::AircraftDefinition uh60 =
+      tools::load_aircraft_definition("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
+  physics::AircraftSpec spec = uh60.spec;
+  int id = renderer.add_aircraft(spec, uh60.airframe);
   physics::AircraftState pose;
   Camera camera;
   Eigen::Vector3d sample;  // a point on the main rotor's disc clear of the airframe

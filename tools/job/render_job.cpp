@@ -23,6 +23,7 @@ std::filesystem::path resolve_shader_dir(const std::string& requested) {
 std::unique_ptr<Scene> second_side_scene(const Scene& scene) {
   auto second = std::make_unique<Scene>(scene);
   second->flow->aircraft = scene.compare[1].aircraft;
+  second->flow->airframe = scene.compare[1].airframe;
   second->flow->mass_kg = scene.compare[1].mass_kg;
   second->flow->model = scene.compare[1].model;
   // With an offset it lands elsewhere: the same flight moved, and the
@@ -52,7 +53,8 @@ RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
   }
   for (Side& side : sides_)
     if (side.scene->flow)
-      side.aircraft_id = renderer_->add_aircraft(side.scene->flow->aircraft, side.scene->flow->model.get());
+      side.aircraft_id = renderer_->add_aircraft(side.scene->flow->aircraft, side.scene->flow->airframe,
+                                                 side.scene->flow->model.get());
   if (scene.overlay || !scene.compare.empty()) text_ = std::make_unique<render::TextRenderer>(render::default_font_path());
 }
 
@@ -74,7 +76,7 @@ render::Camera RenderJob::camera_at(const ViewSpec& view, int k, size_t side) co
   if (view.kind != ViewKind::kFixed && scene_.flow) {
     const physics::AircraftState s = pose_at(k, side);
     // What the outside cameras look at: the middle of the airframe.
-    const physics::Airframe& f = scene_.flow->aircraft.airframe;
+    const render::Airframe& f = scene_.flow->airframe;
     const Eigen::Vector3d centre = s.position + s.world_from_body() *
         Eigen::Vector3d(f.cabin_x, 0, -(f.cabin_floor + 0.5 * f.cabin_height));
     render::Camera c;

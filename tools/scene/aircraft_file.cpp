@@ -62,8 +62,9 @@ physics::RotorSpec read_rotor(YamlMap& m, size_t index) {
 
 }  // namespace
 
-physics::AircraftSpec read_aircraft(YamlMap& m) {
-  physics::AircraftSpec a;
+AircraftDefinition read_aircraft(YamlMap& m) {
+  AircraftDefinition definition;
+  physics::AircraftSpec& a = definition.spec;
   a.name = m.string("name", "aircraft");
   a.max_gross_weight_kg = m.mass_kg("max_gross_weight");
   m.require_positive("max_gross_weight", a.max_gross_weight_kg);
@@ -75,7 +76,7 @@ physics::AircraftSpec read_aircraft(YamlMap& m) {
     m.fail("pilot_eye", "must lie within " + format_number(kMaxBodyOffset) + " m of the body origin");
   if (m.has("airframe")) {
     YamlMap f = m.map("airframe");
-    physics::Airframe& s = a.airframe;
+    render::Airframe& s = definition.airframe;
     s.cabin_length = f.length_m("cabin_length", s.cabin_length);
     f.require_range("cabin_length", s.cabin_length, 0.5, 100.0);
     s.cabin_width = f.length_m("cabin_width", s.cabin_width);
@@ -106,10 +107,10 @@ physics::AircraftSpec read_aircraft(YamlMap& m) {
   if (std::abs(sum - 1.0) > 1e-6 || given > 1.0 + 1e-9)
     m.fail("rotors", "thrust_share values must be >= 0 and sum to 1 (sum " + format_number(sum) + ")");
   m.finish();
-  return a;
+  return definition;
 }
 
-physics::AircraftSpec load_aircraft_preset(const std::string& name,
+AircraftDefinition load_aircraft_definition(const std::string& name,
                                            const std::filesystem::path& assets_dir,
                                            const FileLoc& where, const std::string& key) {
   // Preset names and the files that hold them.
@@ -121,12 +122,17 @@ physics::AircraftSpec load_aircraft_preset(const std::string& name,
     if (wanted == preset) {
       const std::filesystem::path path = assets_dir / "aircraft" / file;
       YamlMap m(YamlMap::load_file(path), path.string(), "");
-      physics::AircraftSpec a = read_aircraft(m);
-      if (wanted == "arh-70") a.name = "ARH-70";
+      AircraftDefinition a = read_aircraft(m);
+      if (wanted == "arh-70") a.spec.name = "ARH-70";
       return a;
     }
   throw InputError(where, key, "unknown aircraft preset '" + name +
                                    "' (known: UH-60M, CH-47F, Bell-407, ARH-70)");
+}
+
+physics::AircraftSpec load_aircraft_preset(const std::string& name, const std::filesystem::path& assets_dir,
+                                           const FileLoc& where, const std::string& key) {
+  return load_aircraft_definition(name, assets_dir, where, key).spec;
 }
 
 }  // namespace brownout::tools

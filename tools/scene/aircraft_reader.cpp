@@ -27,15 +27,18 @@ std::shared_ptr<const render::TriangleMesh> read_aircraft_model(YamlMap& a, cons
 }
 
 // The aircraft itself (preset or definition) and its weight.
-void read_aircraft_identity(YamlMap& a, physics::AircraftSpec* spec, double* mass_kg) {
+void read_aircraft_identity(YamlMap& a, physics::AircraftSpec* spec, render::Airframe* airframe, double* mass_kg) {
   if (a.has("preset") == a.has("definition"))
     a.fail("preset", "give either preset (a name) or definition (inline), not both or neither");
+  AircraftDefinition definition;
   if (a.has("preset")) {
-    *spec = load_aircraft_preset(a.string("preset"), default_assets_dir(), a.loc("preset"), a.name("preset"));
+    definition = load_aircraft_definition(a.string("preset"), default_assets_dir(), a.loc("preset"), a.name("preset"));
   } else {
     YamlMap d = a.map("definition");
-    *spec = read_aircraft(d);
+    definition = read_aircraft(d);
   }
+  *spec = definition.spec;
+  *airframe = definition.airframe;
   *mass_kg = a.mass_kg("weight", spec->max_gross_weight_kg);
   a.require_positive("weight", *mass_kg);
   if (*mass_kg > kMaxMassKg)
@@ -63,13 +66,13 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
     entries.push_back(root.map("aircraft"));
   }
   YamlMap& a = entries.front();
-  read_aircraft_identity(a, &flow.aircraft, &flow.mass_kg);
+  read_aircraft_identity(a, &flow.aircraft, &flow.airframe, &flow.mass_kg);
   flow.model = read_aircraft_model(a, dir);
   if (comparing) {
     // The second aircraft: who and how heavy; it flies the first's trajectory.
     YamlMap& b = entries[1];
     CompareEntry second;
-    read_aircraft_identity(b, &second.aircraft, &second.mass_kg);
+    read_aircraft_identity(b, &second.aircraft, &second.airframe, &second.mass_kg);
     second.model = read_aircraft_model(b, dir);
     second.label = b.string("label", second.aircraft.name);
     if (b.has("offset")) {
@@ -79,7 +82,7 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
         b.fail("offset", "moves the flight sideways: its z must be 0 (the terrain sets the height)");
     }
     b.finish();
-    CompareEntry first{flow.aircraft, flow.mass_kg, a.string("label", flow.aircraft.name), flow.model};
+    CompareEntry first{flow.aircraft, flow.airframe, flow.mass_kg, a.string("label", flow.aircraft.name), flow.model};
     scene.compare = {first, second};
   }
   const bool has_trajectory = root.has("trajectory");

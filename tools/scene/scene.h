@@ -19,6 +19,7 @@
 #include "physics/rotor.h"
 #include "physics/wind.h"
 #include "common/error.h"
+#include "render/airframe.h"
 #include "render/camera.h"
 #include "render/render_settings.h"
 #include "render/triangle_mesh.h"
@@ -37,6 +38,7 @@ struct TerrainSpec {
 // The flow part of a scene: aircraft, where it hovers, the ground, the air.
 struct FlowScene {
   physics::AircraftSpec aircraft;
+  render::Airframe airframe;            // its outline, for the outside views
   double mass_kg = 0;                   // operating mass, kg
   physics::AircraftState state;         // hover pose (fixed position)
   double ground_height = 0;             // flat ground z, m
@@ -97,6 +99,7 @@ struct ViewSpec {
 // One side of a comparison: an aircraft, its weight, its label.
 struct CompareEntry {
   physics::AircraftSpec aircraft;
+  render::Airframe airframe;
   double mass_kg = 0;
   std::string label;
   std::shared_ptr<const render::TriangleMesh> model;  // its `model`, if any

@@ -74,6 +74,19 @@ TEST(SceneFile, ALongFileIsReadAndOneOverTheSizeCapIsRefusedBeforeParsing) {
   EXPECT_NE(error_of(text).find("s.yaml: larger than 16 MiB"), std::string::npos) << error_of(text);
 }
 
+TEST(SceneFile, NumbersReadAsYamlReadsThem) {
+  // An underflow is zero, as strtod and yaml-cpp read it, not "not finite".
+  EXPECT_EQ(error_of("image: {width: 8, height: 8}\ncamera: {position: [0, 0, 1], near: 1e-400}\n"),
+            "s.yaml:2: camera.near: must be > 0 (got 0)");
+  EXPECT_NE(error_of("image: {width: 8, height: 8}\ncamera: {position: [0, 0, 1], near: 1e400}\n").find("finite"),
+            std::string::npos);
+  // One sign at most.
+  EXPECT_NE(error_of("image: {width: 8, height: +-8}\n").find("image.height: must be a whole number"),
+            std::string::npos);
+  EXPECT_NE(error_of("image: {width: 8, height: 8}\ncamera: {position: [0, 0, +-1]}\n").find("camera.position"),
+            std::string::npos);
+}
+
 TEST(SceneFile, KeysGivenTwiceAreErrorsAtTheSecond) {
   EXPECT_EQ(error_of("image: {width: 64, height: 36}\nframes: {count: 2}\nframes: {count: 3}\n"),
             "s.yaml:3: frames: given twice in one mapping (first at line 2)");

@@ -148,6 +148,10 @@ TEST(YamlDocument, QuotedTextFoldsLinesAndDocumentMarkersLineEndsAndAByteOrderMa
   EXPECT_EQ(parse("a: \"one\n   two\n\n   three\"\n").get("a").scalar(), "one two\nthree");
   EXPECT_EQ(parse("a: 'x  \n  y'\n").get("a").scalar(), "x y");
   EXPECT_EQ(parse("a: \"join\\\n   ed\"\n").get("a").scalar(), "joined");
+  // An escaped break keeps the blanks before it; blank lines after it are newlines.
+  EXPECT_EQ(parse("a: \"a  \\\n\n  b\"\n").get("a").scalar(), "a  \nb");
+  EXPECT_TRUE(parse("...\n").is_null());
+  EXPECT_EQ(parse("a: {b:\n  }\n").get("a").get("b").line(), 1);  // a null names its key's line
   EXPECT_EQ(parse("---\na: 1\n...\n# after\n").get("a").scalar(), "1");
   EXPECT_EQ(parse("--- {a: 1}\n").get("a").scalar(), "1");
   EXPECT_EQ(parse("a: 1\r\nb:\r\n  - 2\r\n").get("b").item(0).scalar(), "2");
@@ -168,6 +172,8 @@ TEST(YamlDocument, WhatItDoesNotReadIsRefusedWithItsLine) {
   EXPECT_NE(error_of("a:\n  b: |\n    text\n").find("t.yaml:2: a.b: block scalars"), std::string::npos);
   EXPECT_NE(error_of("x: 1\n? [a]\n: 2\n").find("t.yaml:2: keys must be plain names"), std::string::npos);
   EXPECT_NE(error_of("[a, b]: 2\n").find("t.yaml:1: keys must be plain names"), std::string::npos);
+  EXPECT_NE(error_of("a: 1\nnull: 2\n").find("t.yaml:2: a null key"), std::string::npos);
+  EXPECT_NE(error_of("a: {~: 2}\n").find("t.yaml:1: a: a null key"), std::string::npos);
   EXPECT_NE(error_of("%YAML 1.2\n---\na: 1\n").find("t.yaml:1: directives"), std::string::npos);
   EXPECT_NE(error_of("a:\n\tb: 1\n").find("t.yaml:2: a: YAML syntax error: a tab in the indentation"), std::string::npos);
   EXPECT_NE(error_of("a: one\n  two\n").find("t.yaml:2: YAML syntax error: indented deeper than the keys"),

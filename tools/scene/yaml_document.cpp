@@ -133,7 +133,9 @@ class YamlParser {
     if (!at_end() && ch() == '%')
       fail(line_, "directives (lines starting with %) are not read: remove the line");
     const int first_line = line_;
-    if (at_marker("---")) {
+    if (at_marker("...")) {  // a document end with no document: empty
+      doc_.root_ = null_node(first_line);
+    } else if (at_marker("---")) {
       pos_ += 3;
       doc_.root_ = parse_value(-1, true, 0, false);
     } else if (at_end()) {
@@ -247,6 +249,14 @@ class YamlParser {
                        "nesting too deep (more than " + std::to_string(YamlDocument::kMaxDepth) + " levels)");
   }
 
+  // A mapping's key must be a scalar: not a list, a mapping or a null.
+  void check_key(std::uint32_t key) const {
+    const YamlDocument::Node& k = doc_.nodes_[key];
+    if (k.kind == std::uint32_t(Kind::kNull))
+      fail(int(k.line), "a null key (~ or null): quote it (\"null\") if it is a name");
+    if (k.kind != std::uint32_t(Kind::kScalar)) fail(int(k.line), "keys must be plain names, not lists or mappings");
+  }
+
   // --- nodes ----------------------------------------------------------------
   std::uint32_t null_node(int line) { return doc_.add_node(Kind::kNull, std::uint32_t(line), 0, 0); }
 
@@ -324,8 +334,7 @@ class YamlParser {
     const int first_line = int(doc_.nodes_[key].line);
     const size_t base = pending_.size();
     for (;;) {
-      if (doc_.nodes_[key].kind != std::uint32_t(Kind::kScalar))
-        fail(int(doc_.nodes_[key].line), "keys must be plain names, not lists or mappings");
+      check_key(key);
       ++pos_;  // the ':'
       path_.push_back({key, 0, false});
       const std::uint32_t value = parse_value(indent, true, level, false);
@@ -439,8 +448,7 @@ class YamlParser {
       if (ch() == '}') break;
       if (ch() == ',') syntax("an empty entry before ','");
       const std::uint32_t key = parse_inline(level, true);
-      if (doc_.nodes_[key].kind != std::uint32_t(Kind::kScalar))
-        fail(int(doc_.nodes_[key].line), "keys must be plain names, not lists or mappings");
+      check_key(key);
       skip_flow_space(open_line, '{');
       // {a, b} (keys without values, read as nulls by YAML) is refused: it
       // is not how a scene is written, and its nulls would cost 16 bytes
@@ -449,7 +457,8 @@ class YamlParser {
       ++pos_;
       path_.push_back({key, 0, false});
       skip_flow_space(open_line, '{');
-      const std::uint32_t value = (ch() == ',' || ch() == '}') ? null_node(line_) : parse_inline(level, true);
+      const std::uint32_t value =
+          (ch() == ',' || ch() == '}') ? null_node(int(doc_.nodes_[key].line)) : parse_inline(level, true);
       path_.pop_back();
       skip_flow_space(open_line, '{');
       pending_.push_back(key);
@@ -542,9 +551,15 @@ class YamlParser {
         ++pos_;
         const int e = ch();
         if (e < 0) syntax_at(open_line, "the \" is never closed");
-        if (is_break(e)) {  // an escaped line break joins the lines
+        if (is_break(e)) {  // an escaped line break joins the lines; blank lines after it are newlines
           newline();
-          skip_blanks();
+          for (;;) {
+            skip_blanks();
+            if (!is_break(ch())) break;
+            newline();
+            scratch_ += '\n';
+          }
+          keep = scratch_.size();
           continue;
         }
         ++pos_;
@@ -687,8 +702,10 @@ bool plain_safe(std::string_view text) {
 }  // namespace
 
 YamlNode YamlDocument::parse(std::string_view text, const std::string& label) {
-  if (text.size() >= (std::size_t(1) << 30))
-    throw InputError({label, 0}, "", "larger than 1 GiB: not read as YAML");
+  // 512 MiB: a scalar unescaped (\L, 2 bytes, is 3) then still fits the
+  // nodes' 30-bit sizes.
+  if (text.size() >= (std::size_t(1) << 29))
+    throw InputError({label, 0}, "", "larger than 512 MiB: not read as YAML");
   auto doc = std::make_shared<YamlDocument>();
   // Nodes and children allocated once, not doubled as they fill: nearly
   // every node starts after one of , : [ { or a line break, which makes

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -44,8 +45,13 @@ bool decode_double(std::string_view text, double& out) {
   if (i != t.size()) return false;
   double v = 0.0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (ec == std::errc::result_out_of_range) v = std::numeric_limits<double>::infinity();  // then "must be finite"
-  else if (ec != std::errc() || end != t.data() + t.size()) return false;
+  if (ec == std::errc::result_out_of_range) {
+    // Beyond a double either way: strtod's infinity (then "must be finite")
+    // or its zero or denormal for an underflow (1e-400), as yaml-cpp read it.
+    v = std::strtod(std::string(t).c_str(), nullptr);
+  } else if (ec != std::errc() || end != t.data() + t.size()) {
+    return false;
+  }
   out = negative ? -v : v;
   return true;
 }
@@ -54,7 +60,7 @@ bool decode_double(std::string_view text, double& out) {
 bool decode_long(std::string_view text, long& out) {
   std::string_view t = text;
   if (!t.empty() && t[0] == '+') t.remove_prefix(1);
-  if (t.empty() || t == "-") return false;
+  if (t.empty() || t == "-" || (text[0] == '+' && t[0] == '-')) return false;  // one sign at most
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
   return ec == std::errc() && end == t.data() + t.size();
 }

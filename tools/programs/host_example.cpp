@@ -1,11 +1,16 @@
 // An example host: what a flight simulator does with the brownout physics
 // (physics/simulation.h). It flies a UH-60M approach to landing over fine
 // dust through the API at 60 Hz and prints, every simulated second, the
-// cluster count and how many clusters per second of wall time it handed out.
+// cluster count and how many clusters per second of wall time it handed out;
+// at the end, the wall time of a step (update and clusters) at its median
+// and 99th percentile, over all steps and over those at the cluster budget
+// (a host at 60 Hz has 16.7 ms a frame for everything).
 //
 // usage: host_example [ASSETS_DIR]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <vector>
 
 #include "physics/simulation.h"
 #include "physics/trajectory.h"
@@ -25,12 +30,17 @@ int main(int argc, char** argv) {
   const physics::Trajectory path({{0, {0, -150, 40}}, {12, {0, -40, 15}}, {24, {0, 0, 0}}, {30, {0, 0, 0}}});
   const auto start = std::chrono::steady_clock::now();
   double handed_out = 0;
+  std::vector<double> step_ms, full_ms;  // every step; steps at the cluster budget
   for (int frame = 1; frame <= 30 * 60; ++frame) {
     const physics::AircraftState state = path.state_at(frame / 60.0);
+    const auto step_start = std::chrono::steady_clock::now();
     // update: state, height above terrain (flat ground here), dt.
     sim.update(state, state.position.z(), 1.0 / 60.0);
     // clusters: what the image generator draws this frame.
     const std::vector<physics::ClusterView> clusters = sim.clusters();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - step_start).count();
+    step_ms.push_back(ms);
+    if (clusters.size() + 10 >= physics::SimulationOptions{}.cluster_budget) full_ms.push_back(ms);
     handed_out += clusters.size();
     if (frame % 60 == 0) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -38,5 +48,15 @@ int main(int argc, char** argv) {
                   frame / 60.0, state.position.z(), clusters.size(), handed_out / wall);
     }
   }
+  // Nearest-rank percentiles.
+  auto percentile = [](std::vector<double> v, double p) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, size_t(p / 100.0 * double(v.size())))];
+  };
+  std::printf("step time (update + clusters): all %zu steps p50 %.2f ms p99 %.2f ms; "
+              "%zu steps at the %zu-cluster budget p50 %.2f ms p99 %.2f ms\n",
+              step_ms.size(), percentile(step_ms, 50), percentile(step_ms, 99), full_ms.size(),
+              physics::SimulationOptions{}.cluster_budget, percentile(full_ms, 50), percentile(full_ms, 99));
   return 0;
 }

@@ -413,6 +413,16 @@ class YamlParser {
     if (at_end()) syntax_at(open_line, std::string("the '") + open + "' is never closed");
   }
 
+  // After an item of [ ] or { }: its closing bracket (true) or a ',' (skipped).
+  bool closes_flow(char close, const char* item, int open_line) {
+    if (ch() == close) return true;
+    if (ch() != ',')
+      syntax(std::string("expected ',' or '") + close + "' after " + item + " opened at line " +
+             std::to_string(open_line) + " (a value cannot go on over several lines: quote it)");
+    ++pos_;
+    return false;
+  }
+
   std::uint32_t parse_flow_list(int depth) {
     const int level = depth + 1;
     enter(level);
@@ -427,11 +437,7 @@ class YamlParser {
       path_.pop_back();
       skip_flow_space(open_line, '[');
       if (ch() == ':') syntax("a 'key: value' inside [ ]: write it as {key: value}");
-      if (ch() == ']') break;
-      if (ch() != ',')
-        syntax("expected ',' or ']' after an item of the list opened at line " + std::to_string(open_line) +
-               " (a value cannot go on over several lines: quote it)");
-      ++pos_;
+      if (closes_flow(']', "an item of the list", open_line)) break;
     }
     ++pos_;
     return finish_container(Kind::kSequence, open_line, base);
@@ -463,11 +469,7 @@ class YamlParser {
       skip_flow_space(open_line, '{');
       pending_.push_back(key);
       pending_.push_back(value);
-      if (ch() == '}') break;
-      if (ch() != ',')
-        syntax("expected ',' or '}' after an entry of the mapping opened at line " + std::to_string(open_line) +
-               " (a value cannot go on over several lines: quote it)");
-      ++pos_;
+      if (closes_flow('}', "an entry of the mapping", open_line)) break;
     }
     ++pos_;
     return finish_container(Kind::kMap, open_line, base);

@@ -75,15 +75,18 @@ render::Camera RenderJob::camera_at(const ViewSpec& view, int k, size_t side) co
   render::Camera cam = view.camera;
   if (view.kind != ViewKind::kFixed && scene_.flow) {
     const physics::AircraftState s = pose_at(k, side);
+    // This side's aircraft: in a comparison each panel's camera rides with
+    // its own (its pilot's eye, its airframe's middle).
+    const FlowScene& flow = *sides_[side].scene->flow;
     // What the outside cameras look at: the middle of the airframe.
-    const render::Airframe& f = scene_.flow->airframe;
+    const render::Airframe& f = flow.airframe;
     const Eigen::Vector3d centre = s.position + s.world_from_body() *
         Eigen::Vector3d(f.cabin_x, 0, -(f.cabin_floor + 0.5 * f.cabin_height));
     render::Camera c;
     switch (view.kind) {
       case ViewKind::kCockpit: {
         // At the pilot's eye, looking along the nose, pitched by the view's pitch.
-        const Eigen::Vector3d eye = s.position + s.world_from_body() * scene_.flow->aircraft.pilot_eye_body;
+        const Eigen::Vector3d eye = s.position + s.world_from_body() * flow.aircraft.pilot_eye_body;
         c = render::from_attitude(eye, s.heading, s.pitch + view.pitch, s.roll);
         break;
       }
@@ -91,7 +94,7 @@ render::Camera RenderJob::camera_at(const ViewSpec& view, int k, size_t side) co
         // Behind along the heading (level), above; never below the ground.
         const Eigen::Vector3d back(-std::sin(s.heading), -std::cos(s.heading), 0);
         Eigen::Vector3d eye = centre + view.chase_distance * back + Eigen::Vector3d(0, 0, view.chase_height);
-        eye.z() = std::max(eye.z(), scene_.flow->ground_below(eye + Eigen::Vector3d(0, 0, 1e4)) + 1.5);
+        eye.z() = std::max(eye.z(), flow.ground_below(eye + Eigen::Vector3d(0, 0, 1e4)) + 1.5);
         c = render::look_at(eye, centre);
         break;
       }

@@ -40,9 +40,9 @@ void transport_clusters(const DustModel& model, DustState& state, const AirAtDus
     const Eigen::Vector3d u = air.at(d.position);
     advance_cluster(d, u, size.terminal, size.tau, dt);
     // K: calm air plus the wake's turbulence, growing with the puff.
-    const Eigen::Vector3d wind = model.wind.velocity(d.position.z() - air.ground_z);
-    const double k = model.atmospheric_diffusivity + model.turbulence_coefficient * (u - wind).norm() * d.sigma;
-    if (d.sigma < model.max_sigma) diffuse_cluster(d, k, dt);
+    const Eigen::Vector3d wind = model.options.wind.velocity(d.position.z() - air.ground_z);
+    const double k = model.options.atmospheric_diffusivity + model.options.turbulence_coefficient * (u - wind).norm() * d.sigma;
+    if (d.sigma < model.options.max_sigma) diffuse_cluster(d, k, dt);
     // A centroid that reaches the ground deposits: none is ever below it.
     if (d.position.z() <= air.ground_z) {
       remove_cluster(model, state, i, state.deposited);
@@ -53,7 +53,7 @@ void transport_clusters(const DustModel& model, DustState& state, const AirAtDus
 }
 
 void recycle_clusters(const DustModel& model, DustState& state, const Eigen::Vector2d& hub) {
-  const double r2 = std::pow(model.recycle_radius * model.reference_radius, 2);
+  const double r2 = std::pow(model.options.recycle_radius * model.reference_radius, 2);
   for (size_t i = 0; i < state.clusters.size();) {
     if ((state.clusters[i].position.head<2>() - hub).squaredNorm() > r2) {
       remove_cluster(model, state, i, state.removed);

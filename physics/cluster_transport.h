@@ -52,11 +52,11 @@ struct AirAtDust;
 
 // The transport step: every cluster moves under drag and gravity in the air
 // at its centroid, spreads with K = K_air + c |u - wind| sigma (the wake's
-// turbulence growing with the puff) until model.max_sigma, and deposits
+// turbulence growing with the puff) until model.options.max_sigma, and deposits
 // when its centroid reaches the ground (its mass to state.deposited).
 void transport_clusters(const DustModel& model, DustState& state, const AirAtDust& air, double dt);
 
-// The recycling step: clusters beyond model.recycle_radius R of the hub are
+// The recycling step: clusters beyond model.options.recycle_radius R of the hub are
 // removed (their mass to state.removed).
 void recycle_clusters(const DustModel& model, DustState& state, const Eigen::Vector2d& hub);
 

@@ -41,8 +41,7 @@ DustModel build_dust_model(const AircraftSpec& aircraft, double mass_kg, GroundC
           "cluster budget must be 1 to 10,000,000 (about 100 bytes each)");
   DustModel m;
   m.covers = std::move(covers);
-  m.air = options.air;
-  m.wind = options.wind;
+  m.options = options;
   m.reference_radius = aircraft.rotors[0].radius;
   for (const auto& r : aircraft.rotors) m.reference_radius = std::max(m.reference_radius, r.radius);
   m.cell_size = options.cell_size > 0 ? options.cell_size : 0.5 * m.reference_radius;
@@ -56,13 +55,6 @@ DustModel build_dust_model(const AircraftSpec& aircraft, double mass_kg, GroundC
     }
   }
   m.first_class.push_back(m.classes.size());  // past the last cover's: a cover's count is the difference
-  m.active_radius = options.active_radius;
-  m.recycle_radius = options.recycle_radius;
-  m.emission_interval = options.emission_interval;
-  m.cluster_budget = options.cluster_budget;
-  m.atmospheric_diffusivity = options.atmospheric_diffusivity;
-  m.turbulence_coefficient = options.turbulence_coefficient;
-  m.max_sigma = options.max_sigma;
   return m;
 }
 

@@ -8,13 +8,11 @@
 #include <cstddef>
 #include <vector>
 
-#include "physics/atmosphere.h"
 #include "physics/cluster_transport.h"
 #include "physics/ground_cover.h"
 #include "physics/ground_cover_map.h"
 #include "physics/rotor.h"
 #include "physics/simulation_options.h"
-#include "physics/wind.h"
 
 namespace brownout::physics {
 
@@ -30,17 +28,11 @@ struct SizeClass {
 
 struct DustModel {
   GroundCoverMap covers;
-  Atmosphere air;
-  Wind wind;
+  SimulationOptions options;        // the atmosphere, wind, budget and the steps' parameters
   std::vector<SizeClass> classes;   // every size bin of every cover, in cover order
   std::vector<size_t> first_class;  // per cover, its first class; then classes.size()
   double reference_radius = 1;      // the largest rotor's radius R, m
-  double cell_size = 0.5;           // ground cell side, m
-  // SimulationOptions (simulation.h) says what each is and holds its default.
-  double active_radius = 0, recycle_radius = 0;  // in R
-  double emission_interval = 0;                  // s
-  size_t cluster_budget = 0;
-  double atmospheric_diffusivity = 0, turbulence_coefficient = 0, max_sigma = 0;
+  double cell_size = 0.5;           // ground cell side, m (options.cell_size, or R / 2)
 
   // The cover a cluster was lifted from (index into covers.covers()).
   int source_cover(const DustCluster& d) const { return classes[size_t(d.bin)].cover; }

@@ -84,7 +84,7 @@ double GroundCells::pending_mass() const {
 
 void entrain(const DustModel& model, DustState& state, const AirAtDust& air, const Eigen::Vector2d& hub, double dt) {
   GroundCells& cells = state.cells;
-  for (const Eigen::Vector2d& c : cells.centres_near(hub, model.active_radius * model.reference_radius)) {
+  for (const Eigen::Vector2d& c : cells.centres_near(hub, model.options.active_radius * model.reference_radius)) {
     GroundCell& cell = cells.at(c);
     if (cell.cover == GroundCoverMap::kBare) continue;
     const GroundCover& cover = model.covers.covers()[size_t(cell.cover)];
@@ -100,7 +100,7 @@ void entrain(const DustModel& model, DustState& state, const AirAtDust& air, con
     bool any_pending = false;
     for (size_t b = 0; b < count; ++b) {
       if (cell.mass[b] > 0) {
-        const double flux = vertical_dust_flux(model.classes[first + b].at_size, model.air, u_star);
+        const double flux = vertical_dust_flux(model.classes[first + b].at_size, model.options.air, u_star);
         const double lifted = std::min(cell.mass[b], flux * cells.cell_area() * dt);
         cell.mass[b] -= lifted;
         cell.pending[b] += lifted;
@@ -109,7 +109,7 @@ void entrain(const DustModel& model, DustState& state, const AirAtDust& air, con
     }
     // Release what was lifted as one cluster per size now and then (a
     // cluster per cell per step would exhaust any budget).
-    if (!any_pending || cell.since_emit < model.emission_interval) continue;
+    if (!any_pending || cell.since_emit < model.options.emission_interval) continue;
     for (size_t b = 0; b < count; ++b) {
       if (!(cell.pending[b] > 0)) continue;
       DustCluster d;
@@ -121,7 +121,7 @@ void entrain(const DustModel& model, DustState& state, const AirAtDust& air, con
       d.position = {c.x(), c.y(), air.ground_z + std::max(h, 0.5 * d.sigma)};
       d.velocity = air.at(d.position);
       std::vector<DustCluster>& clusters = state.clusters;
-      if (clusters.size() >= model.cluster_budget) {
+      if (clusters.size() >= model.options.cluster_budget) {
         // At the budget: the cluster farthest from the aircraft makes room.
         const auto far = std::max_element(clusters.begin(), clusters.end(), [&](const DustCluster& a, const DustCluster& o) {
           return (a.position.head<2>() - hub).squaredNorm() < (o.position.head<2>() - hub).squaredNorm();

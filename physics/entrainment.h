@@ -59,7 +59,7 @@ struct DustModel;
 struct DustState;
 struct AirAtDust;
 
-// The entrainment step: the cells within model.active_radius R of the hub
+// The entrainment step: the cells within model.options.active_radius R of the hub
 // lift what the flux law gives at their cover's displacement height (the
 // air from `air`, u* by the log law over the cover's roughness), and every
 // emission_interval release what they lifted as one cluster per size. At

@@ -20,13 +20,12 @@ void require(bool ok, const std::string& what) {
 Simulation::Simulation(AircraftSpec aircraft, double mass_kg, GroundCoverMap covers,
                        SimulationOptions options)
     : aircraft_(std::move(aircraft)),
-      options_(std::move(options)),
-      model_(build_dust_model(aircraft_, mass_kg, std::move(covers), options_)),
+      model_(build_dust_model(aircraft_, mass_kg, std::move(covers), options)),
       dust_(model_) {
-  wake_ = std::make_unique<FreeWake>(aircraft_, mass_kg, options_.air, options_.wake, options_.wind,
-                                     options_.external);
+  const SimulationOptions& o = model_.options;
+  wake_ = std::make_unique<FreeWake>(aircraft_, mass_kg, o.air, o.wake, o.wind, o.external);
   // The flow grid covers the lifting region and a margin.
-  grid_spec_.half_width = (options_.active_radius + 1.0) * model_.reference_radius;
+  grid_spec_.half_width = (o.active_radius + 1.0) * model_.reference_radius;
   grid_spec_.spacing = model_.reference_radius / 2.5;
 }
 
@@ -57,13 +56,13 @@ void Simulation::update(const AircraftState& next, double hat, double dt) {
   time_ = t1;
   const auto c1 = clock::now();
   since_grid_ += dt;
-  if (since_grid_ >= options_.grid_interval - 1e-12) {
+  if (since_grid_ >= model_.options.grid_interval - 1e-12) {
     const Eigen::Vector3d centre = wake_->hub(0);
     grid_.sample(*wake_, centre, grid_spec_);
     since_grid_ = 0;
   }
   const auto c2 = clock::now();
-  const AirAtDust air{grid_, model_.wind, wake_->ground_height()};
+  const AirAtDust air{grid_, model_.options.wind, wake_->ground_height()};
   const Eigen::Vector2d hub = wake_->hub(0).head<2>();
   entrain(model_, dust_, air, hub, dt);
   const auto c3 = clock::now();

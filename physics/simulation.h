@@ -111,8 +111,7 @@ class Simulation {
 
  private:
   AircraftSpec aircraft_;
-  SimulationOptions options_;
-  const DustModel model_;
+  const DustModel model_;  // holds the options
   DustState dust_;  // its cells point at model_.covers
   std::unique_ptr<FreeWake> wake_;
   VelocityGrid grid_;

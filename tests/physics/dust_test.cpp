@@ -224,7 +224,7 @@ TEST(DustSteps, TwoStatesOfOneModelSteppedFromTwoThreadsEndAsEachSteppedAlone) {
   spec.spacing = model.reference_radius / 2.5;
   VelocityGrid grid;
   grid.sample(wake, wake.hub(0), spec);
-  const AirAtDust air{grid, model.wind, wake.ground_height()};
+  const AirAtDust air{grid, model.options.wind, wake.ground_height()};
   // Two states lifting around different points, so they differ.
   const Eigen::Vector2d hubs[2] = {wake.hub(0).head<2>(), wake.hub(0).head<2>() + Eigen::Vector2d(3.0, -2.0)};
   auto fly = [&](DustState& state, const Eigen::Vector2d& hub) {

@@ -6,8 +6,8 @@
 #include <memory>
 
 #include "capi/brownout.h"
-#include "render/airframe.h"
 #include "physics/simulation.h"
+#include "render/airframe.h"
 #include "render/frame_renderer.h"
 #include "render/gl_context.h"
 #include "tools/scene/scene.h"

@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
       tools::load_aircraft_preset("UH-60M", assets, {"host_example", 0}, "aircraft");
   physics::GroundCover cover;
   physics::ground_cover_preset("fine_dust", &cover);
-  physics::Simulation sim(aircraft, 22000 * 0.45359237, cover, physics::SimulationOptions{});
+  const physics::SimulationOptions options;
+  physics::Simulation sim(aircraft, 22000 * 0.45359237, cover, options);
   // The host's own flight path: 30 s from 40 m up and 150 m out to the pad.
   const physics::Trajectory path({{0, {0, -150, 40}}, {12, {0, -40, 15}}, {24, {0, 0, 0}}, {30, {0, 0, 0}}});
   const auto start = std::chrono::steady_clock::now();
@@ -40,7 +41,7 @@ int main(int argc, char** argv) {
     const std::vector<physics::ClusterView> clusters = sim.clusters();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - step_start).count();
     step_ms.push_back(ms);
-    if (clusters.size() + 10 >= physics::SimulationOptions{}.cluster_budget) full_ms.push_back(ms);
+    if (clusters.size() + 10 >= options.cluster_budget) full_ms.push_back(ms);
     handed_out += clusters.size();
     if (frame % 60 == 0) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -57,6 +58,6 @@ int main(int argc, char** argv) {
   std::printf("step time (update + clusters): all %zu steps p50 %.2f ms p99 %.2f ms; "
               "%zu steps at the %zu-cluster budget p50 %.2f ms p99 %.2f ms\n",
               step_ms.size(), percentile(step_ms, 50), percentile(step_ms, 99), full_ms.size(),
-              physics::SimulationOptions{}.cluster_budget, percentile(full_ms, 50), percentile(full_ms, 99));
+              options.cluster_budget, percentile(full_ms, 50), percentile(full_ms, 99));
   return 0;
 }

@@ -68,19 +68,14 @@ bool decode_long(std::string_view text, long& out) {
 // YAML 1.1's booleans, as yaml-cpp read them: true/false, yes/no, on/off,
 // y/n, each in lower case, Capitalised or UPPER CASE.
 bool decode_bool(std::string_view text, bool& out) {
-  static const char* const kTrue[] = {"true", "yes", "on", "y"};
-  static const char* const kFalse[] = {"false", "no", "off", "n"};
-  auto spelled = [&](const char* word) {
-    const std::string lower(word);
-    std::string upper = lower, capital = lower;
-    for (char& c : upper) c = char(std::toupper(static_cast<unsigned char>(c)));
-    capital[0] = upper[0];
-    return text == lower || text == upper || text == capital;
-  };
-  for (const char* w : kTrue)
-    if (spelled(w)) return out = true, true;
-  for (const char* w : kFalse)
-    if (spelled(w)) return out = false, true;
+  static constexpr std::string_view kTrue[] = {"true", "True", "TRUE", "yes", "Yes", "YES",
+                                                "on",   "On",   "ON",   "y",   "Y"};
+  static constexpr std::string_view kFalse[] = {"false", "False", "FALSE", "no", "No", "NO",
+                                                 "off",   "Off",   "OFF",   "n",  "N"};
+  for (const std::string_view w : kTrue)
+    if (text == w) return out = true, true;
+  for (const std::string_view w : kFalse)
+    if (text == w) return out = false, true;
   return false;
 }
 

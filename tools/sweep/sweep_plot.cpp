@@ -120,9 +120,15 @@ render::Image plot_sweep(const std::vector<std::string>& header, const std::vect
       if (!by_series || r[fs_column] == s.labels[si])
         if (const auto v = leading_number(r[fy])) points.push_back({x.position.at(r[fx]), *v});
     std::stable_sort(points.begin(), points.end(), [](auto& a, auto& b) { return a.first < b.first; });
+    // Series that coincide (the same figure for two values) would hide the
+    // earlier ones: each earlier series is drawn a pixel wider and its
+    // markers two pixels larger than the next, so every colour shows.
+    const int wider = std::min(int(s.labels.size() - 1 - si), 3), half = 3 + wider;
     for (size_t i = 0; i < points.size(); ++i) {
-      fill_rect(img, X(points[i].first) - 3, Y(points[i].second) - 3, 7, 7, c);
-      if (i > 0) draw_line(img, X(points[i - 1].first), Y(points[i - 1].second), X(points[i].first), Y(points[i].second), c);
+      fill_rect(img, X(points[i].first) - half, Y(points[i].second) - half, 2 * half + 1, 2 * half + 1, c);
+      if (i > 0)
+        for (int o = -wider; o <= wider; o += 1)
+          draw_line(img, X(points[i - 1].first), Y(points[i - 1].second) + o, X(points[i].first), Y(points[i].second) + o, c);
     }
     if (by_series) {
       const std::string name = *request.series + " = " + s.labels[si];

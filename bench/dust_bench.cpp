@@ -1,7 +1,8 @@
 // Full dust physics benchmark (issue: dust): a 30 s UH-60M approach to
 // landing over fine dust at 60 Hz, 20,000-cluster budget. Reports the ratio
 // of simulated to wall time and the split of wall time by stage (wake, flow
-// grid = velocity at clusters and ground cells, entrainment, transport) and
+// = velocity at clusters and ground cells by the tree code, entrainment,
+// transport) and
 // the visibility metrics, in one run.
 // Run: ./build/bench_dust
 #include <chrono>
@@ -35,8 +36,8 @@ int main() {
   const physics::StageTimes& t = sim.stage_times();
   const int steps = 30 * 60;
   std::printf("30 s approach: %.2f s wall, %.2fx real time, peak %zu clusters\n", wall, 30.0 / wall, peak);
-  std::printf("per step (ms): wake %.2f, flow grid %.2f, entrainment %.2f, transport %.2f, metrics %.2f\n",
-              1e3 * t.wake / steps, 1e3 * t.flow_grid / steps, 1e3 * t.entrainment / steps,
+  std::printf("per step (ms): wake %.2f, air at the dust %.2f, entrainment %.2f, transport %.2f, metrics %.2f\n",
+              1e3 * t.wake / steps, 1e3 * t.flow / steps, 1e3 * t.entrainment / steps,
               1e3 * t.transport / steps, 1e3 * metrics_s / steps);
   std::printf("without the per-frame metrics: %.2fx real time\n", 30.0 / (wall - metrics_s));
   return 0;

@@ -12,8 +12,8 @@ add_library(brownout_physics
   manoeuvre.cpp
   terrain_raycast.cpp
   trajectory.cpp
-  velocity_grid.cpp
   visibility.cpp
+  vortex_tree.cpp
   rotor.cpp
   wake_probes.cpp
   wall_jet.cpp
@@ -23,13 +23,13 @@ add_library(brownout_physics
 # reductions vectorise without -ffast-math; no errno from sqrt, which would
 # keep it scalar; no fused multiply-adds, which would round a segment's
 # ground-normal term and its image's differently (they must cancel exactly).
-set_source_files_properties(biot_savart.cpp PROPERTIES
+set_source_files_properties(biot_savart.cpp vortex_tree.cpp PROPERTIES
   COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-ffp-contract=off")
 if(BROWNOUT_SANITIZE)
   # UBSan's arithmetic checks keep the kernel's loops scalar (about 30x
   # slower under the sanitizer suite); it is plain float arithmetic on
   # arrays, which AddressSanitizer still checks.
-  set_source_files_properties(biot_savart.cpp PROPERTIES
+  set_source_files_properties(biot_savart.cpp vortex_tree.cpp PROPERTIES
     COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-ffp-contract=off;-fno-sanitize=undefined")
 endif()
 target_include_directories(brownout_physics PUBLIC

@@ -1,5 +1,6 @@
 #include "physics/cluster_transport.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "physics/dust_state.h"
@@ -33,11 +34,20 @@ void advance_cluster(DustCluster& c, const Eigen::Vector3d& u, double terminal, 
   c.age += dt;
 }
 
+void AirAtDust::at(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const {
+  const auto start = std::chrono::steady_clock::now();
+  wake.velocity(p, out);
+  if (seconds) *seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 void transport_clusters(const DustModel& model, DustState& state, const AirAtDust& air, double dt) {
+  std::vector<Eigen::Vector3d> at(state.clusters.size()), air_velocity(state.clusters.size());
+  for (size_t i = 0; i < at.size(); ++i) at[i] = state.clusters[i].position;
+  air.at(at, air_velocity);
   for (size_t i = 0; i < state.clusters.size();) {
     DustCluster& d = state.clusters[i];
     const SizeClass& size = model.classes[size_t(d.bin)];
-    const Eigen::Vector3d u = air.at(d.position);
+    const Eigen::Vector3d u = air_velocity[i];
     advance_cluster(d, u, size.terminal, size.tau, dt);
     // K: calm air plus the wake's turbulence, growing with the puff.
     const Eigen::Vector3d wind = model.options.wind.velocity(d.position.z() - air.ground_z);
@@ -46,6 +56,9 @@ void transport_clusters(const DustModel& model, DustState& state, const AirAtDus
     // A centroid that reaches the ground deposits: none is ever below it.
     if (d.position.z() <= air.ground_z) {
       remove_cluster(model, state, i, state.deposited);
+      // The last cluster took its place: so does its air.
+      air_velocity[i] = air_velocity.back();
+      air_velocity.pop_back();
       continue;
     }
     ++i;

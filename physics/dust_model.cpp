@@ -50,8 +50,9 @@ DustModel build_dust_model(const AircraftSpec& aircraft, double mass_kg, GroundC
     m.first_class.push_back(m.classes.size());
     for (const SizeBin& b : cover.bins()) {
       const double vt = terminal_speed(b.diameter, cover.particle_density, options.air);
+      const GroundCover at_size = cover.with_diameter(b.diameter);
       m.classes.push_back({int(c), b.diameter, vt, response_time(b.diameter, cover.particle_density, vt, options.air),
-                           cover.with_diameter(b.diameter)});
+                           at_size, threshold_friction_velocity(at_size, options.air)});
     }
   }
   m.first_class.push_back(m.classes.size());  // past the last cover's: a cover's count is the difference

@@ -24,6 +24,7 @@ struct SizeClass {
   double terminal = 0;    // settling speed in still air, m/s
   double tau = 0;         // response time at that slip, s
   GroundCover at_size;    // the cover at this size, for its threshold and flux
+  double threshold = 0;   // its threshold friction velocity u*t, m/s (fixed for the flight: computed once)
 };
 
 struct DustModel {

@@ -4,6 +4,7 @@
 // recycle in cluster_transport.cpp); DustModel is what they read.
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -11,7 +12,7 @@
 #include "physics/cluster_transport.h"
 #include "physics/dust_model.h"
 #include "physics/entrainment.h"
-#include "physics/velocity_grid.h"
+#include "physics/free_wake.h"
 
 namespace brownout::physics {
 
@@ -38,13 +39,13 @@ inline void remove_cluster(const DustModel& model, DustState& state, size_t i, s
   state.clusters.pop_back();
 }
 
-// The air as the dust reads it: the flow grid, and outside it the wind
-// alone (the wake's far field is small there).
+// The air as the dust reads it: the wake's velocity (the free vortices by
+// the tree code, the wall jet, the wind) at a batch of points.
 struct AirAtDust {
-  const VelocityGrid& grid;
-  const Wind& wind;
-  double ground_z;  // m
-  Eigen::Vector3d at(const Eigen::Vector3d& p) const { return grid.at(p, wind.velocity(p.z() - ground_z)); }
+  const FreeWake& wake;
+  double ground_z;                // m
+  double* seconds = nullptr;      // if set, the wall time of every query is added to it
+  void at(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const;
 };
 
 }  // namespace brownout::physics

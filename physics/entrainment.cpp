@@ -84,9 +84,21 @@ double GroundCells::pending_mass() const {
 
 void entrain(const DustModel& model, DustState& state, const AirAtDust& air, const Eigen::Vector2d& hub, double dt) {
   GroundCells& cells = state.cells;
+  // The cells that can lift, and the air at each one's cover's
+  // displacement height, in one batch.
+  std::vector<GroundCell*> active;
+  std::vector<Eigen::Vector3d> at, air_velocity;
   for (const Eigen::Vector2d& c : cells.centres_near(hub, model.options.active_radius * model.reference_radius)) {
     GroundCell& cell = cells.at(c);
     if (cell.cover == GroundCoverMap::kBare) continue;
+    active.push_back(&cell);
+    at.emplace_back(c.x(), c.y(), air.ground_z + model.covers.covers()[size_t(cell.cover)].displacement_height);
+  }
+  air_velocity.resize(at.size());
+  air.at(at, air_velocity);
+  std::vector<DustCluster> released;
+  for (size_t n = 0; n < active.size(); ++n) {
+    GroundCell& cell = *active[n];
     const GroundCover& cover = model.covers.covers()[size_t(cell.cover)];
     const size_t first = model.first_class[size_t(cell.cover)];
     const size_t count = model.first_class[size_t(cell.cover) + 1] - first;
@@ -94,13 +106,13 @@ void entrain(const DustModel& model, DustState& state, const AirAtDust& air, con
     // U at the cell's cover's displacement height, u* by the log law over
     // its roughness, the flux law per size.
     const double h = cover.displacement_height;
-    const Eigen::Vector3d p(c.x(), c.y(), air.ground_z + h);
-    const double u = air.at(p).head<2>().norm();
+    const double u = air_velocity[n].head<2>().norm();
     const double u_star = friction_velocity(u, h, cover.roughness);
     bool any_pending = false;
     for (size_t b = 0; b < count; ++b) {
       if (cell.mass[b] > 0) {
-        const double flux = vertical_dust_flux(model.classes[first + b].at_size, model.options.air, u_star);
+        const SizeClass& size = model.classes[first + b];
+        const double flux = vertical_dust_flux(size.at_size, model.options.air, u_star, size.threshold);
         const double lifted = std::min(cell.mass[b], flux * cells.cell_area() * dt);
         cell.mass[b] -= lifted;
         cell.pending[b] += lifted;
@@ -118,20 +130,28 @@ void entrain(const DustModel& model, DustState& state, const AirAtDust& air, con
       d.bin = int(first + b);
       d.mass = cell.pending[b];
       d.sigma = 0.5 * cells.cell_size();
-      d.position = {c.x(), c.y(), air.ground_z + std::max(h, 0.5 * d.sigma)};
-      d.velocity = air.at(d.position);
-      std::vector<DustCluster>& clusters = state.clusters;
-      if (clusters.size() >= model.options.cluster_budget) {
-        // At the budget: the cluster farthest from the aircraft makes room.
-        const auto far = std::max_element(clusters.begin(), clusters.end(), [&](const DustCluster& a, const DustCluster& o) {
-          return (a.position.head<2>() - hub).squaredNorm() < (o.position.head<2>() - hub).squaredNorm();
-        });
-        remove_cluster(model, state, size_t(far - clusters.begin()), state.removed);
-      }
-      clusters.push_back(d);
+      d.position = {at[n].x(), at[n].y(), air.ground_z + std::max(h, 0.5 * d.sigma)};
+      released.push_back(d);
       cell.pending[b] = 0;
     }
     cell.since_emit = 0;
+  }
+  // The new clusters start with the air where they are released.
+  at.resize(released.size());
+  air_velocity.resize(released.size());
+  for (size_t i = 0; i < released.size(); ++i) at[i] = released[i].position;
+  air.at(at, air_velocity);
+  std::vector<DustCluster>& clusters = state.clusters;
+  for (size_t i = 0; i < released.size(); ++i) {
+    released[i].velocity = air_velocity[i];
+    if (clusters.size() >= model.options.cluster_budget) {
+      // At the budget: the cluster farthest from the aircraft makes room.
+      const auto far = std::max_element(clusters.begin(), clusters.end(), [&](const DustCluster& a, const DustCluster& o) {
+        return (a.position.head<2>() - hub).squaredNorm() < (o.position.head<2>() - hub).squaredNorm();
+      });
+      remove_cluster(model, state, size_t(far - clusters.begin()), state.removed);
+    }
+    clusters.push_back(released[i]);
   }
 }
 

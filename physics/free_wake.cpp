@@ -136,6 +136,7 @@ void FreeWake::reset(const AircraftState& state, double height_above_terrain, do
   for (RotorWake& w : rotors_) w.jet_strength = 0.0;
   update_wall_jets(state_);
   build_segments(state_, time_);
+  tree_.build(segments_, options_.tree);  // for queries between steps (the markers sum directly)
   for (size_t i = 0; i < rotors_.size(); ++i)
     if (hub(i).z() <= ground_z_) {
       std::ostringstream m;
@@ -152,7 +153,7 @@ size_t FreeWake::marker_count() const {
   return n;
 }
 
-void FreeWake::build_segments(const AircraftState& s, double t) const {
+void FreeWake::build_segments(const AircraftState& s, double t) {
   segments_.clear();
   const Eigen::Vector3d ground(0, 0, ground_z_);
   const double nu = air_.kinematic_viscosity();
@@ -208,21 +209,28 @@ void FreeWake::build_segments(const AircraftState& s, double t) const {
   }
 }
 
-void FreeWake::induced_velocity(std::span<const Eigen::Vector3d> p,
-                                std::span<Eigen::Vector3d> out) const {
+void FreeWake::induced_velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out,
+                                bool direct) const {
   const size_t n = p.size();
-  points_.resize(n);
-  result_.resize(n);
+  PointSet points, result;
+  points.resize(n);
+  result.resize(n);
   for (size_t k = 0; k < n; ++k) {
-    points_.x[k] = float(p[k].x());
-    points_.y[k] = float(p[k].y());
-    points_.z[k] = float(p[k].z() - ground_z_);  // ground-relative: images mirror exactly
-    result_.x[k] = result_.y[k] = result_.z[k] = 0.0f;
+    points.x[k] = float(p[k].x());
+    points.y[k] = float(p[k].y());
+    points.z[k] = float(p[k].z() - ground_z_);  // ground-relative: images mirror exactly
   }
-  parallel_for(n, options_.threads, [&](size_t begin, size_t end) {
-    add_induced_velocity(segments_, true, points_, begin, end, result_);
-  });
-  for (size_t k = 0; k < n; ++k) out[k] = Eigen::Vector3d(result_.x[k], result_.y[k], result_.z[k]);
+  if (direct)
+    parallel_for(n, options_.threads ? options_.threads : default_thread_count(), [&](size_t begin, size_t end) {
+      add_induced_velocity(segments_, true, points, begin, end, result);
+    });
+  else
+    tree_.add_velocity(points, result, options_.threads);
+  for (size_t k = 0; k < n; ++k) out[k] = Eigen::Vector3d(result.x[k], result.y[k], result.z[k]);
+}
+
+void FreeWake::induced_velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const {
+  induced_velocity(p, out, false);
 }
 
 void FreeWake::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const {
@@ -235,34 +243,40 @@ void FreeWake::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vec
   if (options_.wall_jet)
     for (const RotorWake& w : rotors_)
       wall_layer = std::max(wall_layer, wall_jet_peak_eta() * w.jet.thickness);
-  for (size_t k = 0; k < p.size(); ++k) {
-    const double z = p[k].z() - ground_z_;
-    if (z < wall_layer) {
-      const double f = std::pow(std::max(z, 0.0) / wall_layer, 1.0 / 7.0);
-      out[k].x() *= f;
-      out[k].y() *= f;
-    }
-    // The far wake: past the hand-off the flow near the ground is each
-    // rotor's wall jet, blended with the free wake across the hand-off.
-    if (options_.wall_jet) {
-      const Eigen::Vector3d g(p[k].x(), p[k].y(), z);
-      Eigen::Vector3d jets = Eigen::Vector3d::Zero();
-      double free_share = 1.0;
-      for (size_t i = 0; i < rotors_.size(); ++i) {
-        const WallJet& jet = rotors_[i].jet;
-        if (jet.momentum <= 0) continue;
-        const double weight = handoff_weight(i, (g.head<2>() - jet.origin).norm()) *
-                              handoff_height_weight(z, aircraft_.rotors[i].radius, options_);
-        if (weight <= 0) continue;
-        jets += weight * jet.velocity(g);
-        free_share = std::min(free_share, 1.0 - weight);
+  // Each point on its own (the wall jet's profile costs as much as the
+  // tree's sum), so the points are shared among the threads.
+  parallel_for(p.size(), options_.threads ? options_.threads : default_thread_count(), [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k) {
+      const double z = p[k].z() - ground_z_;
+      if (z < wall_layer) {
+        const double f = std::pow(std::max(z, 0.0) / wall_layer, 1.0 / 7.0);
+        out[k].x() *= f;
+        out[k].y() *= f;
       }
-      out[k] = free_share * out[k] + jets;
+      // The far wake: past the hand-off the flow near the ground is each
+      // rotor's wall jet, blended with the free wake across the hand-off.
+      if (options_.wall_jet) {
+        const Eigen::Vector3d g(p[k].x(), p[k].y(), z);
+        Eigen::Vector3d jets = Eigen::Vector3d::Zero();
+        double free_share = 1.0;
+        for (size_t i = 0; i < rotors_.size(); ++i) {
+          const WallJet& jet = rotors_[i].jet;
+          if (jet.momentum <= 0) continue;
+          const double weight = handoff_weight(i, (g.head<2>() - jet.origin).norm()) *
+                                handoff_height_weight(z, aircraft_.rotors[i].radius, options_);
+          if (weight <= 0) continue;
+          jets += weight * jet.velocity(g);
+          free_share = std::min(free_share, 1.0 - weight);
+        }
+        out[k] = free_share * out[k] + jets;
+      }
+      // Wind: the forcing term of marker convection.
+      out[k] += wind_.velocity(z);
     }
-    // Wind and external sources: the forcing term of marker convection.
-    out[k] += wind_.velocity(z);
-    if (external_) out[k] += external_->velocity(p[k], time_);
-  }
+  });
+  // External sources, in one thread (the flow is the caller's).
+  if (external_)
+    for (size_t k = 0; k < p.size(); ++k) out[k] += external_->velocity(p[k], time_);
 }
 
 Eigen::Vector3d FreeWake::velocity(const Eigen::Vector3d& point) const {
@@ -271,20 +285,29 @@ Eigen::Vector3d FreeWake::velocity(const Eigen::Vector3d& point) const {
   return out;
 }
 
-void FreeWake::marker_velocities(std::vector<Eigen::Vector3d>& out) const {
-  flat_markers_.clear();
+std::vector<Eigen::Vector3d> FreeWake::flat_markers() const {
+  std::vector<Eigen::Vector3d> all;
+  all.reserve(marker_count());
   for (const RotorWake& w : rotors_)
-    for (const auto& f : w.markers) flat_markers_.insert(flat_markers_.end(), f.begin(), f.end());
-  out.resize(flat_markers_.size());
+    for (const auto& f : w.markers) all.insert(all.end(), f.begin(), f.end());
+  return all;
+}
+
+void FreeWake::marker_velocities(std::vector<Eigen::Vector3d>& out) const {
+  const std::vector<Eigen::Vector3d> markers = flat_markers();
+  out.resize(markers.size());
   // The vortices move with what they induce (their faded circulation), the
   // wind and external flow, and the wall jet in the share they handed to it.
-  induced_velocity(flat_markers_, out);
+  // The direct sum: at the markers, a few hundred to a few thousand points
+  // on the segments themselves, it is cheaper than the tree (docs/model.md,
+  // The tree code).
+  induced_velocity(markers, out, true);
   size_t k = 0;
   for (size_t i = 0; i < rotors_.size(); ++i) {
     const WallJet& jet = rotors_[i].jet;
     for (size_t b = 0; b < rotors_[i].markers.size(); ++b)
       for (size_t j = 0; j < rotors_[i].markers[b].size(); ++j, ++k) {
-        const Eigen::Vector3d& p = flat_markers_[k];
+        const Eigen::Vector3d& p = markers[k];
         const double z = p.z() - ground_z_;
         // A vortex is carried by the jet in the share of its circulation it
         // has handed over.
@@ -337,6 +360,7 @@ void FreeWake::step(const AircraftState& next, double height_above_terrain) {
   cut_and_check(next);
   update_wall_jets(next);
   build_segments(state_, time_);
+  tree_.build(segments_, options_.tree);  // for queries between steps (the markers sum directly)
 }
 
 void FreeWake::update_wall_jets(const AircraftState& s) {

@@ -21,6 +21,7 @@
 #include "physics/atmosphere.h"
 #include "physics/biot_savart.h"
 #include "physics/rotor.h"
+#include "physics/vortex_tree.h"
 #include "physics/wall_jet.h"
 #include "physics/wind.h"
 
@@ -41,6 +42,7 @@ struct WakeOptions {
   double handoff_width = 1.0;     // R over which the vortices fade out and the jet fades in
   double handoff_height = 1.0;    // R: only vortices this close to the ground hand off
   unsigned threads = 0;           // 0: all cores
+  VortexTreeOptions tree;         // the induced velocity's tree code (vortex_tree.h)
 };
 
 // Squire core growth: r_c(t) = sqrt(r_0^2 + 4 alpha delta nu t), alpha = 1.25643.
@@ -77,9 +79,13 @@ class FreeWake {
   void velocity(std::span<const Eigen::Vector3d> points, std::span<Eigen::Vector3d> out) const;
   Eigen::Vector3d velocity(const Eigen::Vector3d& point) const;
   // Only what the free vortices (and their images) induce: no wall jet, no
-  // wall layer (the disk inflow and the markers' own motion).
+  // wall layer (the disk inflow and the markers' own motion). Summed by the
+  // tree code (vortex_tree.h) with WakeOptions::tree.
   void induced_velocity(std::span<const Eigen::Vector3d> points,
                         std::span<Eigen::Vector3d> out) const;
+  // The same by the direct sum over every segment (`direct`) or by the tree.
+  void induced_velocity(std::span<const Eigen::Vector3d> points, std::span<Eigen::Vector3d> out,
+                        bool direct) const;
   // The far wall jet of each rotor (strength 0 until its vortices reach the
   // ground past the hand-off), ground-relative.
   const WallJet& wall_jet(size_t rotor) const { return rotors_[rotor].jet; }
@@ -96,6 +102,9 @@ class FreeWake {
   }
   size_t marker_count() const;
   size_t segment_count() const { return segments_.size(); }
+  // The vortex segments at the current state, ground-relative (z = 0 on
+  // the ground), as the velocity sums read them.
+  const SegmentSet& segments() const { return segments_; }
 
 
  private:
@@ -116,11 +125,13 @@ class FreeWake {
   // The age at which markers are cut: age_revolutions, or with the wall jet
   // at least as long as the wake takes to reach the ground and hand off.
   void set_wake_age(const AircraftState& s);
-  // Rebuilds segments_ from the markers (tips at time t for state s).
-  void build_segments(const AircraftState& s, double t) const;
+  // Rebuilds segments_ and their tree from the markers (tips at time t
+  // for state s).
+  void build_segments(const AircraftState& s, double t);
 
   // Velocity at every marker into `out` (flattened in rotor/blade/marker order).
   void marker_velocities(std::vector<Eigen::Vector3d>& out) const;
+  std::vector<Eigen::Vector3d> flat_markers() const;
   void cut_and_check(const AircraftState& s);
   void update_wall_jets(const AircraftState& s);
   // Hand-off weight at horizontal distance rho (m) from rotor i's hub:
@@ -136,10 +147,10 @@ class FreeWake {
   double dt_ = 0, time_ = 0, ground_z_ = 0;
   AircraftState state_;
   std::vector<RotorWake> rotors_;
-  // Scratch (mutable: evaluation builds them, state is unchanged).
-  mutable SegmentSet segments_;
-  mutable PointSet points_, result_;
-  mutable std::vector<Eigen::Vector3d> flat_markers_;
+  // The vortex lines of the current state, and their tree: what every
+  // velocity query reads (queries write nothing, so threads may share them).
+  SegmentSet segments_;
+  VortexTree tree_;
 };
 
 }  // namespace brownout::physics

@@ -115,7 +115,10 @@ double threshold_friction_velocity(const GroundCover& c, const Atmosphere& air) 
 }
 
 double vertical_dust_flux(const GroundCover& c, const Atmosphere& air, double u_star) {
-  const double ut = threshold_friction_velocity(c, air);
+  return vertical_dust_flux(c, air, u_star, threshold_friction_velocity(c, air));
+}
+
+double vertical_dust_flux(const GroundCover& c, const Atmosphere& air, double u_star, double ut) {
   if (!(u_star > ut)) return 0.0;
   const double q = kWhiteC * air.density * u_star * u_star * u_star / kGravity * (1.0 + ut / u_star) *
                    (1.0 - ut * ut / (u_star * u_star));

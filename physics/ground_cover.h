@@ -80,5 +80,7 @@ double threshold_friction_velocity(const GroundCover& cover, const Atmosphere& a
 // Q = C rho_a u*^3 / g (1 + u*t/u*)(1 - u*t^2/u*^2), C = 2.61, times the
 // cover's vertical-to-horizontal ratio. Zero below the threshold.
 double vertical_dust_flux(const GroundCover& cover, const Atmosphere& air, double u_star);
+// The same with the threshold u*t already known (threshold_friction_velocity).
+double vertical_dust_flux(const GroundCover& cover, const Atmosphere& air, double u_star, double u_star_threshold);
 
 }  // namespace brownout::physics

@@ -24,9 +24,6 @@ Simulation::Simulation(AircraftSpec aircraft, double mass_kg, GroundCoverMap cov
       dust_(model_) {
   const SimulationOptions& o = model_.options;
   wake_ = std::make_unique<FreeWake>(aircraft_, mass_kg, o.air, o.wake, o.wind, o.external);
-  // The flow grid covers the lifting region and a margin.
-  grid_spec_.half_width = (o.active_radius + 1.0) * model_.reference_radius;
-  grid_spec_.spacing = model_.reference_radius / 2.5;
 }
 
 void Simulation::update(const AircraftState& next, double hat, double dt) {
@@ -55,24 +52,19 @@ void Simulation::update(const AircraftState& next, double hat, double dt) {
   state_ = next;
   time_ = t1;
   const auto c1 = clock::now();
-  since_grid_ += dt;
-  if (since_grid_ >= model_.options.grid_interval - 1e-12) {
-    const Eigen::Vector3d centre = wake_->hub(0);
-    grid_.sample(*wake_, centre, grid_spec_);
-    since_grid_ = 0;
-  }
-  const auto c2 = clock::now();
-  const AirAtDust air{grid_, model_.options.wind, wake_->ground_height()};
+  double flow[2] = {0, 0};
+  const AirAtDust air{*wake_, wake_->ground_height(), &flow[0]};
   const Eigen::Vector2d hub = wake_->hub(0).head<2>();
   entrain(model_, dust_, air, hub, dt);
-  const auto c3 = clock::now();
-  transport_clusters(model_, dust_, air, dt);
+  const auto c2 = clock::now();
+  const AirAtDust moving{*wake_, wake_->ground_height(), &flow[1]};
+  transport_clusters(model_, dust_, moving, dt);
   recycle_clusters(model_, dust_, hub);
-  const auto c4 = clock::now();
+  const auto c3 = clock::now();
   times_.wake += seconds(c0, c1);
-  times_.flow_grid += seconds(c1, c2);
-  times_.entrainment += seconds(c2, c3);
-  times_.transport += seconds(c3, c4);
+  times_.flow += flow[0] + flow[1];
+  times_.entrainment += seconds(c1, c2) - flow[0];
+  times_.transport += seconds(c2, c3) - flow[1];
 }
 
 std::vector<MassBudget> Simulation::mass_budget_by_cover() const {

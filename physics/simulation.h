@@ -32,7 +32,6 @@
 #include "physics/ground_cover.h"
 #include "physics/ground_cover_map.h"
 #include "physics/simulation_options.h"
-#include "physics/velocity_grid.h"
 #include "physics/visibility.h"
 
 namespace brownout::physics {
@@ -48,10 +47,10 @@ struct ClusterView {
 
 // Wall time spent in each stage of update, s (for benchmarks).
 struct StageTimes {
-  double wake = 0;       // free-wake steps
-  double flow_grid = 0;  // velocity at the grid (what the clusters and ground cells read)
-  double entrainment = 0;
-  double transport = 0;  // clusters: drag, diffusion, deposition, recycling
+  double wake = 0;         // free-wake steps
+  double flow = 0;         // the air at the clusters and ground cells (the tree code)
+  double entrainment = 0;  // lift-off and release, without the air
+  double transport = 0;    // clusters: drag, diffusion, deposition, recycling, without the air
 };
 
 // Airborne + ground + deposited + removed = initial, at every step, in all
@@ -105,8 +104,6 @@ class Simulation {
   // What stays fixed over the flight, and what the dust steps advance.
   const DustModel& dust_model() const { return model_; }
   const DustState& dust_state() const { return dust_; }
-  const VelocityGrid& flow_grid() const { return grid_; }
-  const VelocityGridSpec& flow_grid_spec() const { return grid_spec_; }
   double ground_height() const { return wake_->ground_height(); }
 
  private:
@@ -114,11 +111,9 @@ class Simulation {
   const DustModel model_;  // holds the options
   DustState dust_;  // its cells point at model_.covers
   std::unique_ptr<FreeWake> wake_;
-  VelocityGrid grid_;
-  VelocityGridSpec grid_spec_;
   AircraftState state_;
   bool started_ = false;
-  double time_ = 0, since_grid_ = 1e9;
+  double time_ = 0;
   StageTimes times_;
 };
 

@@ -21,7 +21,6 @@ struct SimulationOptions {
   double active_radius = 5.0;              // cells within this many R of the hub can lift
   double recycle_radius = 12.0;            // clusters beyond this many R are removed
   double emission_interval = 0.25;         // a cell releases its lifted mass as a cluster this often, s
-  double grid_interval = 1.0 / 30.0;       // the flow grid is resampled this often, s
   double atmospheric_diffusivity = 0.05;   // K of calm air, m^2/s
   double turbulence_coefficient = 0.02;    // K_wake = c |u_wake| sigma: 10% intensity x 0.2 sigma mixing length
   double max_sigma = 40.0;                 // spread stops growing here, m

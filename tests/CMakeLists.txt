@@ -28,6 +28,7 @@ brownout_test(physics_tests
   physics/obscuration_test.cpp
   physics/outwash_test.cpp
   physics/trajectory_test.cpp
+  physics/vortex_tree_test.cpp
   physics/wall_jet_test.cpp)
 brownout_test(render_tests
   render/camera_test.cpp

@@ -1,5 +1,5 @@
 // Dust: settling, thresholds, diffusion, mass conservation over a landing,
-// the flow grid against the direct sum, and the brownout itself.
+// the air at the dust against the direct sum, and the brownout itself.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -158,49 +158,60 @@ TEST(Dust, MassIsConservedOverALandingAndNothingGoesBelowGround) {
   EXPECT_GE(lowest_marker, 0.0);
 }
 
-TEST(Dust, FlowGridMatchesDirectSum) {
+TEST(Dust, AirAtTheDustMatchesTheDirectSum) {
   const AircraftSpec a = testing::preset("UH-60M");
   GroundCover cover;
   ASSERT_TRUE(ground_cover_preset("fine_dust", &cover));
   Simulation sim(a, 22000 * testing::kLbToKg, cover, SimulationOptions{});
   const AircraftState s = testing::hover_state(a, 1.0);
   for (int k = 0; k < 4 * 60; ++k) sim.update(s, s.position.z(), 1.0 / 60);
-  // Points where the dust is: 0.5-3.5 R out, 0.3-12 m up.
-  // The first 300 at the displacement height (0.3 m), where entrainment
-  // reads the flow; the next 300 anywhere up to 12 m.
-  std::vector<Eigen::Vector3d> points, direct;
-  for (int i = 0; i < 600; ++i) {
+  // Where the clusters are after 4 s of hover, and the points where
+  // entrainment reads the flow: 0.5-3.5 R out at the displacement height.
+  std::vector<Eigen::Vector3d> points;
+  for (const DustCluster& d : sim.dust()) points.push_back(d.position);
+  const size_t clusters = points.size();
+  ASSERT_GT(clusters, 1000u);
+  for (int i = 0; i < 300; ++i) {
     const double r = (0.5 + 3.0 * std::fmod(i * 0.618034, 1.0)) * 8.18, az = i * 2.399963;
-    const double z = i < 300 ? 0.3 : 0.3 + 12.0 * std::fmod(i * 0.7548777, 1.0);
-    points.emplace_back(r * std::cos(az), r * std::sin(az), z);
+    points.emplace_back(r * std::cos(az), r * std::sin(az), cover.displacement_height);
   }
-  direct.resize(points.size());
-  sim.wake().velocity(points, direct);
-  // The interpolation error alone: a grid sampled at this instant.
-  VelocityGrid now;
-  now.sample(sim.wake(), sim.wake().hub(0), sim.flow_grid_spec());
-  double err2[2] = {0, 0}, lag2[2] = {0, 0}, ref2[2] = {0, 0};
+  std::vector<Eigen::Vector3d> tree(points.size()), direct(points.size()), total(points.size());
+  sim.wake().induced_velocity(points, tree, false);
+  sim.wake().induced_velocity(points, direct, true);
+  // The rotor's own velocity scale, momentum theory's hover inflow
+  // v_h = sqrt(T / (2 rho A)): the free wake's far field cancels to
+  // hundredths of a m/s several radii out, where an error relative to the
+  // point's own speed says nothing; there the error is held to 0.1% of v_h.
+  const double radius = a.rotors[0].radius;
+  const double v_h = std::sqrt(sim.wake().thrust(0) / (2.0 * Atmosphere{}.density * M_PI * radius * radius));
+  double err2[2] = {0, 0}, ref2[2] = {0, 0}, worst = 0, worst_slow = 0;
+  size_t slow = 0;
   for (size_t k = 0; k < points.size(); ++k) {
-    const int set = k < 300 ? 0 : 1;
-    err2[set] += (now.at(points[k], Eigen::Vector3d::Zero()) - direct[k]).squaredNorm();
-    lag2[set] += (sim.flow_grid().at(points[k], Eigen::Vector3d::Zero()) - direct[k]).squaredNorm();
+    const int set = k < clusters ? 0 : 1;
+    const double e = (tree[k] - direct[k]).norm();
+    err2[set] += e * e;
     ref2[set] += direct[k].squaredNorm();
+    if (direct[k].norm() >= 0.01 * v_h) {
+      worst = std::max(worst, e / direct[k].norm());
+    } else {
+      ++slow;
+      worst_slow = std::max(worst_slow, e);
+    }
   }
-  double rms[2], lag[2];
-  for (int set = 0; set < 2; ++set) {
-    rms[set] = std::sqrt(err2[set] / ref2[set]);
-    lag[set] = std::sqrt(lag2[set] / ref2[set]);
-  }
-  std::printf("flow grid (%zu points) vs direct sum, RMS error / RMS speed: at 0.3 m %.1f%% "
-              "(%.1f%% with the grid up to 1/30 s old); 0.3-12 m %.1f%% (%.1f%%)\n",
-              now.point_count(), 100 * rms[0], 100 * lag[0], 100 * rms[1], 100 * lag[1]);
-  // Regression bounds, not accuracy claims (measured: 20% at 0.3 m, 46%
-  // over 0.3-12 m). Tip-vortex cores of 0.26 m sweep the wall jet and the
-  // wake between grid points 3.3 m apart; a cluster (sigma of metres)
-  // averages over them too, so the grid keeps what the dust feels, the
-  // mean flow. A broken grid (indexing, levels, centring) gives ~100%.
-  EXPECT_LT(rms[0], 0.3);
-  EXPECT_LT(rms[1], 0.6);
+  std::printf("air at %zu clusters and 300 ground points, tree vs direct sum: RMS %.3f%% and %.3f%%, worst %.2f%%; "
+              "%zu points below 1%% of v_h = %.1f m/s, worst there %.4f m/s\n",
+              clusters, 100 * std::sqrt(err2[0] / ref2[0]), 100 * std::sqrt(err2[1] / ref2[1]), 100 * worst, slow, v_h,
+              worst_slow);
+  EXPECT_LT(std::sqrt(err2[0] / ref2[0]), 0.01);
+  EXPECT_LT(std::sqrt(err2[1] / ref2[1]), 0.01);
+  EXPECT_LT(worst, 0.05);
+  EXPECT_LT(worst_slow, 1e-3 * v_h);
+  // And what the dust reads is the tree's sum (with the wall jet and the wind).
+  const AirAtDust air{sim.wake(), sim.ground_height()};
+  air.at(points, total);
+  std::vector<Eigen::Vector3d> again(points.size());
+  sim.wake().velocity(points, again);
+  EXPECT_EQ(total, again);
 }
 
 // The dust steps read the model and write only the state they are given:
@@ -214,17 +225,12 @@ TEST(DustSteps, TwoStatesOfOneModelSteppedFromTwoThreadsEndAsEachSteppedAlone) {
   o.cluster_budget = 200;  // the budget's eviction runs too
   o.recycle_radius = 3.0;   // and the distance recycling
   const DustModel model = build_dust_model(a, testing::kMassUh60, GroundCoverMap(cover), o);
-  // One flow for both: the wake after 2 s of hover at 1 R, on the flow grid.
+  // One flow for both: the wake after 2 s of hover at 1 R.
   FreeWake wake(a, testing::kMassUh60, o.air, o.wake, o.wind, nullptr);
   const AircraftState s = testing::hover_state(a, 1.0);
   wake.reset(s, s.position.z(), 0.0);
   while (wake.time() < 2.0) wake.step(s, s.position.z());
-  VelocityGridSpec spec;
-  spec.half_width = (o.active_radius + 1.0) * model.reference_radius;
-  spec.spacing = model.reference_radius / 2.5;
-  VelocityGrid grid;
-  grid.sample(wake, wake.hub(0), spec);
-  const AirAtDust air{grid, model.options.wind, wake.ground_height()};
+  const AirAtDust air{wake, wake.ground_height()};
   // Two states lifting around different points, so they differ.
   const Eigen::Vector2d hubs[2] = {wake.hub(0).head<2>(), wake.hub(0).head<2>() + Eigen::Vector2d(3.0, -2.0)};
   auto fly = [&](DustState& state, const Eigen::Vector2d& hub) {

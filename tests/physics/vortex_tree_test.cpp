@@ -1,0 +1,192 @@
+// The tree code against the direct Biot-Savart sum: near the tip-vortex
+// cores, where the dust is, and far away; its error falling as theta
+// tightens; the same bits for any thread count; the images' cancellation on
+// the ground.
+#include "physics/vortex_tree.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "tests/physics/wake_test_support.h"
+
+namespace brownout::physics {
+namespace {
+
+// A wake after `seconds` of hover with the hub `hub_over_R` radii up.
+FreeWake hover_wake(const std::string& preset, double mass, double hub_over_R, double seconds) {
+  const AircraftSpec a = testing::preset(preset);
+  FreeWake wake(a, mass, Atmosphere{}, WakeOptions{}, Wind{}, nullptr);
+  const AircraftState s = testing::hover_state(a, hub_over_R);
+  wake.reset(s, s.position.z(), 0.0);
+  while (wake.time() < seconds) wake.step(s, s.position.z());
+  return wake;
+}
+
+struct PointSets {
+  PointSet near_cores;  // within 1 m of a tip vortex, outside its core
+  PointSet dust;        // 0.5-3.5 R out, 0.3-12 m up
+  PointSet far;         // 4-10 R out, up to 5 R up
+};
+
+void push(PointSet& p, const Eigen::Vector3d& x) {
+  p.x.push_back(float(x.x()));
+  p.y.push_back(float(x.y()));
+  p.z.push_back(float(x.z()));
+}
+
+PointSets sample_points(const SegmentSet& s, double radius, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  PointSets out;
+  // Near the cores: a point along a segment, then out from it at right
+  // angles by between one core radius and 1 m.
+  while (out.near_cores.size() < 600) {
+    const size_t i = size_t(u01(rng) * double(s.size())) % s.size();
+    const Eigen::Vector3d a(s.ax[i], s.ay[i], s.az[i]), b(s.bx[i], s.by[i], s.bz[i]);
+    const Eigen::Vector3d l = b - a;
+    if (l.norm() < 1e-3 || l.norm() > radius) continue;  // not the root vortex
+    const double rc = std::sqrt(std::sqrt(double(s.core[i]))) / l.norm();
+    if (rc >= 1.0) continue;
+    Eigen::Vector3d n = l.unitOrthogonal();
+    n = Eigen::AngleAxisd(2.0 * M_PI * u01(rng), l.normalized()) * n;
+    const double h = rc + (1.0 - rc) * u01(rng);
+    const Eigen::Vector3d p = a + u01(rng) * l + h * n;
+    if (p.z() <= 0.0) continue;
+    push(out.near_cores, p);
+  }
+  for (int i = 0; i < 600; ++i) {
+    const double r = (0.5 + 3.0 * u01(rng)) * radius, az = 2.0 * M_PI * u01(rng);
+    push(out.dust, {r * std::cos(az), r * std::sin(az), 0.3 + 11.7 * u01(rng)});
+  }
+  for (int i = 0; i < 300; ++i) {
+    const double r = (4.0 + 6.0 * u01(rng)) * radius, az = 2.0 * M_PI * u01(rng);
+    push(out.far, {r * std::cos(az), r * std::sin(az), 5.0 * radius * u01(rng)});
+  }
+  return out;
+}
+
+PointSet zeros(size_t n) {
+  PointSet u;
+  u.resize(n);
+  return u;
+}
+
+struct Error {
+  double rms = 0;    // RMS error / RMS speed
+  double worst = 0;  // largest error / that point's speed
+};
+
+Error compare(const PointSet& tree, const PointSet& direct) {
+  double e2 = 0, u2 = 0;
+  Error out;
+  for (size_t k = 0; k < direct.size(); ++k) {
+    const Eigen::Vector3d d(direct.x[k], direct.y[k], direct.z[k]);
+    const Eigen::Vector3d t(tree.x[k], tree.y[k], tree.z[k]);
+    e2 += (t - d).squaredNorm();
+    u2 += d.squaredNorm();
+    out.worst = std::max(out.worst, (t - d).norm() / d.norm());
+  }
+  out.rms = std::sqrt(e2 / u2);
+  return out;
+}
+
+// Tree against direct for one point set at one theta.
+Error tree_error(const SegmentSet& s, const PointSet& points, double theta, VortexTreeCounts* counts = nullptr) {
+  PointSet direct = zeros(points.size()), tree = zeros(points.size());
+  add_induced_velocity(s, true, points, 0, points.size(), direct);
+  VortexTreeOptions o;
+  o.theta = theta;
+  VortexTree t;
+  t.build(s, o);
+  const VortexTreeCounts c = t.add_velocity(points, tree, 2);
+  if (counts) *counts = c;
+  return compare(tree, direct);
+}
+
+struct Case {
+  const char* preset;
+  double mass, hub_over_R, seconds;
+};
+
+// Two aircraft (one rotor, and two rotors that overlap), in and out of
+// ground effect.
+const Case kCases[] = {{"UH-60M", testing::kMassUh60, 1.0, 2.0},
+                       {"UH-60M", testing::kMassUh60, 2.0, 2.0},
+                       {"CH-47F", 50000 * testing::kLbToKg, 1.0, 1.5}};
+
+TEST(VortexTree, MatchesTheDirectSumNearTheCoresAndFarAtTheDefaultTheta) {
+  const double theta = VortexTreeOptions{}.theta;
+  for (const Case& c : kCases) {
+    const FreeWake wake = hover_wake(c.preset, c.mass, c.hub_over_R, c.seconds);
+    const SegmentSet& s = wake.segments();
+    const PointSets p = sample_points(s, wake.aircraft().rotors[0].radius, 7);
+    const PointSet* sets[3] = {&p.near_cores, &p.dust, &p.far};
+    const char* names[3] = {"near cores", "dust region", "far"};
+    for (int k = 0; k < 3; ++k) {
+      VortexTreeCounts n;
+      const Error e = tree_error(s, *sets[k], theta, &n);
+      const double direct_pairs = double(sets[k]->size()) * double(s.size());
+      std::printf("%s at %.1f R, %zu segments, %s: RMS %.3f%%, worst %.2f%%; direct pairs %.0f%%, far terms %.1f/point\n",
+                  c.preset, c.hub_over_R, s.size(), names[k], 100 * e.rms, 100 * e.worst,
+                  100.0 * double(n.near_pairs) / direct_pairs, double(n.far_terms) / double(sets[k]->size()));
+      EXPECT_LT(e.rms, 0.01) << c.preset << " " << names[k];
+      EXPECT_LT(e.worst, 0.05) << c.preset << " " << names[k];
+    }
+  }
+}
+
+// The tree's only error is its expansions: it falls as theta tightens, and
+// with theta = 0 (every node opened) the tree is the direct sum.
+TEST(VortexTree, ErrorFallsAsThetaTightens) {
+  const Case& c = kCases[0];
+  const FreeWake wake = hover_wake(c.preset, c.mass, c.hub_over_R, c.seconds);
+  const SegmentSet& s = wake.segments();
+  const PointSets p = sample_points(s, wake.aircraft().rotors[0].radius, 11);
+  PointSet all = p.near_cores;
+  for (const PointSet* q : {&p.dust, &p.far})
+    for (size_t k = 0; k < q->size(); ++k) push(all, {q->x[k], q->y[k], q->z[k]});
+  double previous = INFINITY;
+  std::printf("theta  RMS error  worst   far terms/point\n");
+  for (double theta : {0.8, 0.6, 0.45, 0.35, 0.3, 0.25, 0.18}) {
+    VortexTreeCounts n;
+    const Error e = tree_error(s, all, theta, &n);
+    std::printf("%.2f   %.4f%%   %.3f%%  %.1f\n", theta, 100 * e.rms, 100 * e.worst,
+                double(n.far_terms) / double(all.size()));
+    EXPECT_LT(e.rms, previous) << theta;
+    previous = e.rms;
+  }
+  EXPECT_LT(previous, 0.002);
+  VortexTreeCounts n;
+  const Error exact = tree_error(s, all, 0.0, &n);
+  EXPECT_EQ(n.far_terms, 0u);
+  EXPECT_LT(exact.rms, 1e-6);
+}
+
+TEST(VortexTree, SameBitsForAnyThreadCountAndNoNormalFlowOnTheGround) {
+  const Case& c = kCases[0];
+  const FreeWake wake = hover_wake(c.preset, c.mass, c.hub_over_R, c.seconds);
+  const SegmentSet& s = wake.segments();
+  PointSets p = sample_points(s, wake.aircraft().rotors[0].radius, 3);
+  PointSet& points = p.dust;
+  for (size_t k = 0; k < 200; ++k) points.z[k] = 0.0f;  // on the ground
+  VortexTree t;
+  t.build(s, VortexTreeOptions{});
+  PointSet one = zeros(points.size()), two = zeros(points.size());
+  t.add_velocity(points, one, 1);
+  t.add_velocity(points, two, 2);
+  EXPECT_EQ(one.x, two.x);
+  EXPECT_EQ(one.y, two.y);
+  EXPECT_EQ(one.z, two.z);
+  double tangential = 0;
+  for (size_t k = 0; k < 200; ++k) {
+    EXPECT_EQ(one.z[k], 0.0f) << k;
+    tangential = std::max(tangential, std::hypot(double(one.x[k]), double(one.y[k])));
+  }
+  EXPECT_GT(tangential, 1.0);  // the outwash is there, only its normal part is not
+}
+
+}  // namespace
+}  // namespace brownout::physics

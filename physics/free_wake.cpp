@@ -137,6 +137,7 @@ void FreeWake::reset(const AircraftState& state, double height_above_terrain, do
   update_wall_jets(state_);
   build_segments(state_, time_);
   tree_.build(segments_, options_.tree);  // for queries between steps (the markers sum directly)
+  tree_current_ = true;
   for (size_t i = 0; i < rotors_.size(); ++i)
     if (hub(i).z() <= ground_z_) {
       std::ostringstream m;
@@ -220,7 +221,7 @@ void FreeWake::induced_velocity(std::span<const Eigen::Vector3d> p, std::span<Ei
     points.y[k] = float(p[k].y());
     points.z[k] = float(p[k].z() - ground_z_);  // ground-relative: images mirror exactly
   }
-  if (direct)
+  if (direct || !tree_current_)
     parallel_for(n, options_.threads ? options_.threads : default_thread_count(), [&](size_t begin, size_t end) {
       add_induced_velocity(segments_, true, points, begin, end, result);
     });
@@ -319,7 +320,7 @@ void FreeWake::marker_velocities(std::vector<Eigen::Vector3d>& out) const {
   }
 }
 
-void FreeWake::step(const AircraftState& next, double height_above_terrain) {
+void FreeWake::step(const AircraftState& next, double height_above_terrain, bool then_queried) {
   // Heun's method: u_n at x_n, predictor x* = x_n + dt u_n, then
   // x_{n+1} = x_n + dt/2 (u_n + u(x*)), tips moved to t_{n+1} for u(x*).
   // The segments of x_n were built at the end of the last step (or reset).
@@ -360,7 +361,9 @@ void FreeWake::step(const AircraftState& next, double height_above_terrain) {
   cut_and_check(next);
   update_wall_jets(next);
   build_segments(state_, time_);
-  tree_.build(segments_, options_.tree);  // for queries between steps (the markers sum directly)
+  // The tree for queries between steps (the markers sum directly).
+  tree_current_ = then_queried;
+  if (then_queried) tree_.build(segments_, options_.tree);
 }
 
 void FreeWake::update_wall_jets(const AircraftState& s) {

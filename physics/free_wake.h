@@ -67,7 +67,10 @@ class FreeWake {
   // `height_above_terrain` below the body origin.
   void reset(const AircraftState& state, double height_above_terrain, double t);
   // Advances one wake time step to the state at time() + time_step().
-  void step(const AircraftState& next, double height_above_terrain);
+  // `then_queried` false: another step follows before any velocity query,
+  // so the tree for the queries is not built (until then a query sums
+  // directly: slower, never stale).
+  void step(const AircraftState& next, double height_above_terrain, bool then_queried = true);
 
   double time() const { return time_; }
   double time_step() const { return dt_; }  // delta-psi / Omega of the fastest rotor, s
@@ -151,6 +154,7 @@ class FreeWake {
   // velocity query reads (queries write nothing, so threads may share them).
   SegmentSet segments_;
   VortexTree tree_;
+  bool tree_current_ = false;  // tree_ is of segments_
 };
 
 }  // namespace brownout::physics

@@ -47,7 +47,11 @@ void Simulation::update(const AircraftState& next, double hat, double dt) {
     AircraftState mid = next;
     mid.position = from.position + s * (next.position - from.position);
     const double ground_z = next.position.z() - hat;
-    wake_->step(mid, mid.position.z() - ground_z);
+    // The dust queries the wake once all of this update's steps are done.
+    // (the loop's own test, on the time this step reaches).
+    const double after = wake_->time() + wake_->time_step();
+    const bool last = !(after + 0.5 * wake_->time_step() < t1);
+    wake_->step(mid, mid.position.z() - ground_z, last);
   }
   state_ = next;
   time_ = t1;

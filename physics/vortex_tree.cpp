@@ -45,10 +45,11 @@ using Expansion = VortexExpansion;
 // mirrored, reversed vortex). Points are independent lanes, nodes summed in
 // list order: the same bits on every instruction set.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void add_far(
-    const Expansion* __restrict far, size_t n_far, const float* __restrict x, const float* __restrict y,
-    const float* __restrict z, size_t n, float* __restrict ux, float* __restrict uy, float* __restrict uz) {
+    const Expansion* __restrict expansions, const int32_t* __restrict far, size_t n_far, const float* __restrict x,
+    const float* __restrict y, const float* __restrict z, size_t n, float* __restrict ux, float* __restrict uy,
+    float* __restrict uz) {
   for (size_t f = 0; f < n_far; ++f) {
-    const Expansion& e = far[f];
+    const Expansion e = expansions[far[f]];
 #pragma omp simd
     for (size_t p = 0; p < n; ++p) {
       float vx = 0.0f, vy = 0.0f, vz = 0.0f, wx = 0.0f, wy = 0.0f, wz = 0.0f;
@@ -58,6 +59,20 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void add_far(
       uy[p] += vy + wy;
       uz[p] += vz - wz;
     }
+  }
+}
+
+// Sorts keys (a 30-bit Morton code above a 32-bit index) by code, then
+// index: three stable passes of 10 bits (the indices arrive in order).
+void sort_keys(std::vector<uint64_t>& keys) {
+  std::vector<uint64_t> other(keys.size());
+  for (int pass = 0; pass < 3; ++pass) {
+    const int shift = 32 + 10 * pass;
+    size_t count[1025] = {};
+    for (uint64_t k : keys) ++count[((k >> shift) & 1023) + 1];
+    for (size_t b = 0; b < 1024; ++b) count[b + 1] += count[b];
+    for (uint64_t k : keys) other[count[(k >> shift) & 1023]++] = k;
+    keys.swap(other);
   }
 }
 
@@ -78,6 +93,7 @@ void VortexTree::build(const SegmentSet& s, const VortexTreeOptions& options) {
   options_.leaf_size = std::max<size_t>(options_.leaf_size, 1);
   options_.points_per_box = std::max<size_t>(options_.points_per_box, 1);
   nodes_.clear();
+  expansions_.clear();
   sorted_.clear();
   const size_t n = s.size();
   if (n == 0) return;
@@ -85,6 +101,8 @@ void VortexTree::build(const SegmentSet& s, const VortexTreeOptions& options) {
   std::iota(order.begin(), order.end(), 0u);
   nodes_.reserve(4 * n / options_.leaf_size + 2);
   build_node(s, order, 0, uint32_t(n));
+  expansions_.resize(nodes_.size());
+  for (size_t k = 0; k < nodes_.size(); ++k) expansions_[k] = nodes_[k].x;
   for (auto* v : {&sorted_.ax, &sorted_.ay, &sorted_.az, &sorted_.bx, &sorted_.by, &sorted_.bz,
                   &sorted_.strength, &sorted_.core})
     v->resize(n);
@@ -101,8 +119,44 @@ void VortexTree::build(const SegmentSet& s, const VortexTreeOptions& options) {
   }
 }
 
+// A node's moments in double while the tree is built (vortex_tree.h, about
+// the node's float centre): a = sum s l, D = sum s l d^T, Q = sum s (l x d) d^T,
+// e = sum s (|d|^2 + |l|^2/12) l, T_j = sum s l_j (d d^T + l l^T / 12).
+struct VortexTree::Moments {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), e = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d d = Eigen::Matrix3d::Zero(), q = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d t[3] = {Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()};
+
+  Eigen::Vector3d b() const { return {d(1, 2) - d(2, 1), d(2, 0) - d(0, 2), d(0, 1) - d(1, 0)}; }
+
+  // Adds a child's moments, taken about a centre `delta` from this one's
+  // (each d becomes d + delta): the shift is exact, so a node's moments are
+  // its children's and each segment is summed once, at its leaf.
+  void add_shifted(const Moments& m, const Eigen::Vector3d& delta) {
+    const Eigen::Vector3d bm = m.b();
+    Eigen::Matrix3d cross;  // [delta]x: cross * v = delta x v
+    cross << 0, -delta.z(), delta.y(), delta.z(), 0, -delta.x(), -delta.y(), delta.x(), 0;
+    a += m.a;
+    d += m.d + m.a * delta.transpose();
+    // (l x (d + delta)) (d + delta)^T, with l x delta = -[delta]x l.
+    q += m.q + bm * delta.transpose() - cross * m.d + m.a.cross(delta) * delta.transpose();
+    e += m.e + 2.0 * m.d * delta + delta.squaredNorm() * m.a;
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector3d row = m.d.row(j).transpose();
+      t[j] += m.t[j] + row * delta.transpose() + delta * row.transpose() + m.a[j] * delta * delta.transpose();
+    }
+  }
+};
+
 int32_t VortexTree::build_node(const SegmentSet& s, std::vector<uint32_t>& order, uint32_t first,
                                uint32_t count) {
+  std::vector<Moments> moments;
+  moments.reserve(nodes_.capacity());
+  return build_node(s, order, first, count, moments);
+}
+
+int32_t VortexTree::build_node(const SegmentSet& s, std::vector<uint32_t>& order, uint32_t first,
+                               uint32_t count, std::vector<Moments>& moments) {
   // The centre of the box around the segments' ends; the radius reaches
   // every end (so every point of every segment).
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
@@ -119,73 +173,85 @@ int32_t VortexTree::build_node(const SegmentSet& s, std::vector<uint32_t>& order
   }
   const Eigen::Vector3d c = 0.5 * (lo + hi);
   Node node{};
-  Expansion& x = node.x;
-  x.cx = float(c.x());
-  x.cy = float(c.y());
-  x.cz = float(c.z());
-  double radius = 0, core = 0;
+  node.x.cx = float(c.x());
+  node.x.cy = float(c.y());
+  node.x.cz = float(c.z());
   // Moments about the centre as stored in float (the point loop measures r
-  // from the float centre), summed in double.
-  const Eigen::Vector3d cf(x.cx, x.cy, x.cz);
-  Eigen::Vector3d a_sum = Eigen::Vector3d::Zero(), e_sum = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d d_sum = Eigen::Matrix3d::Zero(), q_sum = Eigen::Matrix3d::Zero();
-  Eigen::Matrix3d t_sum[3] = {Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()};
+  // from the float centre).
+  const Eigen::Vector3d cf(node.x.cx, node.x.cy, node.x.cz);
+  double radius = 0, core = 0;
   for (uint32_t k = first; k < first + count; ++k) {
     const uint32_t i = order[k];
-    const Eigen::Vector3d a = end_a(i), b = end_b(i), l = b - a, d = 0.5 * (a + b) - cf;
-    radius = std::max({radius, (a - cf).norm(), (b - cf).norm()});
-    // core = r_c^4 |l|^4 (biot_savart.h).
-    const double len2 = l.squaredNorm();
-    if (len2 > 0) core = std::max(core, std::sqrt(std::sqrt(double(s.core[i])) / len2));
-    const double str = s.strength[i];
-    a_sum += str * l;
-    d_sum += str * l * d.transpose();
-    q_sum += str * l.cross(d) * d.transpose();
-    // The segment's own length enters the second moments as l l / 12 (the
-    // mean of t^2 over t in [-1/2, 1/2]).
-    const Eigen::Matrix3d second = d * d.transpose() + l * l.transpose() / 12.0;
-    e_sum += str * second.trace() * l;
-    for (int j = 0; j < 3; ++j) t_sum[j] += str * l[j] * second;
+    radius = std::max({radius, (end_a(i) - cf).norm(), (end_b(i) - cf).norm()});
   }
   node.radius = float(radius * (1.0 + 1e-6));  // rounding to float never shrinks it
-  node.core = float(core);
-  for (int j = 0; j < 3; ++j) {
-    x.a[j] = float(a_sum[j]);
-    x.e[j] = float(1.5 * e_sum[j]);
-    for (int k = 0; k < 3; ++k) {
-      x.d[3 * j + k] = float(3.0 * d_sum(j, k));
-      x.q[3 * j + k] = float(3.0 * q_sum(j, k));
-    }
-    const Eigen::Matrix3d& tj = t_sum[j];
-    const double sym[6] = {tj(0, 0), 2 * tj(0, 1), 2 * tj(0, 2), tj(1, 1), 2 * tj(1, 2), tj(2, 2)};
-    for (int m = 0; m < 6; ++m) x.t[6 * j + m] = float(7.5 * sym[m]);
-  }
-  // b = sum s l x d: from the antisymmetric part of D.
-  x.b[0] = float(d_sum(1, 2) - d_sum(2, 1));
-  x.b[1] = float(d_sum(2, 0) - d_sum(0, 2));
-  x.b[2] = float(d_sum(0, 1) - d_sum(1, 0));
   node.first = first;
   node.count = count;
   const int32_t index = int32_t(nodes_.size());
   nodes_.push_back(node);
-  if (count <= options_.leaf_size) return index;
-  // Split at the median midpoint along the longest side (ties by index:
-  // the same tree for the same segments).
-  int axis = 0;
-  (mid_hi - mid_lo).maxCoeff(&axis);
-  auto coord = [&](uint32_t i) {
-    return axis == 0 ? s.ax[i] + s.bx[i] : axis == 1 ? s.ay[i] + s.by[i] : s.az[i] + s.bz[i];
-  };
-  const uint32_t half = count / 2;
-  std::nth_element(order.begin() + first, order.begin() + first + half, order.begin() + first + count,
-                   [&](uint32_t p, uint32_t q) {
-                     const float cp = coord(p), cq = coord(q);
-                     return cp < cq || (cp == cq && p < q);
-                   });
-  const int32_t left = build_node(s, order, first, half);
-  const int32_t right = build_node(s, order, first + half, count - half);
-  nodes_[size_t(index)].left = left;
-  nodes_[size_t(index)].right = right;
+  moments.emplace_back();
+  if (count <= options_.leaf_size) {
+    Moments m;
+    for (uint32_t k = first; k < first + count; ++k) {
+      const uint32_t i = order[k];
+      const Eigen::Vector3d a = end_a(i), b = end_b(i), l = b - a, d = 0.5 * (a + b) - cf;
+      // core = r_c^4 |l|^4 (biot_savart.h).
+      const double len2 = l.squaredNorm();
+      if (len2 > 0) core = std::max(core, std::sqrt(std::sqrt(double(s.core[i])) / len2));
+      const double str = s.strength[i];
+      m.a += str * l;
+      m.d += str * l * d.transpose();
+      m.q += str * l.cross(d) * d.transpose();
+      // The segment's own length enters the second moments as l l / 12 (the
+      // mean of t^2 over t in [-1/2, 1/2]).
+      const Eigen::Matrix3d second = d * d.transpose() + l * l.transpose() / 12.0;
+      m.e += str * second.trace() * l;
+      for (int j = 0; j < 3; ++j) m.t[j] += str * l[j] * second;
+    }
+    moments[size_t(index)] = m;
+  } else {
+    // Split at the median midpoint along the longest side (ties by index:
+    // the same tree for the same segments).
+    int axis = 0;
+    (mid_hi - mid_lo).maxCoeff(&axis);
+    auto coord = [&](uint32_t i) {
+      return axis == 0 ? s.ax[i] + s.bx[i] : axis == 1 ? s.ay[i] + s.by[i] : s.az[i] + s.bz[i];
+    };
+    const uint32_t half = count / 2;
+    std::nth_element(order.begin() + first, order.begin() + first + half, order.begin() + first + count,
+                     [&](uint32_t p, uint32_t q) {
+                       const float cp = coord(p), cq = coord(q);
+                       return cp < cq || (cp == cq && p < q);
+                     });
+    const int32_t left = build_node(s, order, first, half, moments);
+    const int32_t right = build_node(s, order, first + half, count - half, moments);
+    Moments m;
+    for (const int32_t child : {left, right}) {
+      const Node& ch = nodes_[size_t(child)];
+      m.add_shifted(moments[size_t(child)], Eigen::Vector3d(ch.x.cx, ch.x.cy, ch.x.cz) - cf);
+      core = std::max(core, double(ch.core));
+    }
+    moments[size_t(index)] = m;
+    nodes_[size_t(index)].left = left;
+    nodes_[size_t(index)].right = right;
+  }
+  // The float expansion, with the series' constants folded in.
+  Node& n = nodes_[size_t(index)];
+  const Moments& m = moments[size_t(index)];
+  n.core = float(core);
+  const Eigen::Vector3d b = m.b();
+  for (int j = 0; j < 3; ++j) {
+    n.x.a[j] = float(m.a[j]);
+    n.x.b[j] = float(b[j]);
+    n.x.e[j] = float(1.5 * m.e[j]);
+    for (int k = 0; k < 3; ++k) {
+      n.x.d[3 * j + k] = float(3.0 * m.d(j, k));
+      n.x.q[3 * j + k] = float(3.0 * m.q(j, k));
+    }
+    const Eigen::Matrix3d& tj = m.t[j];
+    const double sym[6] = {tj(0, 0), 2 * tj(0, 1), 2 * tj(0, 2), tj(1, 1), 2 * tj(1, 2), tj(2, 2)};
+    for (int k = 0; k < 6; ++k) n.x.t[6 * j + k] = float(7.5 * sym[k]);
+  }
   return index;
 }
 
@@ -210,7 +276,7 @@ VortexTreeCounts VortexTree::add_velocity(const PointSet& points, PointSet& u, u
     }
     keys[k] = (uint64_t(code) << 32) | k;
   }
-  std::sort(keys.begin(), keys.end());
+  sort_keys(keys);
 
   const size_t per_box = options_.points_per_box;
   const size_t boxes = (n + per_box - 1) / per_box;
@@ -218,9 +284,9 @@ VortexTreeCounts VortexTree::add_velocity(const PointSet& points, PointSet& u, u
   std::atomic<size_t> near_pairs{0}, far_terms{0};
   parallel_for(boxes, threads ? threads : default_thread_count(), [&](size_t b0, size_t b1) {
     PointSet bp, bu;
-    SegmentSet near;
-    std::vector<Expansion> far;
-    std::vector<int32_t> stack;
+    std::vector<std::pair<uint32_t, uint32_t>> near;  // runs of segments in sorted_, [first, last)
+    std::vector<int32_t> far, stack;
+    SegmentSet gathered;
     size_t chunk_near = 0, chunk_far = 0;
     for (size_t box = b0; box < b1; ++box) {
       const size_t first = box * per_box, count = std::min(per_box, n - first);
@@ -243,8 +309,10 @@ VortexTreeCounts VortexTree::add_velocity(const PointSet& points, PointSet& u, u
       near.clear();
       far.clear();
       stack.assign(1, 0);
+      size_t near_segments = 0;
       while (!stack.empty()) {
-        const Node& nd = nodes_[size_t(stack.back())];
+        const int32_t index = stack.back();
+        const Node& nd = nodes_[size_t(index)];
         stack.pop_back();
         const float dx = std::max({blo[0] - nd.x.cx, 0.0f, nd.x.cx - bhi[0]});
         const float dy = std::max({blo[1] - nd.x.cy, 0.0f, nd.x.cy - bhi[1]});
@@ -252,33 +320,46 @@ VortexTreeCounts VortexTree::add_velocity(const PointSet& points, PointSet& u, u
                                   std::max({-bhi[2] - nd.x.cz, 0.0f, nd.x.cz + blo[2]}));
         const float dist = std::sqrt(dx * dx + dy * dy + dz * dz);
         if (dist * theta > nd.radius && dist > nd.radius + clearance * nd.core) {
-          far.push_back(nd.x);
+          far.push_back(index);
         } else if (nd.left < 0) {
-          for (uint32_t k = nd.first; k < nd.first + nd.count; ++k) {
-            near.ax.push_back(sorted_.ax[k]);
-            near.ay.push_back(sorted_.ay[k]);
-            near.az.push_back(sorted_.az[k]);
-            near.bx.push_back(sorted_.bx[k]);
-            near.by.push_back(sorted_.by[k]);
-            near.bz.push_back(sorted_.bz[k]);
-            near.strength.push_back(sorted_.strength[k]);
-            near.core.push_back(sorted_.core[k]);
-          }
+          // Leaves come left to right: a run of neighbours is one sum.
+          if (!near.empty() && near.back().second == nd.first)
+            near.back().second += nd.count;
+          else
+            near.emplace_back(nd.first, nd.first + nd.count);
+          near_segments += nd.count;
         } else {
           stack.push_back(nd.right);
           stack.push_back(nd.left);
         }
       }
-      if (near.size() > 0) add_induced_velocity(near, true, bp, 0, count, bu);
-      add_far(far.data(), far.size(), bp.x.data(), bp.y.data(), bp.z.data(), count, bu.x.data(),
-              bu.y.data(), bu.z.data());
+      // The near segments gathered into one set, padded with segments of no
+      // strength to whole vectors of the kernel (each adds exactly zero).
+      if (near_segments > 0) {
+        const size_t padded = (near_segments + 15) / 16 * 16;
+        std::vector<float>* to[8] = {&gathered.ax, &gathered.ay, &gathered.az, &gathered.bx,
+                                     &gathered.by, &gathered.bz, &gathered.strength, &gathered.core};
+        const std::vector<float>* from[8] = {&sorted_.ax, &sorted_.ay, &sorted_.az, &sorted_.bx,
+                                             &sorted_.by, &sorted_.bz, &sorted_.strength, &sorted_.core};
+        for (int f = 0; f < 8; ++f) {
+          to[f]->resize(padded);
+          float* out = to[f]->data();
+          for (const auto& [s0, s1] : near) out = std::copy(from[f]->data() + s0, from[f]->data() + s1, out);
+          // A unit segment far below the ground, of zero strength.
+          const float pad = f == 2 || f == 5 ? -1e6f : f == 3 ? 1.0f : f == 6 ? 0.0f : f == 7 ? 1.0f : 0.0f;
+          std::fill(out, to[f]->data() + padded, pad);
+        }
+        add_induced_velocity(gathered, true, bp, 0, count, bu);
+      }
+      add_far(expansions_.data(), far.data(), far.size(), bp.x.data(), bp.y.data(), bp.z.data(), count,
+              bu.x.data(), bu.y.data(), bu.z.data());
       for (size_t k = 0; k < count; ++k) {
         const size_t i = size_t(keys[first + k] & 0xffffffffu);
         u.x[i] += bu.x[k];
         u.y[i] += bu.y[k];
         u.z[i] += bu.z[k];
       }
-      chunk_near += count * near.size();
+      chunk_near += count * near_segments;
       chunk_far += count * far.size();
     }
     near_pairs += chunk_near;

@@ -43,9 +43,13 @@ struct VortexTreeOptions {
   // the worst point is within 1% of the direct sum and tightening further
   // changes the RMS by < 0.002%: at 0.3 one point in 1,500 is still 5% off.
   double theta = 0.25;
-  size_t leaf_size = 16;         // segments per leaf at most
+  // Leaf and box sizes set the cost, not the accuracy (theta does): over
+  // leaves of 4-32 segments and boxes of 32-64 points the RMS error at
+  // 20,000 points around a hovering UH-60M stays within 0.005-0.009%;
+  // 8 and 64 were the fastest there.
+  size_t leaf_size = 8;          // segments per leaf at most
   double core_clearance = 5.0;   // core radii between a far node's segments and the points
-  size_t points_per_box = 32;    // points sharing one walk of the tree
+  size_t points_per_box = 64;    // points sharing one walk of the tree
 };
 
 // What an evaluation did, for tests and benchmarks.
@@ -87,11 +91,15 @@ class VortexTree {
     uint32_t first, count;  // its segments in sorted_
     int32_t left = -1, right = -1;  // children, -1 for a leaf
   };
+  struct Moments;  // a node's moments in double while building
   int32_t build_node(const SegmentSet& s, std::vector<uint32_t>& order, uint32_t first, uint32_t count);
+  int32_t build_node(const SegmentSet& s, std::vector<uint32_t>& order, uint32_t first, uint32_t count,
+                     std::vector<Moments>& moments);
 
   VortexTreeOptions options_;
   SegmentSet sorted_;  // in leaf order
   std::vector<Node> nodes_;
+  std::vector<VortexExpansion> expansions_;  // nodes_[k].x, packed for the point loop
 };
 
 }  // namespace brownout::physics

@@ -75,8 +75,9 @@ PointSet zeros(size_t n) {
 }
 
 struct Error {
-  double rms = 0;    // RMS error / RMS speed
-  double worst = 0;  // largest error / that point's speed
+  double rms = 0;      // RMS error / RMS speed
+  double worst = 0;    // largest error / that point's speed
+  double largest = 0;  // largest error, m/s
 };
 
 Error compare(const PointSet& tree, const PointSet& direct) {
@@ -88,17 +89,20 @@ Error compare(const PointSet& tree, const PointSet& direct) {
     e2 += (t - d).squaredNorm();
     u2 += d.squaredNorm();
     out.worst = std::max(out.worst, (t - d).norm() / d.norm());
+    out.largest = std::max(out.largest, (t - d).norm());
   }
   out.rms = std::sqrt(e2 / u2);
   return out;
 }
 
 // Tree against direct for one point set at one theta.
-Error tree_error(const SegmentSet& s, const PointSet& points, double theta, VortexTreeCounts* counts = nullptr) {
+Error tree_error(const SegmentSet& s, const PointSet& points, double theta, VortexTreeCounts* counts = nullptr,
+                 size_t points_per_box = VortexTreeOptions{}.points_per_box) {
   PointSet direct = zeros(points.size()), tree = zeros(points.size());
   add_induced_velocity(s, true, points, 0, points.size(), direct);
   VortexTreeOptions o;
   o.theta = theta;
+  o.points_per_box = points_per_box;
   VortexTree t;
   t.build(s, o);
   const VortexTreeCounts c = t.add_velocity(points, tree, 2);
@@ -125,42 +129,67 @@ TEST(VortexTree, MatchesTheDirectSumNearTheCoresAndFarAtTheDefaultTheta) {
     const PointSets p = sample_points(s, wake.aircraft().rotors[0].radius, 7);
     const PointSet* sets[3] = {&p.near_cores, &p.dust, &p.far};
     const char* names[3] = {"near cores", "dust region", "far"};
+    // The rotor's velocity scale, momentum theory's hover inflow v_h.
+    const double radius = wake.aircraft().rotors[0].radius;
+    const double v_h = std::sqrt(wake.thrust(0) / (2.0 * Atmosphere{}.density * M_PI * radius * radius));
     for (int k = 0; k < 3; ++k) {
       VortexTreeCounts n;
       const Error e = tree_error(s, *sets[k], theta, &n);
+      // Each point walking the tree alone: expansions as close as theta allows.
+      const Error alone = tree_error(s, *sets[k], theta, nullptr, 1);
       const double direct_pairs = double(sets[k]->size()) * double(s.size());
-      std::printf("%s at %.1f R, %zu segments, %s: RMS %.3f%%, worst %.2f%%; direct pairs %.0f%%, far terms %.1f/point\n",
-                  c.preset, c.hub_over_R, s.size(), names[k], 100 * e.rms, 100 * e.worst,
-                  100.0 * double(n.near_pairs) / direct_pairs, double(n.far_terms) / double(sets[k]->size()));
+      std::printf("%s at %.1f R, %zu segments, %s: RMS %.3f%%, worst %.2f%% (alone: %.3f%%, %.2f%%, largest %.1e v_h); "
+                  "direct pairs %.0f%%, far terms %.1f/point\n",
+                  c.preset, c.hub_over_R, s.size(), names[k], 100 * e.rms, 100 * e.worst, 100 * alone.rms,
+                  100 * alone.worst, alone.largest / v_h, 100.0 * double(n.near_pairs) / direct_pairs,
+                  double(n.far_terms) / double(sets[k]->size()));
       EXPECT_LT(e.rms, 0.01) << c.preset << " " << names[k];
       EXPECT_LT(e.worst, 0.05) << c.preset << " " << names[k];
+      if (k < 2) {
+        // Where the dust is, the same holds point by point.
+        EXPECT_LT(alone.rms, 0.01) << c.preset << " " << names[k];
+        EXPECT_LT(alone.worst, 0.05) << c.preset << " " << names[k];
+      } else {
+        // Far away the wake's field nearly cancels (hundredths of v_h): an
+        // error relative to it says little; held to 0.1% of v_h.
+        EXPECT_LT(alone.largest, 1e-3 * v_h) << c.preset << " " << names[k];
+      }
     }
   }
 }
 
 // The tree's only error is its expansions: it falls as theta tightens, and
-// with theta = 0 (every node opened) the tree is the direct sum.
+// with theta = 0 (every node opened) the tree is the direct sum. Each point
+// walks the tree on its own here (boxes of one), so expansions are used as
+// close to it as theta allows: the hardest case, which the default boxes
+// (sharing a walk, so opening nodes for the nearest point) only improve on.
 TEST(VortexTree, ErrorFallsAsThetaTightens) {
   const Case& c = kCases[0];
   const FreeWake wake = hover_wake(c.preset, c.mass, c.hub_over_R, c.seconds);
   const SegmentSet& s = wake.segments();
   const PointSets p = sample_points(s, wake.aircraft().rotors[0].radius, 11);
-  PointSet all = p.near_cores;
-  for (const PointSet* q : {&p.dust, &p.far})
-    for (size_t k = 0; k < q->size(); ++k) push(all, {q->x[k], q->y[k], q->z[k]});
-  double previous = INFINITY;
-  std::printf("theta  RMS error  worst   far terms/point\n");
+  // Where the dust is: near the cores and in the lifting region.
+  PointSet dust = p.near_cores;
+  for (size_t k = 0; k < p.dust.size(); ++k) push(dust, {p.dust.x[k], p.dust.y[k], p.dust.z[k]});
+  double previous[2] = {INFINITY, INFINITY}, first_far = 0;
+  std::printf("theta  near cores and dust: RMS, worst   far (4-10 R): RMS, worst   far terms/point\n");
   for (double theta : {0.8, 0.6, 0.45, 0.35, 0.3, 0.25, 0.18}) {
     VortexTreeCounts n;
-    const Error e = tree_error(s, all, theta, &n);
-    std::printf("%.2f   %.4f%%   %.3f%%  %.1f\n", theta, 100 * e.rms, 100 * e.worst,
-                double(n.far_terms) / double(all.size()));
-    EXPECT_LT(e.rms, previous) << theta;
-    previous = e.rms;
+    const Error e = tree_error(s, dust, theta, &n, 1);
+    const Error f = tree_error(s, p.far, theta, nullptr, 1);
+    std::printf("%.2f   %.4f%%, %.3f%%                %.4f%%, %.3f%%          %.1f\n", theta, 100 * e.rms, 100 * e.worst,
+                100 * f.rms, 100 * f.worst, double(n.far_terms) / double(dust.size()));
+    EXPECT_LT(e.rms, previous[0]) << theta;
+    // Far away loose thetas all take the whole wake as one expansion.
+    EXPECT_LE(f.rms, previous[1]) << theta;
+    if (theta == 0.8) first_far = f.rms;
+    previous[0] = e.rms;
+    previous[1] = f.rms;
   }
-  EXPECT_LT(previous, 0.002);
+  EXPECT_LT(previous[0], 2e-5);
+  EXPECT_LT(previous[1], 0.1 * first_far);
   VortexTreeCounts n;
-  const Error exact = tree_error(s, all, 0.0, &n);
+  const Error exact = tree_error(s, dust, 0.0, &n, 1);
   EXPECT_EQ(n.far_terms, 0u);
   EXPECT_LT(exact.rms, 1e-6);
 }

@@ -3,8 +3,9 @@
 // dust through the API at 60 Hz and prints, every simulated second, the
 // cluster count and how many clusters per second of wall time it handed out;
 // at the end, the wall time of a step (update and clusters) at its median
-// and 99th percentile, over all steps and over those at the cluster budget
-// (a host at 60 Hz has 16.7 ms a frame for everything).
+// and 99th percentile, over all steps and over those with the cloud at its
+// fullest (at least 90% of the peak cluster count; a host at 60 Hz has
+// 16.7 ms a frame for everything).
 //
 // usage: host_example [ASSETS_DIR]
 #include <algorithm>
@@ -31,7 +32,8 @@ int main(int argc, char** argv) {
   const physics::Trajectory path({{0, {0, -150, 40}}, {12, {0, -40, 15}}, {24, {0, 0, 0}}, {30, {0, 0, 0}}});
   const auto start = std::chrono::steady_clock::now();
   double handed_out = 0;
-  std::vector<double> step_ms, full_ms;  // every step; steps at the cluster budget
+  std::vector<double> step_ms;  // every step
+  std::vector<size_t> counts;   // clusters after it
   for (int frame = 1; frame <= 30 * 60; ++frame) {
     const physics::AircraftState state = path.state_at(frame / 60.0);
     const auto step_start = std::chrono::steady_clock::now();
@@ -41,7 +43,7 @@ int main(int argc, char** argv) {
     const std::vector<physics::ClusterView> clusters = sim.clusters();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - step_start).count();
     step_ms.push_back(ms);
-    if (clusters.size() + 10 >= options.cluster_budget) full_ms.push_back(ms);
+    counts.push_back(clusters.size());
     handed_out += clusters.size();
     if (frame % 60 == 0) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -55,9 +57,13 @@ int main(int argc, char** argv) {
     std::sort(v.begin(), v.end());
     return v[std::min(v.size() - 1, size_t(p / 100.0 * double(v.size())))];
   };
+  const size_t peak = *std::max_element(counts.begin(), counts.end());
+  std::vector<double> full_ms;
+  for (size_t k = 0; k < counts.size(); ++k)
+    if (10 * counts[k] >= 9 * peak) full_ms.push_back(step_ms[k]);
   std::printf("step time (update + clusters): all %zu steps p50 %.2f ms p99 %.2f ms; "
-              "%zu steps at the %zu-cluster budget p50 %.2f ms p99 %.2f ms\n",
-              step_ms.size(), percentile(step_ms, 50), percentile(step_ms, 99), full_ms.size(),
-              options.cluster_budget, percentile(full_ms, 50), percentile(full_ms, 99));
+              "%zu steps with %zu-%zu clusters (budget %zu) p50 %.2f ms p99 %.2f ms\n",
+              step_ms.size(), percentile(step_ms, 50), percentile(step_ms, 99), full_ms.size(), (9 * peak + 9) / 10,
+              peak, options.cluster_budget, percentile(full_ms, 50), percentile(full_ms, 99));
   return 0;
 }

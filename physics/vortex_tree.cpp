@@ -271,7 +271,9 @@ VortexTreeCounts VortexTree::add_velocity(const PointSet& points, PointSet& u, u
   for (size_t k = 0; k < n; ++k) {
     uint32_t code = 0;
     for (int a = 0; a < 3; ++a) {
-      const float q = std::clamp(((*coords[a])[k] - lo[a]) / extent * 1023.0f, 0.0f, 1023.0f);
+      // (A point that is not finite sorts first rather than overflow the cast.)
+      const float f = ((*coords[a])[k] - lo[a]) / extent * 1023.0f;
+      const float q = f > 0.0f ? std::min(f, 1023.0f) : 0.0f;
       code |= spread_bits(uint32_t(q)) << a;
     }
     keys[k] = (uint64_t(code) << 32) | k;

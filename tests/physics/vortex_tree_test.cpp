@@ -217,5 +217,42 @@ TEST(VortexTree, SameBitsForAnyThreadCountAndNoNormalFlowOnTheGround) {
   EXPECT_GT(tangential, 1.0);  // the outwash is there, only its normal part is not
 }
 
+// Inputs that stress the build and the boxes: one segment; many segments
+// with the same midpoint (the median split's ties); points all in one place
+// and points on segment ends. The tree still gives the direct sum.
+TEST(VortexTree, DegenerateInputsGiveTheDirectSum) {
+  auto check = [](const SegmentSet& s, const PointSet& points, const char* what) {
+    PointSet direct = zeros(points.size()), tree = zeros(points.size());
+    add_induced_velocity(s, true, points, 0, points.size(), direct);
+    VortexTree t;
+    t.build(s, VortexTreeOptions{});
+    t.add_velocity(points, tree, 2);
+    for (size_t k = 0; k < points.size(); ++k) {
+      const Eigen::Vector3d d(direct.x[k], direct.y[k], direct.z[k]), e(tree.x[k], tree.y[k], tree.z[k]);
+      ASSERT_TRUE(e.allFinite()) << what << " point " << k;
+      EXPECT_LE((e - d).norm(), 1e-3 * d.norm() + 1e-6) << what << " point " << k;
+    }
+  };
+  SegmentSet one;
+  one.add({0, 0, 2}, {1, 0, 2}, 10.0, 0.1);
+  PointSet on_ends;
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(1, 0, 2), Eigen::Vector3d(0.5, 0, 2),
+                                   Eigen::Vector3d(0.5, 3, 0), Eigen::Vector3d(50, 50, 50)})
+    push(on_ends, p);
+  check(one, on_ends, "one segment");
+  SegmentSet crossing;  // 200 segments through one midpoint, in every direction
+  for (int i = 0; i < 200; ++i) {
+    const double a = 0.1 * i, b = 0.37 * i;
+    const Eigen::Vector3d dir(std::cos(a) * std::sin(b), std::sin(a) * std::sin(b), std::cos(b));
+    crossing.add(Eigen::Vector3d(0, 0, 5) - dir, Eigen::Vector3d(0, 0, 5) + dir, 1.0 + 0.01 * i, 0.05);
+  }
+  PointSet same_place, around;
+  for (int i = 0; i < 300; ++i) push(same_place, {3, 4, 1});
+  for (int i = 0; i < 300; ++i) push(around, {20 * std::cos(0.1 * i), 20 * std::sin(0.1 * i), 0.05 * i});
+  check(crossing, same_place, "points in one place");
+  check(crossing, around, "around a knot of segments");
+  check(crossing, on_ends, "points on ends");
+}
+
 }  // namespace
 }  // namespace brownout::physics

@@ -11,7 +11,7 @@ physics::SimulationOptions simulation_options(const Scene& scene) {
   physics::SimulationOptions o = scene.dust->options;
   o.air = f.air;
   o.wind = f.wind;
-  if (f.wake_given) o.wake = f.wake;
+  o.wake = f.wake;
   o.external = f.external.get();
   return o;
 }

@@ -157,7 +157,6 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
     const long threads = wk.integer("threads", 0);
     if (threads < 0 || threads > 256) wk.fail("threads", "must be 0 (all cores) to 256");
     flow.wake.threads = unsigned(threads);
-    flow.wake_given = true;
     wk.finish();
   }
   if (root.has("external_flow")) {

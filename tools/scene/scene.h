@@ -47,7 +47,6 @@ struct FlowScene {
   physics::WakeOptions wake;
   std::shared_ptr<physics::GriddedFlow> external;  // external_flow.table, if any
   std::optional<physics::Trajectory> trajectory;   // none: hover at `state`
-  bool wake_given = false;              // the scene set wake keys (else each use picks its default)
   // The terrain mesh as the physics sees it (HAT by ray cast); none: flat
   // ground at ground_height.
   std::shared_ptr<const physics::TerrainRaycast> terrain;
@@ -72,7 +71,10 @@ struct DustScene {
   // Which cover lies where: one everywhere or in a region, or per terrain
   // material or mask colour.
   physics::GroundCoverMap covers;
-  physics::SimulationOptions options;      // wake/wind/external filled from the FlowScene when run
+  // The dust's options; the air, wind, wake and external flow in them are
+  // the FlowScene's, which simulation_options (tools/job/flight_job.h)
+  // puts in when the flight runs: each is read once, into one place.
+  physics::SimulationOptions options;
   Eigen::Vector3d landing_point = Eigen::Vector3d::Zero();  // for the visibility metrics, m
 };
 

@@ -17,7 +17,6 @@ std::string run_sweep_case(const SweepSpec& sweep, size_t index) {
     Scene scene = case_scene(sweep, index);
     // One thread a case (results do not depend on the thread count).
     scene.flow->wake.threads = 1;
-    scene.dust->options.wake.threads = 1;
     std::optional<std::chrono::steady_clock::time_point> deadline;
     if (sweep.case_time_limit_s)
       deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(

@@ -83,19 +83,23 @@ Eigen::Vector3d WallJet::velocity(const Eigen::Vector3d& p) const {
   if (momentum <= 0) return Eigen::Vector3d::Zero();
   const Eigen::Vector2d d = p.head<2>() - origin;
   const double z = std::max(p.z(), 0.0);
-  const double r = std::max(d.norm(), 0.25 * handoff_radius);
-  const Eigen::Vector2d er = d.norm() > 1e-9 ? Eigen::Vector2d(d / d.norm()) : Eigen::Vector2d::Zero();
+  const double rho = d.norm();
+  const double r = std::max(rho, 0.25 * handoff_radius);
+  const Eigen::Vector2d er = rho > 1e-9 ? Eigen::Vector2d(d / rho) : Eigen::Vector2d::Zero();
   const double h = half_height(r);
-  const double u = peak_speed(r) * wall_jet_profile(z / h);
-  // Continuity in cylindrical coordinates: w(z) = -(1/r) d/dr int_0^z r u dz'
-  // = -(1/r) d/dr [r U_m z_1/2 F(z / z_1/2)], central difference in r.
-  auto flux = [&](double rr) {
-    const double hh = half_height(rr);
-    return rr * peak_speed(rr) * hh * wall_jet_profile_integral(z / hh);
-  };
-  const double dr = 1e-3 * r;
-  const double w = -(flux(r + dr) - flux(r - dr)) / (2.0 * dr) / r;
-  return Eigen::Vector3d(u * er.x(), u * er.y(), w);
+  const double um = peak_speed(r);
+  const double eta = z / h;
+  const double u = um * wall_jet_profile(eta);
+  // Continuity in cylindrical coordinates: w(z) = -(1/r) d/dr [r U_m z_1/2 F(eta)],
+  // F(eta) = int_0^eta f, eta = z / z_1/2, differentiated in closed form.
+  // With h' = d z_1/2 / dr and, from U_m^2 = m / (r z_1/2 I2),
+  // U_m'/U_m = (m'/m - 1/r - h'/h) / 2, where m'/m = -k h'/h past the
+  // hand-off (the wall friction) and 0 inside it:
+  //   d/dr [r U_m h F] = U_m h F (1/2 + r (h'/h) (1 - k) / 2) - r U_m f(eta) eta h'.
+  const double dh = thickness + kWallJetSpreadRate * (r - handoff_radius) > 0.5 * thickness ? kWallJetSpreadRate : 0.0;
+  const double k = r > handoff_radius ? friction_exponent : 0.0;
+  const double dflux = um * h * wall_jet_profile_integral(eta) * (0.5 + 0.5 * r * dh / h * (1.0 - k)) - r * u * eta * dh;
+  return Eigen::Vector3d(u * er.x(), u * er.y(), -dflux / r);
 }
 
 WallJet make_wall_jet(double thrust, double disk_area, double rho, double nu,

@@ -58,8 +58,9 @@ TEST(WallJet, IsDivergenceFree) {
   const WallJet jet = make_wall_jet(1e5, 210.0, kRho, kNu, {3, -2}, 12.0, 1.0);
   // div u = (1/r) d(r u_r)/dr + dw/dz, by central differences at points in
   // and above the jet (1 cm steps: the profile integral is tabulated on a
-  // 1e-3 grid in eta, finer steps see its cells), to 1% of u_r / r.
-  for (double r : {14.0, 20.0, 35.0})
+  // 1e-3 grid in eta, finer steps see its cells), to 1% of u_r / r: inside
+  // the hand-off radius (12 m, no wall friction yet) and past it.
+  for (double r : {5.0, 9.0, 14.0, 20.0, 35.0})
     for (double z : {0.3, 1.0, 2.5}) {
       const double h = 1e-2;
       auto ur = [&](double rr, double zz) { return jet.velocity({3 + rr, -2, zz}).x(); };

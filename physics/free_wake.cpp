@@ -9,31 +9,51 @@
 
 namespace brownout::physics {
 
-FreeWake::FreeWake(AircraftSpec aircraft, double mass_kg, Atmosphere air, WakeOptions options,
-                   Wind wind, const ExternalFlow* external)
-    : aircraft_(std::move(aircraft)),
-      mass_kg_(mass_kg),
-      air_(air),
-      options_(options),
-      wind_(wind),
-      external_(external) {
-  if (options_.threads == 0) options_.threads = default_thread_count();
+WakeModel build_wake_model(AircraftSpec aircraft, double mass_kg, Atmosphere air, WakeOptions options, Wind wind,
+                           const ExternalFlow* external) {
+  WakeModel m;
+  m.aircraft = std::move(aircraft);
+  m.mass_kg = mass_kg;
+  m.air = air;
+  m.options = options;
+  if (m.options.threads == 0) m.options.threads = default_thread_count();
+  m.wind = wind;
+  m.external = external;
   // One time step releases one marker per blade: delta-psi of the fastest rotor.
   double omega_max = 0;
-  for (const RotorSpec& r : aircraft_.rotors) omega_max = std::max(omega_max, r.omega());
-  dt_ = options_.dpsi_rad / omega_max;
-  rotors_.resize(aircraft_.rotors.size());
-  for (size_t i = 0; i < rotors_.size(); ++i) {
-    const RotorSpec& r = aircraft_.rotors[i];
-    rotors_[i].markers.assign(r.blades, {});
-    rotors_[i].ages.assign(r.blades, {});
-    rotors_[i].retained.assign(r.blades, {});
-    rotors_[i].core0 = options_.core_radius_chords * r.chord;
+  for (const RotorSpec& r : m.aircraft.rotors) omega_max = std::max(omega_max, r.omega());
+  m.dt = m.options.dpsi_rad / omega_max;
+  return m;
+}
+
+FreeWake::FreeWake(AircraftSpec aircraft, double mass_kg, Atmosphere air, WakeOptions options,
+                   Wind wind, const ExternalFlow* external)
+    : model_(build_wake_model(std::move(aircraft), mass_kg, air, options, wind, external)) {
+  wake_.rotors.resize(model_.aircraft.rotors.size());
+  for (size_t i = 0; i < wake_.rotors.size(); ++i) {
+    const RotorSpec& r = model_.aircraft.rotors[i];
+    wake_.rotors[i].markers.assign(r.blades, {});
+    wake_.rotors[i].ages.assign(r.blades, {});
+    wake_.rotors[i].retained.assign(r.blades, {});
+    wake_.rotors[i].core0 = model_.options.core_radius_chords * r.chord;
   }
 }
 
+void FreeWake::restore(WakeState state) {
+  bool fits = state.rotors.size() == model_.aircraft.rotors.size();
+  for (size_t i = 0; fits && i < state.rotors.size(); ++i) {
+    const size_t blades = size_t(model_.aircraft.rotors[i].blades);
+    const RotorWakeState& r = state.rotors[i];
+    fits = r.markers.size() == blades && r.ages.size() == blades && r.retained.size() == blades;
+    for (size_t b = 0; fits && b < blades; ++b)
+      fits = r.ages[b].size() == r.markers[b].size() && r.retained[b].size() == r.markers[b].size();
+  }
+  if (!fits) throw std::invalid_argument("restore: the wake state is not of this aircraft's rotors and blades");
+  wake_ = std::move(state);
+}
+
 Eigen::Vector3d FreeWake::hub(size_t i) const {
-  return state_.position + state_.world_from_body() * aircraft_.rotors[i].hub_body;
+  return wake_.pose.position + wake_.pose.world_from_body() * model_.aircraft.rotors[i].hub_body;
 }
 
 namespace {
@@ -65,17 +85,17 @@ double smoothstep(double x) {
 constexpr double kRetainedCut = 0.01;
 
 double FreeWake::handoff_weight(size_t i, double rho) const {
-  const double R = aircraft_.rotors[i].radius;
-  const double inner = (options_.handoff_radius - 0.5 * options_.handoff_width) * R;
-  return smoothstep((rho - inner) / (options_.handoff_width * R));
+  const double R = model_.aircraft.rotors[i].radius;
+  const double inner = (model_.options.handoff_radius - 0.5 * model_.options.handoff_width) * R;
+  return smoothstep((rho - inner) / (model_.options.handoff_width * R));
 }
 
 Eigen::Vector3d FreeWake::shaft_axis(size_t i) const {
-  return state_.world_from_body() * shaft_axis_body(aircraft_.rotors[i]);
+  return wake_.pose.world_from_body() * shaft_axis_body(model_.aircraft.rotors[i]);
 }
 
 Eigen::Vector3d FreeWake::tip(size_t i, int blade, const AircraftState& s, double t) const {
-  const RotorSpec& r = aircraft_.rotors[i];
+  const RotorSpec& r = model_.aircraft.rotors[i];
   const Eigen::Matrix3d w = s.world_from_body();
   const Eigen::Vector3d axis = w * shaft_axis_body(r);
   // Azimuth zero along the body's forward axis projected on the disk;
@@ -88,23 +108,23 @@ Eigen::Vector3d FreeWake::tip(size_t i, int blade, const AircraftState& s, doubl
 }
 
 void FreeWake::set_thrust(const AircraftState& s) {
-  const std::vector<double> thrusts = rotor_thrusts(aircraft_, mass_kg_, s.acceleration.z());
-  for (size_t i = 0; i < rotors_.size(); ++i) {
-    RotorWake& w = rotors_[i];
+  const std::vector<double> thrusts = rotor_thrusts(model_.aircraft, model_.mass_kg, s.acceleration.z());
+  for (size_t i = 0; i < wake_.rotors.size(); ++i) {
+    RotorWakeState& w = wake_.rotors[i];
     w.thrust = thrusts[i];
-    w.gamma = bound_circulation(aircraft_.rotors[i], w.thrust, air_);
-    w.delta = options_.delta > 0 ? options_.delta
-                                 : 1.0 + kSquireA1 * w.gamma / air_.kinematic_viscosity();
+    w.gamma = bound_circulation(model_.aircraft.rotors[i], w.thrust, model_.air);
+    w.delta = model_.options.delta > 0 ? model_.options.delta
+                                 : 1.0 + kSquireA1 * w.gamma / model_.air.kinematic_viscosity();
   }
 }
 
 void FreeWake::set_wake_age(const AircraftState& s) {
-  for (size_t i = 0; i < rotors_.size(); ++i) {
-    RotorWake& w = rotors_[i];
-    const RotorSpec& r = aircraft_.rotors[i];
+  for (size_t i = 0; i < wake_.rotors.size(); ++i) {
+    RotorWakeState& w = wake_.rotors[i];
+    const RotorSpec& r = model_.aircraft.rotors[i];
     const double revolution = 2.0 * std::numbers::pi / r.omega();
-    double revolutions = options_.age_revolutions;
-    if (options_.wall_jet) {
+    double revolutions = model_.options.age_revolutions;
+    if (model_.options.wall_jet) {
       // Long enough for the wake to reach the ground and hand off: the tip
       // vortices ride the slipstream's edge, between its 2 v_i inside and
       // still air outside, and descend at about v_i (momentum theory); then
@@ -112,8 +132,8 @@ void FreeWake::set_wake_age(const AircraftState& s) {
       // revolutions (a margin the convergence test checks at z/R = 1 and 2).
       // Capped at 40 revolutions (out of ground effect the taper ends the
       // wake).
-      const double height = (s.position + s.world_from_body() * r.hub_body).z() - ground_z_;
-      const double descent = momentum_inflow(r, w.thrust, air_);
+      const double height = (s.position + s.world_from_body() * r.hub_body).z() - wake_.ground_z;
+      const double descent = momentum_inflow(r, w.thrust, model_.air);
       if (descent > 0)
         revolutions = std::max(revolutions, std::min(40.0, height / descent / revolution + 4.0));
     }
@@ -122,26 +142,26 @@ void FreeWake::set_wake_age(const AircraftState& s) {
 }
 
 void FreeWake::reset(const AircraftState& state, double height_above_terrain, double t) {
-  state_ = state;
-  time_ = t;
-  ground_z_ = state.position.z() - height_above_terrain;
+  wake_.pose = state;
+  wake_.time = t;
+  wake_.ground_z = state.position.z() - height_above_terrain;
   set_thrust(state);
   set_wake_age(state);
-  for (size_t i = 0; i < rotors_.size(); ++i)
-    for (int b = 0; b < aircraft_.rotors[i].blades; ++b) {
-      rotors_[i].markers[b] = {tip(i, b, state, t)};
-      rotors_[i].ages[b] = {0.0};
-      rotors_[i].retained[b] = {1.0};
+  for (size_t i = 0; i < wake_.rotors.size(); ++i)
+    for (int b = 0; b < model_.aircraft.rotors[i].blades; ++b) {
+      wake_.rotors[i].markers[b] = {tip(i, b, state, t)};
+      wake_.rotors[i].ages[b] = {0.0};
+      wake_.rotors[i].retained[b] = {1.0};
     }
-  for (RotorWake& w : rotors_) w.jet_strength = 0.0;
-  update_wall_jets(state_);
-  build_segments(state_, time_);
-  tree_.build(segments_, options_.tree);  // for queries between steps (the markers sum directly)
-  tree_current_ = true;
-  for (size_t i = 0; i < rotors_.size(); ++i)
-    if (hub(i).z() <= ground_z_) {
+  for (RotorWakeState& w : wake_.rotors) w.jet_strength = 0.0;
+  update_wall_jets(wake_.pose);
+  build_segments(wake_.pose, wake_.time);
+  wake_.tree.build(wake_.segments, model_.options.tree);  // for queries between steps (the markers sum directly)
+  wake_.tree_current = true;
+  for (size_t i = 0; i < wake_.rotors.size(); ++i)
+    if (hub(i).z() <= wake_.ground_z) {
       std::ostringstream m;
-      m << "rotor " << aircraft_.rotors[i].name << " hub is " << ground_z_ - hub(i).z()
+      m << "rotor " << model_.aircraft.rotors[i].name << " hub is " << wake_.ground_z - hub(i).z()
         << " m below the ground";
       throw std::invalid_argument(m.str());
     }
@@ -149,18 +169,18 @@ void FreeWake::reset(const AircraftState& state, double height_above_terrain, do
 
 size_t FreeWake::marker_count() const {
   size_t n = 0;
-  for (const RotorWake& w : rotors_)
+  for (const RotorWakeState& w : wake_.rotors)
     for (const auto& f : w.markers) n += f.size();
   return n;
 }
 
 void FreeWake::build_segments(const AircraftState& s, double t) {
-  segments_.clear();
-  const Eigen::Vector3d ground(0, 0, ground_z_);
-  const double nu = air_.kinematic_viscosity();
-  for (size_t i = 0; i < rotors_.size(); ++i) {
-    const RotorWake& w = rotors_[i];
-    const int dir = aircraft_.rotors[i].direction;
+  wake_.segments.clear();
+  const Eigen::Vector3d ground(0, 0, wake_.ground_z);
+  const double nu = model_.air.kinematic_viscosity();
+  for (size_t i = 0; i < wake_.rotors.size(); ++i) {
+    const RotorWakeState& w = wake_.rotors[i];
+    const int dir = model_.aircraft.rotors[i].direction;
     // Newest to oldest runs clockwise for a counter-clockwise rotor: with
     // +Gamma that induces downwash inside the wake; a clockwise rotor is
     // its mirror image, with -Gamma.
@@ -168,24 +188,24 @@ void FreeWake::build_segments(const AircraftState& s, double t) {
     // The oldest part of the wake fades its circulation out: the
     // controlled far-wake end that keeps a truncated wake from rolling up
     // on its own free end.
-    const double taper_start = (1.0 - options_.taper_fraction) * w.max_age;
+    const double taper_start = (1.0 - model_.options.taper_fraction) * w.max_age;
     // The vortex line of each blade: up the shaft (the root vortex, one
     // line for all blades, down to the ground at most), out along the blade
     // (the bound vortex, lifting line), then off the tip into the wake. The
     // bound vortex's downwash behind the blade is what first pushes a young
     // tip vortex down.
-    const RotorSpec& spec = aircraft_.rotors[i];
+    const RotorSpec& spec = model_.aircraft.rotors[i];
     const Eigen::Matrix3d wb = s.world_from_body();
     const Eigen::Vector3d hub = s.position + wb * spec.hub_body;
     const Eigen::Vector3d axis = wb * shaft_axis_body(spec);
     const double root_length =
-        std::min(20.0 * spec.radius, (hub.z() - ground_z_) / std::max(axis.z(), 0.05));
-    segments_.add(hub - root_length * axis - ground, hub - ground, gamma * spec.blades, w.core0);
-    for (int b = 0; b < aircraft_.rotors[i].blades; ++b) {
+        std::min(20.0 * spec.radius, (hub.z() - wake_.ground_z) / std::max(axis.z(), 0.05));
+    wake_.segments.add(hub - root_length * axis - ground, hub - ground, gamma * spec.blades, w.core0);
+    for (int b = 0; b < model_.aircraft.rotors[i].blades; ++b) {
       const auto& m = w.markers[b];
       const auto& age = w.ages[b];
       const auto& retained = w.retained[b];
-      segments_.add(hub - ground, tip(i, b, s, t) - ground, gamma, w.core0);
+      wake_.segments.add(hub - ground, tip(i, b, s, t) - ground, gamma, w.core0);
       // The segment from the blade tip (now) to the newest marker, then
       // marker to marker.
       Eigen::Vector3d prev = tip(i, b, s, t);
@@ -200,7 +220,7 @@ void FreeWake::build_segments(const AircraftState& s, double t) {
         fade *= 0.5 * (prev_retained + retained[k]);
         if ((m[k] - prev).squaredNorm() > 1e-12 && fade > 0.0) {
           const double rc = std::sqrt(w.core0 * w.core0 + 4.0 * kLambOseenAlpha * w.delta * nu * seg_age);
-          segments_.add(prev - ground, m[k] - ground, gamma * fade, rc);
+          wake_.segments.add(prev - ground, m[k] - ground, gamma * fade, rc);
         }
         prev = m[k];
         prev_age = age[k];
@@ -219,14 +239,14 @@ void FreeWake::induced_velocity(std::span<const Eigen::Vector3d> p, std::span<Ei
   for (size_t k = 0; k < n; ++k) {
     points.x[k] = float(p[k].x());
     points.y[k] = float(p[k].y());
-    points.z[k] = float(p[k].z() - ground_z_);  // ground-relative: images mirror exactly
+    points.z[k] = float(p[k].z() - wake_.ground_z);  // ground-relative: images mirror exactly
   }
-  if (direct || !tree_current_)
-    parallel_for(n, options_.threads ? options_.threads : default_thread_count(), [&](size_t begin, size_t end) {
-      add_induced_velocity(segments_, true, points, begin, end, result);
+  if (direct || !wake_.tree_current)
+    parallel_for(n, model_.options.threads, [&](size_t begin, size_t end) {
+      add_induced_velocity(wake_.segments, true, points, begin, end, result);
     });
   else
-    tree_.add_velocity(points, result, options_.threads);
+    wake_.tree.add_velocity(points, result, model_.options.threads);
   for (size_t k = 0; k < n; ++k) out[k] = Eigen::Vector3d(result.x[k], result.y[k], result.z[k]);
 }
 
@@ -241,14 +261,14 @@ void FreeWake::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vec
   // as the wall jet's inner layer (the 1/7 power of Verhoff's profile) up
   // to its peak, eta = 0.17 of the hand-off thickness.
   double wall_layer = 0;
-  if (options_.wall_jet)
-    for (const RotorWake& w : rotors_)
+  if (model_.options.wall_jet)
+    for (const RotorWakeState& w : wake_.rotors)
       wall_layer = std::max(wall_layer, wall_jet_peak_eta() * w.jet.thickness);
   // Each point on its own (the wall jet's profile costs as much as the
   // tree's sum), so the points are shared among the threads.
-  parallel_for(p.size(), options_.threads ? options_.threads : default_thread_count(), [&](size_t begin, size_t end) {
+  parallel_for(p.size(), model_.options.threads, [&](size_t begin, size_t end) {
     for (size_t k = begin; k < end; ++k) {
-      const double z = p[k].z() - ground_z_;
+      const double z = p[k].z() - wake_.ground_z;
       if (z < wall_layer) {
         const double f = std::pow(std::max(z, 0.0) / wall_layer, 1.0 / 7.0);
         out[k].x() *= f;
@@ -256,15 +276,15 @@ void FreeWake::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vec
       }
       // The far wake: past the hand-off the flow near the ground is each
       // rotor's wall jet, blended with the free wake across the hand-off.
-      if (options_.wall_jet) {
+      if (model_.options.wall_jet) {
         const Eigen::Vector3d g(p[k].x(), p[k].y(), z);
         Eigen::Vector3d jets = Eigen::Vector3d::Zero();
         double free_share = 1.0;
-        for (size_t i = 0; i < rotors_.size(); ++i) {
-          const WallJet& jet = rotors_[i].jet;
+        for (size_t i = 0; i < wake_.rotors.size(); ++i) {
+          const WallJet& jet = wake_.rotors[i].jet;
           if (jet.momentum <= 0) continue;
           const double weight = handoff_weight(i, (g.head<2>() - jet.origin).norm()) *
-                                handoff_height_weight(z, aircraft_.rotors[i].radius, options_);
+                                handoff_height_weight(z, model_.aircraft.rotors[i].radius, model_.options);
           if (weight <= 0) continue;
           jets += weight * jet.velocity(g);
           free_share = std::min(free_share, 1.0 - weight);
@@ -272,12 +292,12 @@ void FreeWake::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vec
         out[k] = free_share * out[k] + jets;
       }
       // Wind: the forcing term of marker convection.
-      out[k] += wind_.velocity(z);
+      out[k] += model_.wind.velocity(z);
     }
   });
   // External sources, in one thread (the flow is the caller's).
-  if (external_)
-    for (size_t k = 0; k < p.size(); ++k) out[k] += external_->velocity(p[k], time_);
+  if (model_.external)
+    for (size_t k = 0; k < p.size(); ++k) out[k] += model_.external->velocity(p[k], wake_.time);
 }
 
 Eigen::Vector3d FreeWake::velocity(const Eigen::Vector3d& point) const {
@@ -289,7 +309,7 @@ Eigen::Vector3d FreeWake::velocity(const Eigen::Vector3d& point) const {
 std::vector<Eigen::Vector3d> FreeWake::flat_markers() const {
   std::vector<Eigen::Vector3d> all;
   all.reserve(marker_count());
-  for (const RotorWake& w : rotors_)
+  for (const RotorWakeState& w : wake_.rotors)
     for (const auto& f : w.markers) all.insert(all.end(), f.begin(), f.end());
   return all;
 }
@@ -304,18 +324,18 @@ void FreeWake::marker_velocities(std::vector<Eigen::Vector3d>& out) const {
   // The tree code).
   induced_velocity(markers, out, true);
   size_t k = 0;
-  for (size_t i = 0; i < rotors_.size(); ++i) {
-    const WallJet& jet = rotors_[i].jet;
-    for (size_t b = 0; b < rotors_[i].markers.size(); ++b)
-      for (size_t j = 0; j < rotors_[i].markers[b].size(); ++j, ++k) {
+  for (size_t i = 0; i < wake_.rotors.size(); ++i) {
+    const WallJet& jet = wake_.rotors[i].jet;
+    for (size_t b = 0; b < wake_.rotors[i].markers.size(); ++b)
+      for (size_t j = 0; j < wake_.rotors[i].markers[b].size(); ++j, ++k) {
         const Eigen::Vector3d& p = markers[k];
-        const double z = p.z() - ground_z_;
+        const double z = p.z() - wake_.ground_z;
         // A vortex is carried by the jet in the share of its circulation it
         // has handed over.
-        const double weight = 1.0 - rotors_[i].retained[b][j];
+        const double weight = 1.0 - wake_.rotors[i].retained[b][j];
         if (weight > 0 && jet.momentum > 0) out[k] += weight * jet.velocity(Eigen::Vector3d(p.x(), p.y(), z));
-        out[k] += wind_.velocity(z);
-        if (external_) out[k] += external_->velocity(p, time_);
+        out[k] += model_.wind.velocity(z);
+        if (model_.external) out[k] += model_.external->velocity(p, wake_.time);
       }
   }
 }
@@ -326,61 +346,61 @@ void FreeWake::step(const AircraftState& next, double height_above_terrain, bool
   // The segments of x_n were built at the end of the last step (or reset).
   std::vector<Eigen::Vector3d> u0, u1;
   marker_velocities(u0);
-  std::vector<std::vector<std::vector<Eigen::Vector3d>>> start(rotors_.size());
+  std::vector<std::vector<std::vector<Eigen::Vector3d>>> start(wake_.rotors.size());
   size_t k = 0;
-  for (size_t i = 0; i < rotors_.size(); ++i) {
-    start[i] = rotors_[i].markers;
-    for (auto& f : rotors_[i].markers)
-      for (auto& m : f) m += dt_ * u0[k++];
+  for (size_t i = 0; i < wake_.rotors.size(); ++i) {
+    start[i] = wake_.rotors[i].markers;
+    for (auto& f : wake_.rotors[i].markers)
+      for (auto& m : f) m += model_.dt * u0[k++];
   }
-  const double t1 = time_ + dt_;
-  ground_z_ = next.position.z() - height_above_terrain;
+  const double t1 = wake_.time + model_.dt;
+  wake_.ground_z = next.position.z() - height_above_terrain;
   build_segments(next, t1);
   marker_velocities(u1);
   k = 0;
-  for (size_t i = 0; i < rotors_.size(); ++i)
-    for (size_t b = 0; b < rotors_[i].markers.size(); ++b)
-      for (size_t j = 0; j < rotors_[i].markers[b].size(); ++j, ++k) {
-        Eigen::Vector3d m = start[i][b][j] + 0.5 * dt_ * (u0[k] + u1[k]);
+  for (size_t i = 0; i < wake_.rotors.size(); ++i)
+    for (size_t b = 0; b < wake_.rotors[i].markers.size(); ++b)
+      for (size_t j = 0; j < wake_.rotors[i].markers[b].size(); ++j, ++k) {
+        Eigen::Vector3d m = start[i][b][j] + 0.5 * model_.dt * (u0[k] + u1[k]);
         // The ground holds markers: never below it, free to slide along it.
-        m.z() = std::max(m.z(), ground_z_);
-        rotors_[i].markers[b][j] = m;
-        rotors_[i].ages[b][j] += dt_;
+        m.z() = std::max(m.z(), wake_.ground_z);
+        wake_.rotors[i].markers[b][j] = m;
+        wake_.rotors[i].ages[b][j] += model_.dt;
       }
   // Release the new markers at the tips.
-  state_ = next;
-  time_ = t1;
+  wake_.pose = next;
+  wake_.time = t1;
   set_thrust(next);
   set_wake_age(next);
-  for (size_t i = 0; i < rotors_.size(); ++i)
-    for (int b = 0; b < aircraft_.rotors[i].blades; ++b) {
-      rotors_[i].markers[b].insert(rotors_[i].markers[b].begin(), tip(i, b, next, t1));
-      rotors_[i].ages[b].insert(rotors_[i].ages[b].begin(), 0.0);
-      rotors_[i].retained[b].insert(rotors_[i].retained[b].begin(), 1.0);
+  for (size_t i = 0; i < wake_.rotors.size(); ++i)
+    for (int b = 0; b < model_.aircraft.rotors[i].blades; ++b) {
+      wake_.rotors[i].markers[b].insert(wake_.rotors[i].markers[b].begin(), tip(i, b, next, t1));
+      wake_.rotors[i].ages[b].insert(wake_.rotors[i].ages[b].begin(), 0.0);
+      wake_.rotors[i].retained[b].insert(wake_.rotors[i].retained[b].begin(), 1.0);
     }
   cut_and_check(next);
   update_wall_jets(next);
-  build_segments(state_, time_);
+  build_segments(wake_.pose, wake_.time);
   // The tree for queries between steps (the markers sum directly).
-  tree_current_ = then_queried;
-  if (then_queried) tree_.build(segments_, options_.tree);
+  wake_.tree_current = then_queried;
+  if (then_queried) wake_.tree.build(wake_.segments, model_.options.tree);
 }
 
 void FreeWake::update_wall_jets(const AircraftState& s) {
-  for (size_t i = 0; i < rotors_.size(); ++i) {
-    const RotorSpec& r = aircraft_.rotors[i];
+  for (size_t i = 0; i < wake_.rotors.size(); ++i) {
+    const RotorSpec& r = model_.aircraft.rotors[i];
     const Eigen::Vector3d h = s.position + s.world_from_body() * r.hub_body;
-    rotors_[i].jet = make_wall_jet(rotors_[i].thrust, r.disk_area(), air_.density,
-                                   air_.kinematic_viscosity(), h.head<2>(),
-                                   options_.handoff_radius * r.radius,
-                                   options_.wall_jet ? rotors_[i].jet_strength : 0.0);
+    wake_.rotors[i].jet = make_wall_jet(wake_.rotors[i].thrust, r.disk_area(), model_.air.density,
+                                   model_.air.kinematic_viscosity(), h.head<2>(),
+                                   model_.options.handoff_radius * r.radius,
+                                   model_.options.wall_jet ? wake_.rotors[i].jet_strength : 0.0);
   }
 }
 
 void FreeWake::cut_and_check(const AircraftState& s) {
-  for (size_t i = 0; i < rotors_.size(); ++i) {
-    RotorWake& w = rotors_[i];
-    const RotorSpec& r = aircraft_.rotors[i];
+  for (size_t i = 0; i < wake_.rotors.size(); ++i) {
+    RotorWakeState& w = wake_.rotors[i];
+    const RotorSpec& r = model_.aircraft.rotors[i];
     const Eigen::Vector3d h = s.position + s.world_from_body() * r.hub_body;
     int arrived = 0;  // filaments that reached the ground past the hand-off
     for (size_t b = 0; b < w.markers.size(); ++b) {
@@ -392,7 +412,7 @@ void FreeWake::cut_and_check(const AircraftState& s) {
       for (size_t j = 0; j < m.size(); ++j) {
         if (!m[j].allFinite()) {
           std::ostringstream msg;
-          msg << "the wake diverged at t = " << time_ << " s: rotor " << r.name << ", blade "
+          msg << "the wake diverged at t = " << wake_.time << " s: rotor " << r.name << ", blade "
               << b + 1 << ", marker " << j << " is not finite";
           throw WakeDivergence(msg.str());
         }
@@ -401,16 +421,16 @@ void FreeWake::cut_and_check(const AircraftState& s) {
         // Near the ground past the hand-off radius a vortex hands its
         // circulation to the wall jet, for good; a filament that has handed
         // half of it somewhere feeds the jet.
-        if (options_.wall_jet) {
+        if (model_.options.wall_jet) {
           const double give = handoff_weight(i, rho) *
-                              handoff_height_weight(m[j].z() - ground_z_, r.radius, options_);
+                              handoff_height_weight(m[j].z() - wake_.ground_z, r.radius, model_.options);
           retained[j] = std::min(retained[j], 1.0 - give);
           if (retained[j] <= 0.5) reached = true;
         }
         // Older than the wake age, or out of the box around the hub: this
         // marker and every older one go.
-        if (age[j] > w.max_age || rho > options_.box_radius * r.radius ||
-            d.z() > options_.box_above * r.radius) {
+        if (age[j] > w.max_age || rho > model_.options.box_radius * r.radius ||
+            d.z() > model_.options.box_above * r.radius) {
           keep = j;
           break;
         }
@@ -429,7 +449,7 @@ void FreeWake::cut_and_check(const AircraftState& s) {
     // effect, none out of it or with the wake swept away aloft), as a
     // running mean over one revolution.
     const double share = double(arrived) / r.blades;
-    const double blend = std::min(1.0, dt_ * r.omega() / (2.0 * std::numbers::pi));
+    const double blend = std::min(1.0, model_.dt * r.omega() / (2.0 * std::numbers::pi));
     w.jet_strength += blend * (share - w.jet_strength);
   }
 }

@@ -56,6 +56,49 @@ class WakeDivergence : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What stays fixed over a flight: the aircraft, its mass, the air, the
+// options, the wind and any external flow, and the time step they set.
+struct WakeModel {
+  AircraftSpec aircraft;
+  double mass_kg = 0;
+  Atmosphere air;
+  WakeOptions options;  // threads resolved (never 0)
+  Wind wind;
+  const ExternalFlow* external = nullptr;  // not owned; may be null
+  double dt = 0;  // delta-psi / Omega of the fastest rotor, s
+};
+
+// Builds the model: the one place its derived values are set.
+WakeModel build_wake_model(AircraftSpec aircraft, double mass_kg, Atmosphere air, WakeOptions options, Wind wind,
+                           const ExternalFlow* external);
+
+// One rotor's part of the wake's state.
+struct RotorWakeState {
+  double thrust = 0, gamma = 0, delta = 1, core0 = 0, max_age = 0;
+  double jet_strength = 0;  // running mean share of filaments that reached the ground past the hand-off
+  WallJet jet;
+
+  std::vector<std::vector<Eigen::Vector3d>> markers;  // per blade, newest first
+  std::vector<std::vector<double>> ages;              // s, same layout
+  // Share of its circulation each marker still carries (1 at release):
+  // what a ground vortex hands to the wall jet it never takes back, even
+  // when it recirculates toward the rotor.
+  std::vector<std::vector<double>> retained;
+};
+
+// What a step advances: plain data, copyable (a copy is a checkpoint of
+// the wake), read by every velocity query.
+struct WakeState {
+  double time = 0, ground_z = 0;  // s; the ground plane's height, m
+  AircraftState pose;             // the aircraft at `time`
+  std::vector<RotorWakeState> rotors;
+  // The vortex lines of this state, and their tree: what every velocity
+  // query reads (queries write nothing, so threads may share them).
+  SegmentSet segments;
+  VortexTree tree;
+  bool tree_current = false;  // tree is of segments
+};
+
 class FreeWake {
  public:
   // `external` may be null. `mass_kg` sets the thrust (with the vertical
@@ -72,11 +115,11 @@ class FreeWake {
   // directly: slower, never stale).
   void step(const AircraftState& next, double height_above_terrain, bool then_queried = true);
 
-  double time() const { return time_; }
-  double time_step() const { return dt_; }  // delta-psi / Omega of the fastest rotor, s
-  double ground_height() const { return ground_z_; }
-  const AircraftSpec& aircraft() const { return aircraft_; }
-  const AircraftState& state() const { return state_; }
+  double time() const { return wake_.time; }
+  double time_step() const { return model_.dt; }  // delta-psi / Omega of the fastest rotor, s
+  double ground_height() const { return wake_.ground_z; }
+  const AircraftSpec& aircraft() const { return model_.aircraft; }
+  const AircraftState& state() const { return wake_.pose; }
 
   // Total air velocity (wake + images + wind + external) at world points.
   void velocity(std::span<const Eigen::Vector3d> points, std::span<Eigen::Vector3d> out) const;
@@ -91,44 +134,39 @@ class FreeWake {
                         bool direct) const;
   // The far wall jet of each rotor (strength 0 until its vortices reach the
   // ground past the hand-off), ground-relative.
-  const WallJet& wall_jet(size_t rotor) const { return rotors_[rotor].jet; }
+  const WallJet& wall_jet(size_t rotor) const { return wake_.rotors[rotor].jet; }
 
   // Per rotor: thrust (N), tip-vortex circulation (m^2/s), hub and shaft
   // axis (unit, pointing up through the disk) in the world frame.
-  double thrust(size_t rotor) const { return rotors_[rotor].thrust; }
-  double circulation(size_t rotor) const { return rotors_[rotor].gamma; }
+  double thrust(size_t rotor) const { return wake_.rotors[rotor].thrust; }
+  double circulation(size_t rotor) const { return wake_.rotors[rotor].gamma; }
   Eigen::Vector3d hub(size_t rotor) const;
   Eigen::Vector3d shaft_axis(size_t rotor) const;
   // Markers of each blade's tip filament, newest (at the tip) first.
   const std::vector<std::vector<Eigen::Vector3d>>& filaments(size_t rotor) const {
-    return rotors_[rotor].markers;
+    return wake_.rotors[rotor].markers;
   }
   size_t marker_count() const;
-  size_t segment_count() const { return segments_.size(); }
+  size_t segment_count() const { return wake_.segments.size(); }
   // The vortex segments at the current state, ground-relative (z = 0 on
   // the ground), as the velocity sums read them.
-  const SegmentSet& segments() const { return segments_; }
+  const SegmentSet& segments() const { return wake_.segments; }
+  // The model and the state: a copy of the state is a checkpoint, and
+  // restoring it makes the wake go on as it did from there (the same bits).
+  const WakeModel& model() const { return model_; }
+  const WakeState& wake_state() const { return wake_; }
+  // Throws std::invalid_argument if the state's rotors and blades are not
+  // the model's.
+  void restore(WakeState state);
 
 
  private:
-  struct RotorWake {
-    double thrust = 0, gamma = 0, delta = 1, core0 = 0, max_age = 0;
-    double jet_strength = 0;  // running mean share of filaments that reached the ground past the hand-off
-    WallJet jet;
-
-    std::vector<std::vector<Eigen::Vector3d>> markers;  // per blade, newest first
-    std::vector<std::vector<double>> ages;              // s, same layout
-    // Share of its circulation each marker still carries (1 at release):
-    // what a ground vortex hands to the wall jet it never takes back, even
-    // when it recirculates toward the rotor.
-    std::vector<std::vector<double>> retained;
-  };
   Eigen::Vector3d tip(size_t rotor, int blade, const AircraftState& s, double t) const;
   void set_thrust(const AircraftState& s);
   // The age at which markers are cut: age_revolutions, or with the wall jet
   // at least as long as the wake takes to reach the ground and hand off.
   void set_wake_age(const AircraftState& s);
-  // Rebuilds segments_ and their tree from the markers (tips at time t
+  // Rebuilds wake_.segments and their tree from the markers (tips at time t
   // for state s).
   void build_segments(const AircraftState& s, double t);
 
@@ -141,20 +179,8 @@ class FreeWake {
   // 0 inside the blend, 1 outside it.
   double handoff_weight(size_t rotor, double rho) const;
 
-  AircraftSpec aircraft_;
-  double mass_kg_;
-  Atmosphere air_;
-  WakeOptions options_;
-  Wind wind_;
-  const ExternalFlow* external_;
-  double dt_ = 0, time_ = 0, ground_z_ = 0;
-  AircraftState state_;
-  std::vector<RotorWake> rotors_;
-  // The vortex lines of the current state, and their tree: what every
-  // velocity query reads (queries write nothing, so threads may share them).
-  SegmentSet segments_;
-  VortexTree tree_;
-  bool tree_current_ = false;  // tree_ is of segments_
+  const WakeModel model_;
+  WakeState wake_;
 };
 
 }  // namespace brownout::physics

@@ -370,5 +370,27 @@ TEST(FreeWake, TandemCh47fHoverReport) {
   EXPECT_GT(lat, 1.2 * lon);
 }
 
+// The wake's state is plain data: a copy taken mid-flight, restored later,
+// makes the wake go on bit for bit as it did from there; a state of another
+// aircraft is refused.
+TEST(FreeWake, ARestoredCheckpointGoesOnAsTheOriginalDid) {
+  const AircraftSpec a = preset("UH-60M");
+  FreeWake wake(a, kMassUh60, Atmosphere{}, WakeOptions{}, Wind{}, nullptr);
+  const AircraftState s = hover_state(a, 1.0);
+  wake.reset(s, s.position.z(), 0.0);
+  while (wake.time() < 1.0) wake.step(s, s.position.z());
+  const WakeState checkpoint = wake.wake_state();
+  for (int k = 0; k < 30; ++k) wake.step(s, s.position.z());
+  const auto first = wake.filaments(0);
+  const double first_time = wake.time();
+  wake.restore(checkpoint);
+  EXPECT_EQ(wake.time(), checkpoint.time);
+  for (int k = 0; k < 30; ++k) wake.step(s, s.position.z());
+  EXPECT_EQ(wake.time(), first_time);
+  EXPECT_EQ(wake.filaments(0), first);
+  FreeWake other(preset("CH-47F"), 50000 * kLbToKg, Atmosphere{}, WakeOptions{}, Wind{}, nullptr);
+  EXPECT_THROW(other.restore(checkpoint), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace brownout::physics

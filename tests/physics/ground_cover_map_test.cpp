@@ -155,9 +155,27 @@ TEST(GroundCoverMap, MassLedgerIsExactPerCoverOverALandingAcrossCovers) {
   // From the west, low over the sand strip and the field, onto the pad.
   const Trajectory path({{0, {-85, 0, 10}}, {6, {-30, 0, 5}}, {9, {0, 0, 1.5}}, {10, {0, 0, 0}}});
   double worst[3] = {0, 0, 0};
+  // Each cluster keeps its source's sizes and colour, wherever it flies:
+  // checked every half second over the flight (clusters of every cover are
+  // in the air at some time, not all at the end).
+  int from[3] = {0, 0, 0};
+  auto check_clusters = [&] {
+    const std::vector<Cluster> drawn = sim.render_clusters();
+    ASSERT_EQ(drawn.size(), sim.dust().size());
+    for (size_t i = 0; i < drawn.size(); ++i) {
+      const int c = sim.source_cover(sim.dust()[i]);
+      ++from[c];
+      const GroundCover& cover = sim.covers().covers()[size_t(c)];
+      EXPECT_EQ(drawn[i].color, cover.albedo);
+      bool size_of_cover = false;
+      for (const SizeBin& b : cover.bins()) size_of_cover |= b.diameter == sim.dust()[i].diameter;
+      EXPECT_TRUE(size_of_cover) << c << " " << sim.dust()[i].diameter;
+    }
+  };
   for (int k = 1; k <= 10 * 60; ++k) {
     const AircraftState s = path.state_at(k / 60.0);
     sim.update(s, s.position.z(), 1.0 / 60);
+    if (k % 30 == 0) check_clusters();
     const std::vector<MassBudget> by = sim.mass_budget_by_cover();
     for (size_t c = 0; c < 3; ++c)
       if (by[c].initial > 0)
@@ -179,21 +197,9 @@ TEST(GroundCoverMap, MassLedgerIsExactPerCoverOverALandingAcrossCovers) {
   EXPECT_NEAR(all.initial, by[0].initial + by[1].initial + by[2].initial, 1e-9 * all.initial);
   EXPECT_LT(std::abs(all.airborne + all.ground + all.deposited + all.removed - all.initial),
             1e-9 * all.initial);
-  // Each cluster keeps its source's sizes and colour, wherever it flies.
-  const std::vector<Cluster> drawn = sim.render_clusters();
-  ASSERT_EQ(drawn.size(), sim.dust().size());
-  int from[3] = {0, 0, 0};
-  for (size_t i = 0; i < drawn.size(); ++i) {
-    const int c = sim.source_cover(sim.dust()[i]);
-    ++from[c];
-    const GroundCover& cover = sim.covers().covers()[size_t(c)];
-    EXPECT_EQ(drawn[i].color, cover.albedo);
-    bool size_of_cover = false;
-    for (const SizeBin& b : cover.bins()) size_of_cover |= b.diameter == sim.dust()[i].diameter;
-    EXPECT_TRUE(size_of_cover) << c << " " << sim.dust()[i].diameter;
-  }
-  std::printf("clusters in the air from pavement %d, fine dust %d, sand %d\n", from[0], from[1],
-              from[2]);
+  std::printf("clusters in the air over the flight (every 0.5 s) from pavement %d, fine dust %d, sand %d\n",
+              from[0], from[1], from[2]);
+  EXPECT_GT(from[0], 0);
   EXPECT_GT(from[1], 0);
   const std::vector<double> airborne = sim.airborne_mass_by_cover();
   double sum = 0;

@@ -39,9 +39,10 @@ namespace brownout::physics {
 struct VortexTreeOptions {
   // Opening angle: node radius / distance below which a node's expansion
   // stands in for its segments. The convergence study (docs/model.md, The
-  // tree code; VortexTree.ErrorFallsAsThetaTightens) puts the default where
-  // the worst point is within 1% of the direct sum and tightening further
-  // changes the RMS by < 0.002%: at 0.3 one point in 1,500 is still 5% off.
+  // tree code; VortexTree.ErrorFallsAsThetaTightens, each point walking the
+  // tree alone) puts the default where the worst of 1,200 points near the
+  // tip-vortex cores and in the dust is within 1% of the direct sum (0.75%;
+  // 1.8% at 0.3), 0.012% RMS.
   double theta = 0.25;
   // Leaf and box sizes set the cost, not the accuracy (theta does): over
   // leaves of 4-32 segments and boxes of 32-64 points the RMS error at

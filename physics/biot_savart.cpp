@@ -156,14 +156,6 @@ void add_induced_velocity(const SegmentSet& s, bool with_images, const PointSet&
          points.z.data(), first, last, u.x.data(), u.y.data(), u.z.data());
 }
 
-void add_induced_velocity(const SegmentSet& s, size_t seg_first, size_t seg_last, bool with_images,
-                          const PointSet& points, size_t first, size_t last, PointSet& u) {
-  const size_t f = seg_first;
-  kernel(s.ax.data() + f, s.ay.data() + f, s.az.data() + f, s.bx.data() + f, s.by.data() + f, s.bz.data() + f,
-         s.strength.data() + f, s.core.data() + f, seg_last - seg_first, with_images, points.x.data(),
-         points.y.data(), points.z.data(), first, last, u.x.data(), u.y.data(), u.z.data());
-}
-
 void add_induced_velocity_scalar(const SegmentSet& s, bool with_images, const PointSet& points,
                                  size_t first, size_t last, PointSet& u) {
   kernel_scalar(s.ax.data(), s.ay.data(), s.az.data(), s.bx.data(), s.by.data(), s.bz.data(),

@@ -46,10 +46,6 @@ struct PointSet {
 void add_induced_velocity(const SegmentSet& segments, bool with_images, const PointSet& points,
                           size_t first, size_t last, PointSet& u);
 
-// The same over segments [seg_first, seg_last) only.
-void add_induced_velocity(const SegmentSet& segments, size_t seg_first, size_t seg_last, bool with_images,
-                          const PointSet& points, size_t first, size_t last, PointSet& u);
-
 // The same sum, unvectorised and without multi-versioning: bit-identical to
 // add_induced_velocity on every CPU (the kernel's fixed lane order), which
 // the tests check.

@@ -47,8 +47,8 @@ void Simulation::update(const AircraftState& next, double hat, double dt) {
     AircraftState mid = next;
     mid.position = from.position + s * (next.position - from.position);
     const double ground_z = next.position.z() - hat;
-    // The dust queries the wake once all of this update's steps are done.
-    // (the loop's own test, on the time this step reaches).
+    // The dust queries the wake once all of this update's steps are done:
+    // the last is the one after which the loop's own test fails.
     const double after = wake_->time() + wake_->time_step();
     const bool last = !(after + 0.5 * wake_->time_step() < t1);
     wake_->step(mid, mid.position.z() - ground_z, last);
@@ -56,19 +56,19 @@ void Simulation::update(const AircraftState& next, double hat, double dt) {
   state_ = next;
   time_ = t1;
   const auto c1 = clock::now();
-  double flow[2] = {0, 0};
-  const AirAtDust air{*wake_, wake_->ground_height(), &flow[0]};
+  double flow = 0;  // the air's share of entrainment and transport, s
+  const AirAtDust air{*wake_, wake_->ground_height(), &flow};
   const Eigen::Vector2d hub = wake_->hub(0).head<2>();
   entrain(model_, dust_, air, hub, dt);
+  const double entrainment_flow = flow;
   const auto c2 = clock::now();
-  const AirAtDust moving{*wake_, wake_->ground_height(), &flow[1]};
-  transport_clusters(model_, dust_, moving, dt);
+  transport_clusters(model_, dust_, air, dt);
   recycle_clusters(model_, dust_, hub);
   const auto c3 = clock::now();
   times_.wake += seconds(c0, c1);
-  times_.flow += flow[0] + flow[1];
-  times_.entrainment += seconds(c1, c2) - flow[0];
-  times_.transport += seconds(c2, c3) - flow[1];
+  times_.flow += flow;
+  times_.entrainment += seconds(c1, c2) - entrainment_flow;
+  times_.transport += seconds(c2, c3) - (flow - entrainment_flow);
 }
 
 std::vector<MassBudget> Simulation::mass_budget_by_cover() const {

@@ -100,9 +100,10 @@ void VortexTree::build(const SegmentSet& s, const VortexTreeOptions& options) {
   std::vector<uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
   nodes_.reserve(4 * n / options_.leaf_size + 2);
-  build_node(s, order, 0, uint32_t(n));
-  expansions_.resize(nodes_.size());
-  for (size_t k = 0; k < nodes_.size(); ++k) expansions_[k] = nodes_[k].x;
+  expansions_.reserve(nodes_.capacity());
+  std::vector<Moments> moments;
+  moments.reserve(nodes_.capacity());
+  build_node(s, order, 0, uint32_t(n), moments);
   for (auto* v : {&sorted_.ax, &sorted_.ay, &sorted_.az, &sorted_.bx, &sorted_.by, &sorted_.bz,
                   &sorted_.strength, &sorted_.core})
     v->resize(n);
@@ -149,13 +150,6 @@ struct VortexTree::Moments {
 };
 
 int32_t VortexTree::build_node(const SegmentSet& s, std::vector<uint32_t>& order, uint32_t first,
-                               uint32_t count) {
-  std::vector<Moments> moments;
-  moments.reserve(nodes_.capacity());
-  return build_node(s, order, first, count, moments);
-}
-
-int32_t VortexTree::build_node(const SegmentSet& s, std::vector<uint32_t>& order, uint32_t first,
                                uint32_t count, std::vector<Moments>& moments) {
   // The centre of the box around the segments' ends; the radius reaches
   // every end (so every point of every segment).
@@ -173,12 +167,13 @@ int32_t VortexTree::build_node(const SegmentSet& s, std::vector<uint32_t>& order
   }
   const Eigen::Vector3d c = 0.5 * (lo + hi);
   Node node{};
-  node.x.cx = float(c.x());
-  node.x.cy = float(c.y());
-  node.x.cz = float(c.z());
+  Expansion x{};
+  x.cx = float(c.x());
+  x.cy = float(c.y());
+  x.cz = float(c.z());
   // Moments about the centre as stored in float (the point loop measures r
   // from the float centre).
-  const Eigen::Vector3d cf(node.x.cx, node.x.cy, node.x.cz);
+  const Eigen::Vector3d cf(x.cx, x.cy, x.cz);
   double radius = 0, core = 0;
   for (uint32_t k = first; k < first + count; ++k) {
     const uint32_t i = order[k];
@@ -189,6 +184,7 @@ int32_t VortexTree::build_node(const SegmentSet& s, std::vector<uint32_t>& order
   node.count = count;
   const int32_t index = int32_t(nodes_.size());
   nodes_.push_back(node);
+  expansions_.push_back(x);
   moments.emplace_back();
   if (count <= options_.leaf_size) {
     Moments m;
@@ -227,30 +223,30 @@ int32_t VortexTree::build_node(const SegmentSet& s, std::vector<uint32_t>& order
     const int32_t right = build_node(s, order, first + half, count - half, moments);
     Moments m;
     for (const int32_t child : {left, right}) {
-      const Node& ch = nodes_[size_t(child)];
-      m.add_shifted(moments[size_t(child)], Eigen::Vector3d(ch.x.cx, ch.x.cy, ch.x.cz) - cf);
-      core = std::max(core, double(ch.core));
+      const Expansion& ch = expansions_[size_t(child)];
+      m.add_shifted(moments[size_t(child)], Eigen::Vector3d(ch.cx, ch.cy, ch.cz) - cf);
+      core = std::max(core, double(nodes_[size_t(child)].core));
     }
     moments[size_t(index)] = m;
     nodes_[size_t(index)].left = left;
     nodes_[size_t(index)].right = right;
   }
   // The float expansion, with the series' constants folded in.
-  Node& n = nodes_[size_t(index)];
+  nodes_[size_t(index)].core = float(core);
+  Expansion& e = expansions_[size_t(index)];
   const Moments& m = moments[size_t(index)];
-  n.core = float(core);
   const Eigen::Vector3d b = m.b();
   for (int j = 0; j < 3; ++j) {
-    n.x.a[j] = float(m.a[j]);
-    n.x.b[j] = float(b[j]);
-    n.x.e[j] = float(1.5 * m.e[j]);
+    e.a[j] = float(m.a[j]);
+    e.b[j] = float(b[j]);
+    e.e[j] = float(1.5 * m.e[j]);
     for (int k = 0; k < 3; ++k) {
-      n.x.d[3 * j + k] = float(3.0 * m.d(j, k));
-      n.x.q[3 * j + k] = float(3.0 * m.q(j, k));
+      e.d[3 * j + k] = float(3.0 * m.d(j, k));
+      e.q[3 * j + k] = float(3.0 * m.q(j, k));
     }
     const Eigen::Matrix3d& tj = m.t[j];
     const double sym[6] = {tj(0, 0), 2 * tj(0, 1), 2 * tj(0, 2), tj(1, 1), 2 * tj(1, 2), tj(2, 2)};
-    for (int k = 0; k < 6; ++k) n.x.t[6 * j + k] = float(7.5 * sym[k]);
+    for (int k = 0; k < 6; ++k) e.t[6 * j + k] = float(7.5 * sym[k]);
   }
   return index;
 }
@@ -315,11 +311,12 @@ VortexTreeCounts VortexTree::add_velocity(const PointSet& points, PointSet& u, u
       while (!stack.empty()) {
         const int32_t index = stack.back();
         const Node& nd = nodes_[size_t(index)];
+        const Expansion& c = expansions_[size_t(index)];
         stack.pop_back();
-        const float dx = std::max({blo[0] - nd.x.cx, 0.0f, nd.x.cx - bhi[0]});
-        const float dy = std::max({blo[1] - nd.x.cy, 0.0f, nd.x.cy - bhi[1]});
-        const float dz = std::min(std::max({blo[2] - nd.x.cz, 0.0f, nd.x.cz - bhi[2]}),
-                                  std::max({-bhi[2] - nd.x.cz, 0.0f, nd.x.cz + blo[2]}));
+        const float dx = std::max({blo[0] - c.cx, 0.0f, c.cx - bhi[0]});
+        const float dy = std::max({blo[1] - c.cy, 0.0f, c.cy - bhi[1]});
+        const float dz = std::min(std::max({blo[2] - c.cz, 0.0f, c.cz - bhi[2]}),
+                                  std::max({-bhi[2] - c.cz, 0.0f, c.cz + blo[2]}));
         const float dist = std::sqrt(dx * dx + dy * dy + dz * dz);
         if (dist * theta > nd.radius && dist > nd.radius + clearance * nd.core) {
           far.push_back(index);
@@ -338,6 +335,8 @@ VortexTreeCounts VortexTree::add_velocity(const PointSet& points, PointSet& u, u
       // The near segments gathered into one set, padded with segments of no
       // strength to whole vectors of the kernel (each adds exactly zero).
       if (near_segments > 0) {
+        // A unit segment far below the ground, of zero strength (ax ... core).
+        static constexpr float kPad[8] = {0.0f, 0.0f, -1e6f, 1.0f, 0.0f, -1e6f, 0.0f, 1.0f};
         const size_t padded = (near_segments + 15) / 16 * 16;
         std::vector<float>* to[8] = {&gathered.ax, &gathered.ay, &gathered.az, &gathered.bx,
                                      &gathered.by, &gathered.bz, &gathered.strength, &gathered.core};
@@ -347,9 +346,7 @@ VortexTreeCounts VortexTree::add_velocity(const PointSet& points, PointSet& u, u
           to[f]->resize(padded);
           float* out = to[f]->data();
           for (const auto& [s0, s1] : near) out = std::copy(from[f]->data() + s0, from[f]->data() + s1, out);
-          // A unit segment far below the ground, of zero strength.
-          const float pad = f == 2 || f == 5 ? -1e6f : f == 3 ? 1.0f : f == 6 ? 0.0f : f == 7 ? 1.0f : 0.0f;
-          std::fill(out, to[f]->data() + padded, pad);
+          std::fill(out, to[f]->data() + padded, kPad[f]);
         }
         add_induced_velocity(gathered, true, bp, 0, count, bu);
       }

@@ -85,22 +85,21 @@ class VortexTree {
   size_t node_count() const { return nodes_.size(); }
 
  private:
+  // A node's geometry; its expansion is expansions_ at the same index.
   struct Node {
-    VortexExpansion x;
     float radius;           // every segment end lies within it of the centre, m
     float core;             // largest core radius among its segments, m
     uint32_t first, count;  // its segments in sorted_
     int32_t left = -1, right = -1;  // children, -1 for a leaf
   };
   struct Moments;  // a node's moments in double while building
-  int32_t build_node(const SegmentSet& s, std::vector<uint32_t>& order, uint32_t first, uint32_t count);
   int32_t build_node(const SegmentSet& s, std::vector<uint32_t>& order, uint32_t first, uint32_t count,
                      std::vector<Moments>& moments);
 
   VortexTreeOptions options_;
   SegmentSet sorted_;  // in leaf order
   std::vector<Node> nodes_;
-  std::vector<VortexExpansion> expansions_;  // nodes_[k].x, packed for the point loop
+  std::vector<VortexExpansion> expansions_;  // one per node, packed for the point loop
 };
 
 }  // namespace brownout::physics

@@ -96,7 +96,8 @@ Eigen::Vector3d WallJet::velocity(const Eigen::Vector3d& p) const {
   // U_m'/U_m = (m'/m - 1/r - h'/h) / 2, where m'/m = -k h'/h past the
   // hand-off (the wall friction) and 0 inside it:
   //   d/dr [r U_m h F] = U_m h F (1/2 + r (h'/h) (1 - k) / 2) - r U_m f(eta) eta h'.
-  const double dh = thickness + kWallJetSpreadRate * (r - handoff_radius) > 0.5 * thickness ? kWallJetSpreadRate : 0.0;
+  // (h' = 0 where half_height holds z_1/2 at half its hand-off value.)
+  const double dh = h > 0.5 * thickness ? kWallJetSpreadRate : 0.0;
   const double k = r > handoff_radius ? friction_exponent : 0.0;
   const double dflux = um * h * wall_jet_profile_integral(eta) * (0.5 + 0.5 * r * dh / h * (1.0 - k)) - r * u * eta * dh;
   return Eigen::Vector3d(u * er.x(), u * er.y(), -dflux / r);

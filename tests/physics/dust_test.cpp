@@ -182,8 +182,7 @@ TEST(Dust, AirAtTheDustMatchesTheDirectSum) {
   // v_h = sqrt(T / (2 rho A)): the free wake's far field cancels to
   // hundredths of a m/s several radii out, where an error relative to the
   // point's own speed says nothing; there the error is held to 0.1% of v_h.
-  const double radius = a.rotors[0].radius;
-  const double v_h = std::sqrt(sim.wake().thrust(0) / (2.0 * Atmosphere{}.density * M_PI * radius * radius));
+  const double v_h = momentum_inflow(a.rotors[0], sim.wake().thrust(0), Atmosphere{});
   double err2[2] = {0, 0}, ref2[2] = {0, 0}, worst = 0, worst_slow = 0;
   size_t slow = 0;
   for (size_t k = 0; k < points.size(); ++k) {

@@ -130,8 +130,7 @@ TEST(VortexTree, MatchesTheDirectSumNearTheCoresAndFarAtTheDefaultTheta) {
     const PointSet* sets[3] = {&p.near_cores, &p.dust, &p.far};
     const char* names[3] = {"near cores", "dust region", "far"};
     // The rotor's velocity scale, momentum theory's hover inflow v_h.
-    const double radius = wake.aircraft().rotors[0].radius;
-    const double v_h = std::sqrt(wake.thrust(0) / (2.0 * Atmosphere{}.density * M_PI * radius * radius));
+    const double v_h = momentum_inflow(wake.aircraft().rotors[0], wake.thrust(0), Atmosphere{});
     for (int k = 0; k < 3; ++k) {
       VortexTreeCounts n;
       const Error e = tree_error(s, *sets[k], theta, &n);

@@ -96,18 +96,23 @@ Error compare(const PointSet& tree, const PointSet& direct) {
 }
 
 // Tree against direct for one point set at one theta.
-Error tree_error(const SegmentSet& s, const PointSet& points, double theta, VortexTreeCounts* counts = nullptr,
-                 size_t points_per_box = VortexTreeOptions{}.points_per_box) {
+Error tree_error(const SegmentSet& s, const PointSet& points, const VortexTreeOptions& o,
+                 VortexTreeCounts* counts = nullptr) {
   PointSet direct = zeros(points.size()), tree = zeros(points.size());
   add_induced_velocity(s, true, points, 0, points.size(), direct);
-  VortexTreeOptions o;
-  o.theta = theta;
-  o.points_per_box = points_per_box;
   VortexTree t;
   t.build(s, o);
   const VortexTreeCounts c = t.add_velocity(points, tree, 2);
   if (counts) *counts = c;
   return compare(tree, direct);
+}
+
+Error tree_error(const SegmentSet& s, const PointSet& points, double theta, VortexTreeCounts* counts = nullptr,
+                 size_t points_per_box = VortexTreeOptions{}.points_per_box) {
+  VortexTreeOptions o;
+  o.theta = theta;
+  o.points_per_box = points_per_box;
+  return tree_error(s, points, o, counts);
 }
 
 struct Case {
@@ -214,6 +219,62 @@ TEST(VortexTree, SameBitsForAnyThreadCountAndNoNormalFlowOnTheGround) {
     tangential = std::max(tangential, std::hypot(double(one.x[k]), double(one.y[k])));
   }
   EXPECT_GT(tangential, 1.0);  // the outwash is there, only its normal part is not
+}
+
+// The other knobs. The core clearance: far expansions are of the singular
+// law, so they must stay clear of the cores; beyond five core radii the
+// Vatistas factor is within 0.1% of 1, and widening the clearance further
+// changes nothing that matters. Leaf and box sizes set the cost only.
+TEST(VortexTree, CoreClearanceIsConvergedAndLeafAndBoxSizesSetOnlyTheCost) {
+  const Case& c = kCases[0];
+  const FreeWake wake = hover_wake(c.preset, c.mass, c.hub_over_R, c.seconds);
+  const SegmentSet& s = wake.segments();
+  const PointSets p = sample_points(s, wake.aircraft().rotors[0].radius, 5);
+  PointSet dust = p.near_cores;
+  for (size_t k = 0; k < p.dust.size(); ++k) push(dust, {p.dust.x[k], p.dust.y[k], p.dust.z[k]});
+  std::printf("core clearance  RMS, worst (each point alone)\n");
+  double rms[3];
+  const double clearances[3] = {2.5, 5.0, 10.0};
+  for (int k = 0; k < 3; ++k) {
+    VortexTreeOptions o;
+    o.core_clearance = clearances[k];
+    o.points_per_box = 1;
+    const Error e = tree_error(s, dust, o);
+    rms[k] = e.rms;
+    std::printf("%.1f             %.4f%%, %.3f%%\n", clearances[k], 100 * e.rms, 100 * e.worst);
+    EXPECT_LT(e.rms, 0.01);
+    EXPECT_LT(e.worst, 0.05);
+  }
+  // Doubling the default clearance changes the RMS error by < 0.01%. At
+  // this wake's cores (0.26-0.3 m) theta alone keeps expansions far enough:
+  // the clearance does not bind here.
+  EXPECT_LT(std::abs(rms[2] - rms[1]), 1e-4);
+  // Where it binds: a short segment with a grown core (0.5 m long, r_c =
+  // 2 m) seen from 5 m, which theta alone would take as far. The singular
+  // expansion there misses the Vatistas factor 1/sqrt(1 + (r_c/h)^4), 1.3%.
+  SegmentSet fat;
+  fat.add({0, 0, 20}, {0.5, 0, 20}, 50.0, 2.0);
+  PointSet beside;
+  push(beside, {0.25, 5.0, 20.0});
+  VortexTreeOptions none;
+  none.core_clearance = 0.0;
+  const Error without = tree_error(fat, beside, none);
+  const Error with = tree_error(fat, beside, VortexTreeOptions{});
+  std::printf("a 2 m core seen from 5 m: error %.2f%% without the clearance, %.4f%% with it\n", 100 * without.rms,
+              100 * with.rms);
+  EXPECT_GT(without.rms, 0.01);
+  EXPECT_LT(with.rms, 1e-4);
+  std::printf("leaf  box  RMS, worst\n");
+  for (size_t leaf : {4, 8, 16, 32})
+    for (size_t box : {16, 64, 256}) {
+      VortexTreeOptions o;
+      o.leaf_size = leaf;
+      o.points_per_box = box;
+      const Error e = tree_error(s, dust, o);
+      std::printf("%-4zu  %-3zu  %.4f%%, %.3f%%\n", leaf, box, 100 * e.rms, 100 * e.worst);
+      EXPECT_LT(e.rms, 0.01) << leaf << " " << box;
+      EXPECT_LT(e.worst, 0.05) << leaf << " " << box;
+    }
 }
 
 // Inputs that stress the build and the boxes: one segment; many segments

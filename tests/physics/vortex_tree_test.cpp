@@ -68,6 +68,13 @@ PointSets sample_points(const SegmentSet& s, double radius, unsigned seed) {
   return out;
 }
 
+// Where the dust is: the points near the cores and in the lifting region.
+PointSet where_the_dust_is(const PointSets& p) {
+  PointSet dust = p.near_cores;
+  for (size_t k = 0; k < p.dust.size(); ++k) push(dust, {p.dust.x[k], p.dust.y[k], p.dust.z[k]});
+  return dust;
+}
+
 PointSet zeros(size_t n) {
   PointSet u;
   u.resize(n);
@@ -172,9 +179,7 @@ TEST(VortexTree, ErrorFallsAsThetaTightens) {
   const FreeWake wake = hover_wake(c.preset, c.mass, c.hub_over_R, c.seconds);
   const SegmentSet& s = wake.segments();
   const PointSets p = sample_points(s, wake.aircraft().rotors[0].radius, 11);
-  // Where the dust is: near the cores and in the lifting region.
-  PointSet dust = p.near_cores;
-  for (size_t k = 0; k < p.dust.size(); ++k) push(dust, {p.dust.x[k], p.dust.y[k], p.dust.z[k]});
+  const PointSet dust = where_the_dust_is(p);
   double previous[2] = {INFINITY, INFINITY}, first_far = 0;
   std::printf("theta  near cores and dust: RMS, worst   far (4-10 R): RMS, worst   far terms/point\n");
   for (double theta : {0.8, 0.6, 0.45, 0.35, 0.3, 0.25, 0.18}) {
@@ -229,9 +234,7 @@ TEST(VortexTree, CoreClearanceIsConvergedAndLeafAndBoxSizesSetOnlyTheCost) {
   const Case& c = kCases[0];
   const FreeWake wake = hover_wake(c.preset, c.mass, c.hub_over_R, c.seconds);
   const SegmentSet& s = wake.segments();
-  const PointSets p = sample_points(s, wake.aircraft().rotors[0].radius, 5);
-  PointSet dust = p.near_cores;
-  for (size_t k = 0; k < p.dust.size(); ++k) push(dust, {p.dust.x[k], p.dust.y[k], p.dust.z[k]});
+  const PointSet dust = where_the_dust_is(sample_points(s, wake.aircraft().rotors[0].radius, 5));
   std::printf("core clearance  RMS, worst (each point alone)\n");
   double rms[3];
   const double clearances[3] = {2.5, 5.0, 10.0};

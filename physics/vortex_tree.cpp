@@ -88,6 +88,35 @@ uint32_t spread_bits(uint32_t v) {
 
 }  // namespace
 
+// A node's moments in double while the tree is built (vortex_tree.h, about
+// the node's float centre): a = sum s l, D = sum s l d^T, Q = sum s (l x d) d^T,
+// e = sum s (|d|^2 + |l|^2/12) l, T_j = sum s l_j (d d^T + l l^T / 12).
+struct VortexTree::Moments {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), e = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d d = Eigen::Matrix3d::Zero(), q = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d t[3] = {Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()};
+
+  Eigen::Vector3d b() const { return {d(1, 2) - d(2, 1), d(2, 0) - d(0, 2), d(0, 1) - d(1, 0)}; }
+
+  // Adds a child's moments, taken about a centre `delta` from this one's
+  // (each d becomes d + delta): the shift is exact, so a node's moments are
+  // its children's and each segment is summed once, at its leaf.
+  void add_shifted(const Moments& m, const Eigen::Vector3d& delta) {
+    const Eigen::Vector3d bm = m.b();
+    Eigen::Matrix3d cross;  // [delta]x: cross * v = delta x v
+    cross << 0, -delta.z(), delta.y(), delta.z(), 0, -delta.x(), -delta.y(), delta.x(), 0;
+    a += m.a;
+    d += m.d + m.a * delta.transpose();
+    // (l x (d + delta)) (d + delta)^T, with l x delta = -[delta]x l.
+    q += m.q + bm * delta.transpose() - cross * m.d + m.a.cross(delta) * delta.transpose();
+    e += m.e + 2.0 * m.d * delta + delta.squaredNorm() * m.a;
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector3d row = m.d.row(j).transpose();
+      t[j] += m.t[j] + row * delta.transpose() + delta * row.transpose() + m.a[j] * delta * delta.transpose();
+    }
+  }
+};
+
 void VortexTree::build(const SegmentSet& s, const VortexTreeOptions& options) {
   options_ = options;
   options_.leaf_size = std::max<size_t>(options_.leaf_size, 1);
@@ -120,34 +149,6 @@ void VortexTree::build(const SegmentSet& s, const VortexTreeOptions& options) {
   }
 }
 
-// A node's moments in double while the tree is built (vortex_tree.h, about
-// the node's float centre): a = sum s l, D = sum s l d^T, Q = sum s (l x d) d^T,
-// e = sum s (|d|^2 + |l|^2/12) l, T_j = sum s l_j (d d^T + l l^T / 12).
-struct VortexTree::Moments {
-  Eigen::Vector3d a = Eigen::Vector3d::Zero(), e = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d d = Eigen::Matrix3d::Zero(), q = Eigen::Matrix3d::Zero();
-  Eigen::Matrix3d t[3] = {Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()};
-
-  Eigen::Vector3d b() const { return {d(1, 2) - d(2, 1), d(2, 0) - d(0, 2), d(0, 1) - d(1, 0)}; }
-
-  // Adds a child's moments, taken about a centre `delta` from this one's
-  // (each d becomes d + delta): the shift is exact, so a node's moments are
-  // its children's and each segment is summed once, at its leaf.
-  void add_shifted(const Moments& m, const Eigen::Vector3d& delta) {
-    const Eigen::Vector3d bm = m.b();
-    Eigen::Matrix3d cross;  // [delta]x: cross * v = delta x v
-    cross << 0, -delta.z(), delta.y(), delta.z(), 0, -delta.x(), -delta.y(), delta.x(), 0;
-    a += m.a;
-    d += m.d + m.a * delta.transpose();
-    // (l x (d + delta)) (d + delta)^T, with l x delta = -[delta]x l.
-    q += m.q + bm * delta.transpose() - cross * m.d + m.a.cross(delta) * delta.transpose();
-    e += m.e + 2.0 * m.d * delta + delta.squaredNorm() * m.a;
-    for (int j = 0; j < 3; ++j) {
-      const Eigen::Vector3d row = m.d.row(j).transpose();
-      t[j] += m.t[j] + row * delta.transpose() + delta * row.transpose() + m.a[j] * delta * delta.transpose();
-    }
-  }
-};
 
 int32_t VortexTree::build_node(const SegmentSet& s, std::vector<uint32_t>& order, uint32_t first,
                                uint32_t count, std::vector<Moments>& moments) {

@@ -7,6 +7,10 @@ add_library(brownout_physics
   ground_cover_map.cpp
   cluster_transport.cpp
   dust_model.cpp
+  mass_budget.cpp
+  physics_model.cpp
+  physics_step.cpp
+  snapshot.cpp
   entrainment.cpp
   simulation.cpp
   manoeuvre.cpp

@@ -36,7 +36,7 @@ void advance_cluster(DustCluster& c, const Eigen::Vector3d& u, double terminal, 
 
 void AirAtDust::at(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const {
   const auto start = std::chrono::steady_clock::now();
-  wake.velocity(p, out);
+  wake_velocity(wake, state, p, out);
   if (seconds) *seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -50,11 +50,11 @@ void transport_clusters(const DustModel& model, DustState& state, const AirAtDus
     const Eigen::Vector3d u = air_velocity[i];
     advance_cluster(d, u, size.terminal, size.tau, dt);
     // K: calm air plus the wake's turbulence, growing with the puff.
-    const Eigen::Vector3d wind = model.options.wind.velocity(d.position.z() - air.ground_z);
+    const Eigen::Vector3d wind = model.options.wind.velocity(d.position.z() - air.ground_z());
     const double k = model.options.atmospheric_diffusivity + model.options.turbulence_coefficient * (u - wind).norm() * d.sigma;
     if (d.sigma < model.options.max_sigma) diffuse_cluster(d, k, dt);
     // A centroid that reaches the ground deposits: none is ever below it.
-    if (d.position.z() <= air.ground_z) {
+    if (d.position.z() <= air.ground_z()) {
       remove_cluster(model, state, i, state.deposited);
       // The last cluster took its place: so does its air.
       air_velocity[i] = air_velocity.back();

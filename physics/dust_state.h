@@ -42,10 +42,11 @@ inline void remove_cluster(const DustModel& model, DustState& state, size_t i, s
 // The air as the dust reads it: the wake's velocity (the free vortices by
 // the tree code, the wall jet, the wind) at a batch of points.
 struct AirAtDust {
-  const FreeWake& wake;
-  double ground_z;                // m
-  double* seconds = nullptr;      // if set, the wall time of every query is added to it
+  const WakeModel& wake;
+  const WakeState& state;
+  double* seconds = nullptr;  // if set, the wall time of every query is added to it
   void at(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const;
+  double ground_z() const { return state.ground_z; }  // the one ground plane, m
 };
 
 }  // namespace brownout::physics

@@ -92,7 +92,7 @@ void entrain(const DustModel& model, DustState& state, const AirAtDust& air, con
     GroundCell& cell = cells.at(c);
     if (cell.cover == GroundCoverMap::kBare) continue;
     active.push_back(&cell);
-    at.emplace_back(c.x(), c.y(), air.ground_z + model.covers.covers()[size_t(cell.cover)].displacement_height);
+    at.emplace_back(c.x(), c.y(), air.ground_z() + model.covers.covers()[size_t(cell.cover)].displacement_height);
   }
   air_velocity.resize(at.size());
   air.at(at, air_velocity);
@@ -130,7 +130,7 @@ void entrain(const DustModel& model, DustState& state, const AirAtDust& air, con
       d.bin = int(first + b);
       d.mass = cell.pending[b];
       d.sigma = 0.5 * cells.cell_size();
-      d.position = {at[n].x(), at[n].y(), air.ground_z + std::max(h, 0.5 * d.sigma)};
+      d.position = {at[n].x(), at[n].y(), air.ground_z() + std::max(h, 0.5 * d.sigma)};
       released.push_back(d);
       cell.pending[b] = 0;
     }

@@ -26,37 +26,45 @@ WakeModel build_wake_model(AircraftSpec aircraft, double mass_kg, Atmosphere air
   return m;
 }
 
-FreeWake::FreeWake(AircraftSpec aircraft, double mass_kg, Atmosphere air, WakeOptions options,
-                   Wind wind, const ExternalFlow* external)
-    : model_(build_wake_model(std::move(aircraft), mass_kg, air, options, wind, external)) {
-  wake_.rotors.resize(model_.aircraft.rotors.size());
-  for (size_t i = 0; i < wake_.rotors.size(); ++i) {
-    const RotorSpec& r = model_.aircraft.rotors[i];
-    wake_.rotors[i].markers.assign(r.blades, {});
-    wake_.rotors[i].ages.assign(r.blades, {});
-    wake_.rotors[i].retained.assign(r.blades, {});
-    wake_.rotors[i].core0 = model_.options.core_radius_chords * r.chord;
-  }
-}
+namespace {
 
-void FreeWake::restore(WakeState state) {
-  bool fits = state.rotors.size() == model_.aircraft.rotors.size();
-  for (size_t i = 0; fits && i < state.rotors.size(); ++i) {
-    const size_t blades = size_t(model_.aircraft.rotors[i].blades);
-    const RotorWakeState& r = state.rotors[i];
-    fits = r.markers.size() == blades && r.ages.size() == blades && r.retained.size() == blades;
-    for (size_t b = 0; fits && b < blades; ++b)
-      fits = r.ages[b].size() == r.markers[b].size() && r.retained[b].size() == r.markers[b].size();
-  }
-  if (!fits) throw std::invalid_argument("restore: the wake state is not of this aircraft's rotors and blades");
-  wake_ = std::move(state);
-}
+// The steps' helpers, on one model and one state: what reads the state
+// (Reader, const) and what advances it (Stepper). The public functions
+// below and FreeWake are thin calls into these.
+struct Reader {
+  const WakeModel& model_;
+  const WakeState& wake_;
 
-Eigen::Vector3d FreeWake::hub(size_t i) const {
+  Eigen::Vector3d hub(size_t i) const;
+  Eigen::Vector3d shaft_axis(size_t i) const;
+  size_t marker_count() const;
+  void induced_velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out, bool direct) const;
+  void velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const;
+  std::vector<Eigen::Vector3d> flat_markers() const;
+  // Velocity at every marker into `out` (flattened in rotor/blade/marker order).
+  void marker_velocities(std::vector<Eigen::Vector3d>& out) const;
+};
+
+struct Stepper {
+  const WakeModel& model_;
+  WakeState& wake_;
+
+  void reset(const AircraftState& state, double height_above_terrain, double t);
+  void step(const AircraftState& next, double height_above_terrain, bool then_queried);
+  void set_thrust(const AircraftState& s);
+  // The age at which markers are cut: age_revolutions, or with the wall jet
+  // at least as long as the wake takes to reach the ground and hand off.
+  void set_wake_age(const AircraftState& s);
+  // Rebuilds wake_.segments from the markers (tips at time t for state s).
+  void build_segments(const AircraftState& s, double t);
+  void cut_and_check(const AircraftState& s);
+  void update_wall_jets(const AircraftState& s);
+};
+
+Eigen::Vector3d Reader::hub(size_t i) const {
   return wake_.pose.position + wake_.pose.world_from_body() * model_.aircraft.rotors[i].hub_body;
 }
 
-namespace {
 
 Eigen::Vector3d shaft_axis_body(const RotorSpec& r) {
   // Up through the disk: body -z, leaning forward (+x) and right (+y).
@@ -78,23 +86,21 @@ double smoothstep(double x) {
   return x * x * (3.0 - 2.0 * x);
 }
 
-}  // namespace
-
 // Below this share of its circulation a vortex at the end of a filament is
 // removed.
 constexpr double kRetainedCut = 0.01;
 
-double FreeWake::handoff_weight(size_t i, double rho) const {
+double handoff_weight(const WakeModel& model_, size_t i, double rho) {
   const double R = model_.aircraft.rotors[i].radius;
   const double inner = (model_.options.handoff_radius - 0.5 * model_.options.handoff_width) * R;
   return smoothstep((rho - inner) / (model_.options.handoff_width * R));
 }
 
-Eigen::Vector3d FreeWake::shaft_axis(size_t i) const {
+Eigen::Vector3d Reader::shaft_axis(size_t i) const {
   return wake_.pose.world_from_body() * shaft_axis_body(model_.aircraft.rotors[i]);
 }
 
-Eigen::Vector3d FreeWake::tip(size_t i, int blade, const AircraftState& s, double t) const {
+Eigen::Vector3d tip(const WakeModel& model_, size_t i, int blade, const AircraftState& s, double t) {
   const RotorSpec& r = model_.aircraft.rotors[i];
   const Eigen::Matrix3d w = s.world_from_body();
   const Eigen::Vector3d axis = w * shaft_axis_body(r);
@@ -107,7 +113,7 @@ Eigen::Vector3d FreeWake::tip(size_t i, int blade, const AircraftState& s, doubl
   return s.position + w * r.hub_body + r.radius * (std::cos(psi) * e1 + std::sin(psi) * e2);
 }
 
-void FreeWake::set_thrust(const AircraftState& s) {
+void Stepper::set_thrust(const AircraftState& s) {
   const std::vector<double> thrusts = rotor_thrusts(model_.aircraft, model_.mass_kg, s.acceleration.z());
   for (size_t i = 0; i < wake_.rotors.size(); ++i) {
     RotorWakeState& w = wake_.rotors[i];
@@ -118,7 +124,7 @@ void FreeWake::set_thrust(const AircraftState& s) {
   }
 }
 
-void FreeWake::set_wake_age(const AircraftState& s) {
+void Stepper::set_wake_age(const AircraftState& s) {
   for (size_t i = 0; i < wake_.rotors.size(); ++i) {
     RotorWakeState& w = wake_.rotors[i];
     const RotorSpec& r = model_.aircraft.rotors[i];
@@ -141,7 +147,7 @@ void FreeWake::set_wake_age(const AircraftState& s) {
   }
 }
 
-void FreeWake::reset(const AircraftState& state, double height_above_terrain, double t) {
+void Stepper::reset(const AircraftState& state, double height_above_terrain, double t) {
   wake_.pose = state;
   wake_.time = t;
   wake_.ground_z = state.position.z() - height_above_terrain;
@@ -149,7 +155,7 @@ void FreeWake::reset(const AircraftState& state, double height_above_terrain, do
   set_wake_age(state);
   for (size_t i = 0; i < wake_.rotors.size(); ++i)
     for (int b = 0; b < model_.aircraft.rotors[i].blades; ++b) {
-      wake_.rotors[i].markers[b] = {tip(i, b, state, t)};
+      wake_.rotors[i].markers[b] = {tip(model_, i, b, state, t)};
       wake_.rotors[i].ages[b] = {0.0};
       wake_.rotors[i].retained[b] = {1.0};
     }
@@ -159,22 +165,22 @@ void FreeWake::reset(const AircraftState& state, double height_above_terrain, do
   wake_.tree.build(wake_.segments, model_.options.tree);  // for queries between steps (the markers sum directly)
   wake_.tree_current = true;
   for (size_t i = 0; i < wake_.rotors.size(); ++i)
-    if (hub(i).z() <= wake_.ground_z) {
+    if (const double hub_z = Reader{model_, wake_}.hub(i).z(); hub_z <= wake_.ground_z) {
       std::ostringstream m;
-      m << "rotor " << model_.aircraft.rotors[i].name << " hub is " << wake_.ground_z - hub(i).z()
+      m << "rotor " << model_.aircraft.rotors[i].name << " hub is " << wake_.ground_z - hub_z
         << " m below the ground";
       throw std::invalid_argument(m.str());
     }
 }
 
-size_t FreeWake::marker_count() const {
+size_t Reader::marker_count() const {
   size_t n = 0;
   for (const RotorWakeState& w : wake_.rotors)
     for (const auto& f : w.markers) n += f.size();
   return n;
 }
 
-void FreeWake::build_segments(const AircraftState& s, double t) {
+void Stepper::build_segments(const AircraftState& s, double t) {
   wake_.segments.clear();
   const Eigen::Vector3d ground(0, 0, wake_.ground_z);
   const double nu = model_.air.kinematic_viscosity();
@@ -205,10 +211,10 @@ void FreeWake::build_segments(const AircraftState& s, double t) {
       const auto& m = w.markers[b];
       const auto& age = w.ages[b];
       const auto& retained = w.retained[b];
-      wake_.segments.add(hub - ground, tip(i, b, s, t) - ground, gamma, w.core0);
+      wake_.segments.add(hub - ground, tip(model_, i, b, s, t) - ground, gamma, w.core0);
       // The segment from the blade tip (now) to the newest marker, then
       // marker to marker.
-      Eigen::Vector3d prev = tip(i, b, s, t);
+      Eigen::Vector3d prev = tip(model_, i, b, s, t);
       double prev_age = 0.0, prev_retained = 1.0;
       for (size_t k = 0; k < m.size(); ++k) {
         const double seg_age = 0.5 * (prev_age + age[k]);
@@ -230,8 +236,8 @@ void FreeWake::build_segments(const AircraftState& s, double t) {
   }
 }
 
-void FreeWake::induced_velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out,
-                                bool direct) const {
+void Reader::induced_velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out,
+                              bool direct) const {
   const size_t n = p.size();
   PointSet points, result;
   points.resize(n);
@@ -250,12 +256,9 @@ void FreeWake::induced_velocity(std::span<const Eigen::Vector3d> p, std::span<Ei
   for (size_t k = 0; k < n; ++k) out[k] = Eigen::Vector3d(result.x[k], result.y[k], result.z[k]);
 }
 
-void FreeWake::induced_velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const {
-  induced_velocity(p, out, false);
-}
 
-void FreeWake::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const {
-  induced_velocity(p, out);
+void Reader::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const {
+  induced_velocity(p, out, false);
   // The wall layer under the free wake: the inviscid image wake slips along
   // the ground at full speed, a real outwash is zero at the wall and rises
   // as the wall jet's inner layer (the 1/7 power of Verhoff's profile) up
@@ -283,7 +286,7 @@ void FreeWake::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vec
         for (size_t i = 0; i < wake_.rotors.size(); ++i) {
           const WallJet& jet = wake_.rotors[i].jet;
           if (jet.momentum <= 0) continue;
-          const double weight = handoff_weight(i, (g.head<2>() - jet.origin).norm()) *
+          const double weight = handoff_weight(model_, i, (g.head<2>() - jet.origin).norm()) *
                                 handoff_height_weight(z, model_.aircraft.rotors[i].radius, model_.options);
           if (weight <= 0) continue;
           jets += weight * jet.velocity(g);
@@ -300,13 +303,8 @@ void FreeWake::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vec
     for (size_t k = 0; k < p.size(); ++k) out[k] += model_.external->velocity(p[k], wake_.time);
 }
 
-Eigen::Vector3d FreeWake::velocity(const Eigen::Vector3d& point) const {
-  Eigen::Vector3d out;
-  velocity(std::span<const Eigen::Vector3d>(&point, 1), std::span<Eigen::Vector3d>(&out, 1));
-  return out;
-}
 
-std::vector<Eigen::Vector3d> FreeWake::flat_markers() const {
+std::vector<Eigen::Vector3d> Reader::flat_markers() const {
   std::vector<Eigen::Vector3d> all;
   all.reserve(marker_count());
   for (const RotorWakeState& w : wake_.rotors)
@@ -314,7 +312,7 @@ std::vector<Eigen::Vector3d> FreeWake::flat_markers() const {
   return all;
 }
 
-void FreeWake::marker_velocities(std::vector<Eigen::Vector3d>& out) const {
+void Reader::marker_velocities(std::vector<Eigen::Vector3d>& out) const {
   const std::vector<Eigen::Vector3d> markers = flat_markers();
   out.resize(markers.size());
   // The vortices move with what they induce (their faded circulation), the
@@ -340,12 +338,12 @@ void FreeWake::marker_velocities(std::vector<Eigen::Vector3d>& out) const {
   }
 }
 
-void FreeWake::step(const AircraftState& next, double height_above_terrain, bool then_queried) {
+void Stepper::step(const AircraftState& next, double height_above_terrain, bool then_queried) {
   // Heun's method: u_n at x_n, predictor x* = x_n + dt u_n, then
   // x_{n+1} = x_n + dt/2 (u_n + u(x*)), tips moved to t_{n+1} for u(x*).
   // The segments of x_n were built at the end of the last step (or reset).
   std::vector<Eigen::Vector3d> u0, u1;
-  marker_velocities(u0);
+  Reader{model_, wake_}.marker_velocities(u0);
   std::vector<std::vector<std::vector<Eigen::Vector3d>>> start(wake_.rotors.size());
   size_t k = 0;
   for (size_t i = 0; i < wake_.rotors.size(); ++i) {
@@ -356,7 +354,7 @@ void FreeWake::step(const AircraftState& next, double height_above_terrain, bool
   const double t1 = wake_.time + model_.dt;
   wake_.ground_z = next.position.z() - height_above_terrain;
   build_segments(next, t1);
-  marker_velocities(u1);
+  Reader{model_, wake_}.marker_velocities(u1);
   k = 0;
   for (size_t i = 0; i < wake_.rotors.size(); ++i)
     for (size_t b = 0; b < wake_.rotors[i].markers.size(); ++b)
@@ -374,7 +372,7 @@ void FreeWake::step(const AircraftState& next, double height_above_terrain, bool
   set_wake_age(next);
   for (size_t i = 0; i < wake_.rotors.size(); ++i)
     for (int b = 0; b < model_.aircraft.rotors[i].blades; ++b) {
-      wake_.rotors[i].markers[b].insert(wake_.rotors[i].markers[b].begin(), tip(i, b, next, t1));
+      wake_.rotors[i].markers[b].insert(wake_.rotors[i].markers[b].begin(), tip(model_, i, b, next, t1));
       wake_.rotors[i].ages[b].insert(wake_.rotors[i].ages[b].begin(), 0.0);
       wake_.rotors[i].retained[b].insert(wake_.rotors[i].retained[b].begin(), 1.0);
     }
@@ -386,7 +384,7 @@ void FreeWake::step(const AircraftState& next, double height_above_terrain, bool
   if (then_queried) wake_.tree.build(wake_.segments, model_.options.tree);
 }
 
-void FreeWake::update_wall_jets(const AircraftState& s) {
+void Stepper::update_wall_jets(const AircraftState& s) {
   for (size_t i = 0; i < wake_.rotors.size(); ++i) {
     const RotorSpec& r = model_.aircraft.rotors[i];
     const Eigen::Vector3d h = s.position + s.world_from_body() * r.hub_body;
@@ -397,7 +395,7 @@ void FreeWake::update_wall_jets(const AircraftState& s) {
   }
 }
 
-void FreeWake::cut_and_check(const AircraftState& s) {
+void Stepper::cut_and_check(const AircraftState& s) {
   for (size_t i = 0; i < wake_.rotors.size(); ++i) {
     RotorWakeState& w = wake_.rotors[i];
     const RotorSpec& r = model_.aircraft.rotors[i];
@@ -422,7 +420,7 @@ void FreeWake::cut_and_check(const AircraftState& s) {
         // circulation to the wall jet, for good; a filament that has handed
         // half of it somewhere feeds the jet.
         if (model_.options.wall_jet) {
-          const double give = handoff_weight(i, rho) *
+          const double give = handoff_weight(model_, i, rho) *
                               handoff_height_weight(m[j].z() - wake_.ground_z, r.radius, model_.options);
           retained[j] = std::min(retained[j], 1.0 - give);
           if (retained[j] <= 0.5) reached = true;
@@ -453,5 +451,105 @@ void FreeWake::cut_and_check(const AircraftState& s) {
     w.jet_strength += blend * (share - w.jet_strength);
   }
 }
+
+// The rotors' filaments, empty: the state before the first reset.
+WakeState empty_wake_state(const WakeModel& model) {
+  WakeState w;
+  w.rotors.resize(model.aircraft.rotors.size());
+  for (size_t i = 0; i < w.rotors.size(); ++i) {
+    const RotorSpec& r = model.aircraft.rotors[i];
+    w.rotors[i].markers.assign(r.blades, {});
+    w.rotors[i].ages.assign(r.blades, {});
+    w.rotors[i].retained.assign(r.blades, {});
+    w.rotors[i].core0 = model.options.core_radius_chords * r.chord;
+  }
+  return w;
+}
+
+}  // namespace
+
+WakeState start_wake(const WakeModel& model, const AircraftState& pose, double height_above_terrain, double t) {
+  WakeState w = empty_wake_state(model);
+  Stepper{model, w}.reset(pose, height_above_terrain, t);
+  return w;
+}
+
+void step_wake(const WakeModel& model, WakeState& state, const AircraftState& next, double height_above_terrain,
+               bool then_queried) {
+  Stepper{model, state}.step(next, height_above_terrain, then_queried);
+}
+
+void wake_velocity(const WakeModel& model, const WakeState& state, std::span<const Eigen::Vector3d> points,
+                   std::span<Eigen::Vector3d> out) {
+  Reader{model, state}.velocity(points, out);
+}
+
+void wake_induced_velocity(const WakeModel& model, const WakeState& state, std::span<const Eigen::Vector3d> points,
+                           std::span<Eigen::Vector3d> out, bool direct) {
+  Reader{model, state}.induced_velocity(points, out, direct);
+}
+
+Eigen::Vector3d rotor_hub(const WakeModel& model, const WakeState& state, size_t rotor) {
+  return Reader{model, state}.hub(rotor);
+}
+
+Eigen::Vector3d rotor_shaft_axis(const WakeModel& model, const WakeState& state, size_t rotor) {
+  return Reader{model, state}.shaft_axis(rotor);
+}
+
+void check_wake_state(const WakeModel& model, const WakeState& state) {
+  bool fits = state.rotors.size() == model.aircraft.rotors.size();
+  for (size_t i = 0; fits && i < state.rotors.size(); ++i) {
+    const size_t blades = size_t(model.aircraft.rotors[i].blades);
+    const RotorWakeState& r = state.rotors[i];
+    fits = r.markers.size() == blades && r.ages.size() == blades && r.retained.size() == blades;
+    for (size_t b = 0; fits && b < blades; ++b)
+      fits = r.ages[b].size() == r.markers[b].size() && r.retained[b].size() == r.markers[b].size();
+  }
+  if (!fits) throw std::invalid_argument("the wake state is not of this aircraft's rotors and blades");
+}
+
+FreeWake::FreeWake(AircraftSpec aircraft, double mass_kg, Atmosphere air, WakeOptions options,
+                   Wind wind, const ExternalFlow* external)
+    : model_(build_wake_model(std::move(aircraft), mass_kg, air, options, wind, external)),
+      wake_(empty_wake_state(model_)) {}
+
+void FreeWake::reset(const AircraftState& state, double height_above_terrain, double t) {
+  wake_ = start_wake(model_, state, height_above_terrain, t);
+}
+
+void FreeWake::step(const AircraftState& next, double height_above_terrain, bool then_queried) {
+  step_wake(model_, wake_, next, height_above_terrain, then_queried);
+}
+
+void FreeWake::restore(WakeState state) {
+  check_wake_state(model_, state);
+  wake_ = std::move(state);
+}
+
+size_t FreeWake::marker_count() const { return Reader{model_, wake_}.marker_count(); }
+
+void FreeWake::velocity(std::span<const Eigen::Vector3d> points, std::span<Eigen::Vector3d> out) const {
+  wake_velocity(model_, wake_, points, out);
+}
+
+Eigen::Vector3d FreeWake::velocity(const Eigen::Vector3d& point) const {
+  Eigen::Vector3d out;
+  velocity(std::span<const Eigen::Vector3d>(&point, 1), std::span<Eigen::Vector3d>(&out, 1));
+  return out;
+}
+
+void FreeWake::induced_velocity(std::span<const Eigen::Vector3d> points, std::span<Eigen::Vector3d> out,
+                                bool direct) const {
+  wake_induced_velocity(model_, wake_, points, out, direct);
+}
+
+void FreeWake::induced_velocity(std::span<const Eigen::Vector3d> points, std::span<Eigen::Vector3d> out) const {
+  wake_induced_velocity(model_, wake_, points, out, false);
+}
+
+Eigen::Vector3d FreeWake::hub(size_t rotor) const { return rotor_hub(model_, wake_, rotor); }
+
+Eigen::Vector3d FreeWake::shaft_axis(size_t rotor) const { return rotor_shaft_axis(model_, wake_, rotor); }
 
 }  // namespace brownout::physics

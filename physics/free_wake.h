@@ -99,6 +99,34 @@ struct WakeState {
   bool tree_current = false;  // tree is of segments
 };
 
+// The wake's steps and queries as functions of one const model and one
+// state: any number of states may share a model, each advanced or queried
+// from its own thread (a query writes nothing).
+//
+// An empty wake at time t with the aircraft at `pose`, the ground
+// `height_above_terrain` below the body origin. Throws std::invalid_argument
+// if a hub is at or below the ground.
+WakeState start_wake(const WakeModel& model, const AircraftState& pose, double height_above_terrain, double t);
+// Advances `state` one step, to state.time + model.dt (Heun's method).
+// `then_queried` false: another step follows before any velocity query, so
+// the tree for the queries is not built (until then a query sums directly:
+// slower, never stale). Throws WakeDivergence if a marker is not finite.
+void step_wake(const WakeModel& model, WakeState& state, const AircraftState& next, double height_above_terrain,
+               bool then_queried = true);
+// Total air velocity (wake + images + wall jet + wind + external) at world points.
+void wake_velocity(const WakeModel& model, const WakeState& state, std::span<const Eigen::Vector3d> points,
+                   std::span<Eigen::Vector3d> out);
+// Only what the free vortices (and their images) induce, by the direct sum
+// over every segment (`direct`) or by the tree code.
+void wake_induced_velocity(const WakeModel& model, const WakeState& state, std::span<const Eigen::Vector3d> points,
+                           std::span<Eigen::Vector3d> out, bool direct);
+// Rotor i's hub, and its shaft axis (unit, up through the disk), world frame.
+Eigen::Vector3d rotor_hub(const WakeModel& model, const WakeState& state, size_t rotor);
+Eigen::Vector3d rotor_shaft_axis(const WakeModel& model, const WakeState& state, size_t rotor);
+// Throws std::invalid_argument if the state's rotors and blades are not the model's.
+void check_wake_state(const WakeModel& model, const WakeState& state);
+
+// The wake of one aircraft as an object: a model and the one state it owns.
 class FreeWake {
  public:
   // `external` may be null. `mass_kg` sets the thrust (with the vertical
@@ -159,26 +187,7 @@ class FreeWake {
   // the model's.
   void restore(WakeState state);
 
-
  private:
-  Eigen::Vector3d tip(size_t rotor, int blade, const AircraftState& s, double t) const;
-  void set_thrust(const AircraftState& s);
-  // The age at which markers are cut: age_revolutions, or with the wall jet
-  // at least as long as the wake takes to reach the ground and hand off.
-  void set_wake_age(const AircraftState& s);
-  // Rebuilds wake_.segments and their tree from the markers (tips at time t
-  // for state s).
-  void build_segments(const AircraftState& s, double t);
-
-  // Velocity at every marker into `out` (flattened in rotor/blade/marker order).
-  void marker_velocities(std::vector<Eigen::Vector3d>& out) const;
-  std::vector<Eigen::Vector3d> flat_markers() const;
-  void cut_and_check(const AircraftState& s);
-  void update_wall_jets(const AircraftState& s);
-  // Hand-off weight at horizontal distance rho (m) from rotor i's hub:
-  // 0 inside the blend, 1 outside it.
-  double handoff_weight(size_t rotor, double rho) const;
-
   const WakeModel model_;
   WakeState wake_;
 };

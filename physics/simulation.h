@@ -9,29 +9,30 @@
 //
 // The host owns the aircraft state and feeds it in (one-way coupling). Each
 // update advances the free wake (in its own steps of delta-psi / Omega),
-// samples the flow on a grid around the aircraft, lifts dust where the
+// takes the air at the dust from the wake (tree code), lifts dust where the
 // threshold passes, moves, spreads, deposits and recycles clusters, and
 // keeps the mass budget exact. No OpenGL, no files.
 //
-// Inside, a thin wrapper: the dust's const model (DustModel) and state
-// (DustState), advanced by the steps entrain (entrainment.h),
-// transport_clusters and recycle_clusters (cluster_transport.h).
+// Inside, a thin wrapper: one const PhysicsModel, one PhysicsState and
+// step (physics_step.h); what it hands out is a Snapshot's (snapshot.h).
 
-#include <memory>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "physics/aircraft_state.h"
 #include "physics/cluster.h"
-#include "physics/cluster_transport.h"
 #include "physics/dust_model.h"
 #include "physics/dust_state.h"
-#include "physics/entrainment.h"
 #include "physics/free_wake.h"
 #include "physics/ground_cover.h"
 #include "physics/ground_cover_map.h"
+#include "physics/mass_budget.h"
+#include "physics/physics_model.h"
+#include "physics/physics_state.h"
+#include "physics/physics_step.h"
 #include "physics/simulation_options.h"
+#include "physics/snapshot.h"
 #include "physics/visibility.h"
 
 namespace brownout::physics {
@@ -43,24 +44,6 @@ struct ClusterView {
   double particle_radius;    // a = D / 2, m
   double count;              // particles
   double opacity;            // 1 - exp(-tau(0)): alpha through the centre
-};
-
-// Wall time spent in each stage of update, s (for benchmarks).
-struct StageTimes {
-  double wake = 0;         // free-wake steps
-  double flow = 0;         // the air at the clusters and ground cells (the tree code)
-  double entrainment = 0;  // lift-off and release, without the air
-  double transport = 0;    // clusters: drag, diffusion, deposition, recycling, without the air
-};
-
-// Airborne + ground + deposited + removed = initial, at every step, in all
-// and for each cover.
-struct MassBudget {
-  double initial = 0;    // loose material in every ground cell created, kg
-  double ground = 0;     // still on the ground, kg
-  double airborne = 0;   // in clusters and lifted-but-pending, kg
-  double deposited = 0;  // settled back on the ground, kg
-  double removed = 0;    // recycled far behind the aircraft, kg
 };
 
 class Simulation {
@@ -82,38 +65,39 @@ class Simulation {
   // clusters: what to draw this frame.
   std::vector<ClusterView> clusters() const;
   // The same as the renderer's clusters (each with its source cover's albedo).
-  std::vector<Cluster> render_clusters() const;
+  std::vector<Cluster> render_clusters() const { return snapshot_clusters(model_, state_); }
+  // Everything that leaves the physics this frame.
+  Snapshot snapshot() const { return take_snapshot(model_, state_); }
 
-  MassBudget mass_budget() const;
+  MassBudget mass_budget() const { return total_mass_budget(mass_budget_by_cover()); }
   // Per cover of the map (its index in covers().covers()).
-  std::vector<MassBudget> mass_budget_by_cover() const;
+  std::vector<MassBudget> mass_budget_by_cover() const {
+    return physics::mass_budget_by_cover(model_.dust, state_.dust);
+  }
   // Mass in the clusters by the cover each was lifted from, kg (sums to
   // VisibilityMetrics::airborne_mass).
-  std::vector<double> airborne_mass_by_cover() const;
+  std::vector<double> airborne_mass_by_cover() const {
+    return physics::airborne_mass_by_cover(model_.dust, state_.dust);
+  }
   // The cover a cluster was lifted from (index into covers().covers()).
-  int source_cover(const DustCluster& d) const { return model_.source_cover(d); }
+  int source_cover(const DustCluster& d) const { return model_.dust.source_cover(d); }
   const StageTimes& stage_times() const { return times_; }
   // Visibility from the pilot's eye (body-frame offset) towards the landing
   // point, and the cloud's size.
   VisibilityMetrics metrics(const Eigen::Vector3d& eye_body, const Eigen::Vector3d& landing_point) const;
-  double time() const { return time_; }
-  const FreeWake& wake() const { return *wake_; }
-  const GroundCoverMap& covers() const { return model_.covers; }
-  const GroundCells& ground() const { return dust_.cells; }
-  const std::vector<DustCluster>& dust() const { return dust_.clusters; }
-  // What stays fixed over the flight, and what the dust steps advance.
-  const DustModel& dust_model() const { return model_; }
-  const DustState& dust_state() const { return dust_; }
-  double ground_height() const { return wake_->ground_height(); }
+  double time() const { return state_.time; }
+  const GroundCoverMap& covers() const { return model_.dust.covers; }
+  const GroundCells& ground() const { return state_.dust.cells; }
+  const std::vector<DustCluster>& dust() const { return state_.dust.clusters; }
+  double ground_height() const { return state_.wake.ground_z; }
+  // The model and the state inside (the wake's part of each is what
+  // free_wake.h's functions read).
+  const PhysicsModel& model() const { return model_; }
+  const PhysicsState& state() const { return state_; }
 
  private:
-  AircraftSpec aircraft_;
-  const DustModel model_;  // holds the options
-  DustState dust_;  // its cells point at model_.covers
-  std::unique_ptr<FreeWake> wake_;
-  AircraftState state_;
-  bool started_ = false;
-  double time_ = 0;
+  const PhysicsModel model_;
+  PhysicsState state_;  // its ground cells point at model_.dust.covers
   StageTimes times_;
 };
 

@@ -145,7 +145,7 @@ TEST(Dust, MassIsConservedOverALandingAndNothingGoesBelowGround) {
     if (b.initial > 0)
       worst = std::max(worst, std::abs(b.airborne + b.ground + b.deposited + b.removed - b.initial) / b.initial);
     for (const DustCluster& d : sim.dust()) lowest_cluster = std::min(lowest_cluster, d.position.z());
-    for (const auto& f : sim.wake().filaments(0))
+    for (const auto& f : sim.state().wake.rotors[0].markers)
       for (const auto& m : f) lowest_marker = std::min(lowest_marker, m.z());
   }
   const MassBudget b = sim.mass_budget();
@@ -176,13 +176,15 @@ TEST(Dust, AirAtTheDustMatchesTheDirectSum) {
     points.emplace_back(r * std::cos(az), r * std::sin(az), cover.displacement_height);
   }
   std::vector<Eigen::Vector3d> tree(points.size()), direct(points.size()), total(points.size());
-  sim.wake().induced_velocity(points, tree, false);
-  sim.wake().induced_velocity(points, direct, true);
+  const WakeModel& wake = sim.model().wake;
+  const WakeState& state = sim.state().wake;
+  wake_induced_velocity(wake, state, points, tree, false);
+  wake_induced_velocity(wake, state, points, direct, true);
   // The rotor's own velocity scale, momentum theory's hover inflow
   // v_h = sqrt(T / (2 rho A)): the free wake's far field cancels to
   // hundredths of a m/s several radii out, where an error relative to the
   // point's own speed says nothing; there the error is held to 0.1% of v_h.
-  const double v_h = momentum_inflow(a.rotors[0], sim.wake().thrust(0), Atmosphere{});
+  const double v_h = momentum_inflow(a.rotors[0], state.rotors[0].thrust, Atmosphere{});
   double err2[2] = {0, 0}, ref2[2] = {0, 0}, worst = 0, worst_slow = 0;
   size_t slow = 0;
   for (size_t k = 0; k < points.size(); ++k) {
@@ -206,10 +208,10 @@ TEST(Dust, AirAtTheDustMatchesTheDirectSum) {
   EXPECT_LT(worst, 0.05);
   EXPECT_LT(worst_slow, 1e-3 * v_h);
   // And what the dust reads is the tree's sum (with the wall jet and the wind).
-  const AirAtDust air{sim.wake(), sim.ground_height()};
+  const AirAtDust air{wake, state};
   air.at(points, total);
   std::vector<Eigen::Vector3d> again(points.size());
-  sim.wake().velocity(points, again);
+  wake_velocity(wake, state, points, again);
   EXPECT_EQ(total, again);
 }
 
@@ -229,7 +231,7 @@ TEST(DustSteps, TwoStatesOfOneModelSteppedFromTwoThreadsEndAsEachSteppedAlone) {
   const AircraftState s = testing::hover_state(a, 1.0);
   wake.reset(s, s.position.z(), 0.0);
   while (wake.time() < 2.0) wake.step(s, s.position.z());
-  const AirAtDust air{wake, wake.ground_height()};
+  const AirAtDust air{wake.model(), wake.wake_state()};
   // Two states lifting around different points, so they differ.
   const Eigen::Vector2d hubs[2] = {wake.hub(0).head<2>(), wake.hub(0).head<2>() + Eigen::Vector2d(3.0, -2.0)};
   auto fly = [&](DustState& state, const Eigen::Vector2d& hub) {

@@ -58,6 +58,8 @@ struct Stepper {
   // Rebuilds wake_.segments from the markers (tips at time t for state s).
   void build_segments(const AircraftState& s, double t);
   void cut_and_check(const AircraftState& s);
+  // Past WakeOptions::coarsen_revolutions, every other marker goes.
+  void coarsen();
   void update_wall_jets(const AircraftState& s);
 };
 
@@ -376,12 +378,39 @@ void Stepper::step(const AircraftState& next, double height_above_terrain, bool 
       wake_.rotors[i].ages[b].insert(wake_.rotors[i].ages[b].begin(), 0.0);
       wake_.rotors[i].retained[b].insert(wake_.rotors[i].retained[b].begin(), 1.0);
     }
+  coarsen();
   cut_and_check(next);
   update_wall_jets(next);
   build_segments(wake_.pose, wake_.time);
   // The tree for queries between steps (the markers sum directly).
   wake_.tree_current = then_queried;
   if (then_queried) wake_.tree.build(wake_.segments, model_.options.tree);
+}
+
+void Stepper::coarsen() {
+  if (model_.options.coarsen_revolutions <= 0) return;
+  for (size_t i = 0; i < wake_.rotors.size(); ++i) {
+    const RotorSpec& r = model_.aircraft.rotors[i];
+    const double from = model_.options.coarsen_revolutions * 2.0 * std::numbers::pi / r.omega();
+    RotorWakeState& w = wake_.rotors[i];
+    for (size_t b = 0; b < w.markers.size(); ++b) {
+      auto& m = w.markers[b];
+      auto& age = w.ages[b];
+      auto& retained = w.retained[b];
+      // Each step one marker per filament ages past `from`: the one
+      // released on an odd step goes, so the old wake keeps every second
+      // marker (the step count from the release time, which is a whole
+      // number of steps since the wake started).
+      size_t j = 1;
+      while (j + 1 < m.size() && age[j] < from) ++j;
+      if (j + 1 >= m.size() || age[j] - model_.dt >= from) continue;  // none crossed this step
+      if (std::lround((wake_.time - age[j]) / model_.dt) % 2 != 0) {
+        m.erase(m.begin() + long(j));
+        age.erase(age.begin() + long(j));
+        retained.erase(retained.begin() + long(j));
+      }
+    }
+  }
 }
 
 void Stepper::update_wall_jets(const AircraftState& s) {

@@ -32,6 +32,9 @@ namespace brownout::physics {
 struct WakeOptions {
   double dpsi_rad = 15.0 * 3.14159265358979 / 180.0;  // marker release step, rad (2.5-15 deg)
   double age_revolutions = 8.0;   // wake kept at least this many revolutions (longer when the ground is far: set_wake_age)
+  // Past this age (revolutions) every other marker goes: the old wake, its
+  // cores grown and far from the rotor, is carried at 2 delta-psi. 0: never.
+  double coarsen_revolutions = 2.0;
   double core_radius_chords = 0.5;  // initial core radius r_0 in blade chords
   double delta = 0.0;             // Squire's turbulent viscosity factor; 0: 1 + a1 Gamma / nu
   double box_radius = 6.0;        // markers beyond this many R horizontally from the hub are cut

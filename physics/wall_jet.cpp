@@ -7,30 +7,37 @@
 
 namespace brownout::physics {
 
-double wall_jet_profile(double eta) {
+namespace {
+
+// Verhoff (1963): u/U_m = 1.48 eta^(1/7) [1 - erf(0.68 eta)].
+double verhoff_profile(double eta) {
   if (eta <= 0) return 0.0;
-  // Verhoff (1963): u/U_m = 1.48 eta^(1/7) [1 - erf(0.68 eta)].
   return 1.48 * std::pow(eta, 1.0 / 7.0) * std::erfc(0.68 * eta);
 }
-
-namespace {
 
 // Cumulative integral of the profile on a fine grid, built once: the
 // vertical velocity needs int_0^eta f at every evaluation.
 struct ProfileTable {
   static constexpr double kStep = 1e-3, kEnd = 12.0;  // f(12) ~ 1e-42: the jet is over
-  std::vector<double> cumulative;
+  // Below this the profile is evaluated, not interpolated: its eta^(1/7)
+  // has no bounded second derivative at the wall. Above it linear
+  // interpolation errs by at most kStep^2 / 8 max|f''| = 6e-6 (at
+  // eta = 0.05, f'' = -1.48 (6/49) eta^(-13/7) = -47).
+  static constexpr double kExactBelow = 0.05;
+  std::vector<double> cumulative, profile;
   double i1 = 0, i2 = 0, peak_eta = 0;
 
   ProfileTable() {
     const size_t n = size_t(kEnd / kStep) + 1;
     cumulative.resize(n);
+    profile.resize(n);
+    for (size_t k = 0; k < n; ++k) profile[k] = verhoff_profile(k * kStep);
     // First cell exactly: near the wall f ~ 1.48 eta^(1/7), int = 1.295 eta^(8/7).
     cumulative[0] = 0.0;
     cumulative[1] = 1.48 * 7.0 / 8.0 * std::pow(kStep, 8.0 / 7.0);
-    double sq = 0.5 * kStep * std::pow(wall_jet_profile(kStep), 2), best = 0;
+    double sq = 0.5 * kStep * std::pow(profile[1], 2), best = 0;
     for (size_t k = 2; k < n; ++k) {
-      const double a = wall_jet_profile((k - 1) * kStep), b = wall_jet_profile(k * kStep);
+      const double a = profile[k - 1], b = profile[k];
       cumulative[k] = cumulative[k - 1] + 0.5 * kStep * (a + b);
       sq += 0.5 * kStep * (a * a + b * b);
       if (b > best) {
@@ -49,6 +56,14 @@ struct ProfileTable {
     if (k + 1 >= cumulative.size()) return i1;
     return cumulative[k] + (x - k) * (cumulative[k + 1] - cumulative[k]);
   }
+
+  double value(double eta) const {
+    if (eta < kExactBelow) return verhoff_profile(eta);
+    const double x = eta / kStep;
+    const size_t k = size_t(x);
+    if (k + 1 >= profile.size()) return verhoff_profile(eta);
+    return profile[k] + (x - k) * (profile[k + 1] - profile[k]);
+  }
 };
 
 const ProfileTable& table() {
@@ -58,6 +73,7 @@ const ProfileTable& table() {
 
 }  // namespace
 
+double wall_jet_profile(double eta) { return table().value(eta); }
 double wall_jet_profile_integral(double eta) { return table().integral(eta); }
 double wall_jet_profile_i1() { return table().i1; }
 double wall_jet_profile_i2() { return table().i2; }

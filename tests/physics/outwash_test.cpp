@@ -236,6 +236,12 @@ void expect_converged(double hub_over_R, bool all_knobs) {
   WakeOptions o;
   o.age_revolutions *= 1.5;
   compare("age x 1.5", o);
+  // The old wake at 2 delta-psi: from 1.5x later, and never.
+  o = WakeOptions{};
+  o.coarsen_revolutions *= 1.5;
+  compare("coarsened 1.5x later", o);
+  o.coarsen_revolutions = 0;
+  compare("never coarsened", o);
   if (!all_knobs) return;
   o = WakeOptions{};
   o.dpsi_rad = WakeOptions{}.dpsi_rad / 1.5;

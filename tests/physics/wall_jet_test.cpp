@@ -4,13 +4,31 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace brownout::physics {
 namespace {
 
 constexpr double kRho = 1.225, kNu = 1.48e-5;
+
+// The profile is read from a table (linear between points 1e-3 apart in
+// eta, evaluated exactly near the wall): within 1e-5 of Verhoff's formula
+// everywhere, at points off the table's grid.
+TEST(WallJet, TheTabulatedProfileIsVerhoffsWithin1e5) {
+  double worst = 0;
+  for (int i = 0; i <= 200000; ++i) {
+    const double eta = 12.5 * i / 200000.0 + 3.1e-5;
+    const double exact = 1.48 * std::pow(eta, 1.0 / 7.0) * std::erfc(0.68 * eta);
+    worst = std::max(worst, std::abs(wall_jet_profile(eta) - exact));
+  }
+  std::printf("tabulated wall-jet profile: worst error %.2e\n", worst);
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_EQ(wall_jet_profile(0.0), 0.0);
+  EXPECT_EQ(wall_jet_profile(-1.0), 0.0);
+}
 
 TEST(WallJetProfile, PeaksNearTheWallAndHalvesAtTheHalfHeight) {
   // Verhoff's fit: zero at the wall, 1 at its peak, 0.5 at eta = 1 (the

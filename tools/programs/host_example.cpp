@@ -5,7 +5,9 @@
 // at the end, the wall time of a step (update and clusters) at its median
 // and 99th percentile, over all steps and over those with the cloud at its
 // fullest (at least 90% of the peak cluster count; a host at 60 Hz has
-// 16.7 ms a frame for everything).
+// 16.7 ms a frame for everything). Then the same flight again with each
+// ground cell releasing twice as often, which fills the 20,000-cluster
+// budget.
 //
 // usage: host_example [ASSETS_DIR]
 #include <algorithm>
@@ -18,15 +20,24 @@
 #include "tools/scene/aircraft_file.h"
 #include "tools/scene/data_dirs.h"
 
-int main(int argc, char** argv) {
-  using namespace brownout;
-  const std::filesystem::path assets = argc > 1 ? argv[1] : tools::default_assets_dir();
+namespace {
+
+using namespace brownout;
+
+// Nearest-rank percentile.
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, size_t(p / 100.0 * double(v.size())))];
+}
+
+// Flies the approach through the API; prints the cluster count every
+// simulated second (if `verbose`) and the step-time percentiles.
+void fly(const physics::AircraftSpec& aircraft, const physics::SimulationOptions& options, const char* label,
+         bool verbose) {
   // init: aircraft, ground cover, options.
-  const physics::AircraftSpec aircraft =
-      tools::load_aircraft_preset("UH-60M", assets, {"host_example", 0}, "aircraft");
   physics::GroundCover cover;
   physics::ground_cover_preset("fine_dust", &cover);
-  const physics::SimulationOptions options;
   physics::Simulation sim(aircraft, 22000 * 0.45359237, cover, options);
   // The host's own flight path: 30 s from 40 m up and 150 m out to the pad.
   const physics::Trajectory path({{0, {0, -150, 40}}, {12, {0, -40, 15}}, {24, {0, 0, 0}}, {30, {0, 0, 0}}});
@@ -45,25 +56,34 @@ int main(int argc, char** argv) {
     step_ms.push_back(ms);
     counts.push_back(clusters.size());
     handed_out += clusters.size();
-    if (frame % 60 == 0) {
+    if (verbose && frame % 60 == 0) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::printf("t %4.1f s  altitude %5.1f m  clusters %6zu  %9.0f clusters/s of wall time\n",
                   frame / 60.0, state.position.z(), clusters.size(), handed_out / wall);
     }
   }
-  // Nearest-rank percentiles.
-  auto percentile = [](std::vector<double> v, double p) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[std::min(v.size() - 1, size_t(p / 100.0 * double(v.size())))];
-  };
   const size_t peak = *std::max_element(counts.begin(), counts.end());
   std::vector<double> full_ms;
   for (size_t k = 0; k < counts.size(); ++k)
     if (10 * counts[k] >= 9 * peak) full_ms.push_back(step_ms[k]);
-  std::printf("step time (update + clusters): all %zu steps p50 %.2f ms p99 %.2f ms; "
+  std::printf("%s: step time (update + clusters): all %zu steps p50 %.2f ms p99 %.2f ms; "
               "%zu steps with %zu-%zu clusters (budget %zu) p50 %.2f ms p99 %.2f ms\n",
-              step_ms.size(), percentile(step_ms, 50), percentile(step_ms, 99), full_ms.size(), (9 * peak + 9) / 10,
-              peak, options.cluster_budget, percentile(full_ms, 50), percentile(full_ms, 99));
+              label, step_ms.size(), percentile(step_ms, 50), percentile(step_ms, 99), full_ms.size(),
+              (9 * peak + 9) / 10, peak, options.cluster_budget, percentile(full_ms, 50), percentile(full_ms, 99));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::filesystem::path assets = argc > 1 ? argv[1] : tools::default_assets_dir();
+  const physics::AircraftSpec aircraft =
+      tools::load_aircraft_preset("UH-60M", assets, {"host_example", 0}, "aircraft");
+  physics::SimulationOptions options;
+  fly(aircraft, options, "defaults", true);
+  // The same flight with each ground cell releasing twice as often: the
+  // cloud fills the 20,000-cluster budget (at the defaults it levels off
+  // near 12,000, where emission and recycling balance).
+  options.emission_interval = 0.125;
+  fly(aircraft, options, "emission every 0.125 s", false);
   return 0;
 }

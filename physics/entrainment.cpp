@@ -144,34 +144,37 @@ void entrain(const DustModel& model, DustState& state, const AirAtDust& air, con
   air.at(at, air_velocity);
   std::vector<DustCluster>& clusters = state.clusters;
   for (size_t i = 0; i < released.size(); ++i) released[i].velocity = air_velocity[i];
-  // At the budget the clusters farthest from the aircraft make room: all
-  // that must go are found in one pass (nth_element, ties by index so the
-  // choice is the same on every machine) and removed from the back.
+  // At the budget the clusters farthest from the aircraft make room, among
+  // the airborne and the new alike: all that must go are found in one pass
+  // (nth_element, ties by index so the choice is the same on every
+  // machine); the airborne ones are removed from the back, the new ones
+  // not added.
   const size_t budget = model.options.cluster_budget;
-  if (clusters.size() + released.size() > budget && !clusters.empty()) {
-    const size_t go = std::min(clusters.size() + released.size() - budget, clusters.size());
-    std::vector<double> dist2(clusters.size());
-    for (size_t i = 0; i < clusters.size(); ++i) dist2[i] = (clusters[i].position.head<2>() - hub).squaredNorm();
-    std::vector<uint32_t> order(clusters.size());
+  const size_t n = clusters.size(), total = n + released.size();
+  std::vector<char> drop_new(released.size(), 0);
+  if (total > budget) {
+    const size_t go = total - budget;
+    auto position = [&](size_t i) -> const Eigen::Vector3d& { return i < n ? clusters[i].position : released[i - n].position; };
+    std::vector<double> dist2(total);
+    for (size_t i = 0; i < total; ++i) dist2[i] = (position(i).head<2>() - hub).squaredNorm();
+    std::vector<uint32_t> order(total);
     std::iota(order.begin(), order.end(), 0u);
     auto farther = [&](uint32_t a, uint32_t b) { return dist2[a] != dist2[b] ? dist2[a] > dist2[b] : a < b; };
     std::nth_element(order.begin(), order.begin() + long(go) - 1, order.end(), farther);
     order.resize(go);
     // Descending, so the last cluster that swap-and-pop moves is never one still to go.
     std::sort(order.begin(), order.end(), std::greater<>());
-    for (uint32_t i : order) remove_cluster(model, state, i, state.removed);
-  }
-  for (size_t i = 0; i < released.size(); ++i) {
-    if (clusters.size() >= budget) {
-      // More released at once than the whole budget: one by one, the
-      // farthest of what is airborne goes.
-      const auto far = std::max_element(clusters.begin(), clusters.end(), [&](const DustCluster& a, const DustCluster& o) {
-        return (a.position.head<2>() - hub).squaredNorm() < (o.position.head<2>() - hub).squaredNorm();
-      });
-      remove_cluster(model, state, size_t(far - clusters.begin()), state.removed);
+    for (uint32_t i : order) {
+      if (i >= n) {
+        drop_new[i - n] = 1;
+        state.removed[size_t(model.source_cover(released[i - n]))] += released[i - n].mass;
+      } else {
+        remove_cluster(model, state, i, state.removed);
+      }
     }
-    clusters.push_back(released[i]);
   }
+  for (size_t i = 0; i < released.size(); ++i)
+    if (!drop_new[i]) clusters.push_back(released[i]);
 }
 
 }  // namespace brownout::physics

@@ -8,6 +8,7 @@ add_library(brownout_physics
   cluster_transport.cpp
   dust_model.cpp
   mass_budget.cpp
+  worker_pool.cpp
   physics_model.cpp
   physics_step.cpp
   snapshot.cpp

@@ -6,7 +6,10 @@
 #include <algorithm>
 #include <cstddef>
 #include <thread>
+#include <type_traits>
 #include <vector>
+
+#include "physics/worker_pool.h"
 
 namespace brownout::physics {
 
@@ -22,8 +25,19 @@ void parallel_for(size_t n, unsigned threads, Fn&& fn, size_t min_chunk = 256) {
     fn(size_t(0), n);
     return;
   }
-  std::vector<std::thread> pool;
   const size_t chunk = (n + threads - 1) / threads;
+  // The same chunks on the kept workers, or on threads of their own.
+  struct Region {
+    std::remove_reference_t<Fn>* fn;
+    size_t n, chunk;
+  } region{&fn, n, chunk};
+  auto task = [](void* context, unsigned t) {
+    const Region& r = *static_cast<const Region*>(context);
+    const size_t begin = std::min(r.n, t * r.chunk), end = std::min(r.n, begin + r.chunk);
+    (*r.fn)(begin, end);
+  };
+  if (run_on_workers(threads, task, &region)) return;
+  std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) {
     const size_t begin = std::min(n, t * chunk), end = std::min(n, begin + chunk);
     pool.emplace_back([&fn, begin, end] { fn(begin, end); });

@@ -37,11 +37,16 @@ VisibilityMetrics Simulation::metrics(const Eigen::Vector3d& eye_body,
 }
 
 std::vector<ClusterView> Simulation::clusters() const {
-  std::vector<ClusterView> out;
-  out.reserve(state_.dust.clusters.size());
-  for (const Cluster& c : render_clusters())
-    out.push_back({c.position, c.sigma, 0.5 * c.diameter, c.count,
-                   1.0 - std::exp(-central_optical_depth(c))});
+  // Straight from the state, in one pass: a host asks every frame.
+  std::vector<ClusterView> out(state_.dust.clusters.size());
+  for (size_t i = 0; i < out.size(); ++i) {
+    const DustCluster& d = state_.dust.clusters[i];
+    Cluster c;  // for its optical depth (obscuration.h)
+    c.sigma = d.sigma;
+    c.count = d.count();
+    c.diameter = d.diameter;
+    out[i] = {d.position, d.sigma, 0.5 * d.diameter, c.count, 1.0 - std::exp(-central_optical_depth(c))};
+  }
   return out;
 }
 

@@ -27,6 +27,7 @@ brownout_test(physics_tests
   physics/free_wake_test.cpp
   physics/obscuration_test.cpp
   physics/outwash_test.cpp
+  physics/parallel_test.cpp
   physics/physics_step_test.cpp
   physics/trajectory_test.cpp
   physics/vortex_tree_test.cpp

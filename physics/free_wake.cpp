@@ -288,10 +288,12 @@ void Reader::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vecto
         for (size_t i = 0; i < wake_.rotors.size(); ++i) {
           const WallJet& jet = wake_.rotors[i].jet;
           if (jet.momentum <= 0) continue;
-          const double weight = handoff_weight(model_, i, (g.head<2>() - jet.origin).norm()) *
+          const Eigen::Vector2d offset = g.head<2>() - jet.origin;
+          const double rho = offset.norm();
+          const double weight = handoff_weight(model_, i, rho) *
                                 handoff_height_weight(z, model_.aircraft.rotors[i].radius, model_.options);
           if (weight <= 0) continue;
-          jets += weight * jet.velocity(g);
+          jets += weight * jet.velocity(offset, rho, z);
           free_share = std::min(free_share, 1.0 - weight);
         }
         out[k] = free_share * out[k] + jets;

@@ -88,22 +88,29 @@ double WallJet::half_height(double r) const {
 double WallJet::peak_speed(double r) const {
   if (momentum <= 0) return 0.0;
   r = std::max(r, 0.25 * handoff_radius);
-  const double h = half_height(r);
+  return peak_speed(r, half_height(r));
+}
+
+double WallJet::peak_speed(double r, double h) const {
   // Momentum lost to wall friction past the hand-off (momentum integral
-  // with a constant skin friction coefficient: dm/dr = -c_f m / (2 z_1/2 I2)).
-  const double m = r > handoff_radius ? momentum * std::pow(h / thickness, -friction_exponent) : momentum;
+  // with a constant skin friction coefficient: dm/dr = -c_f m / (2 z_1/2 I2)),
+  // m = m_h (h / z_1/2(r_h))^-k, as exp(-k ln(h / z_1/2(r_h))).
+  const double m = r > handoff_radius ? momentum * std::exp(-friction_exponent * std::log(h / thickness)) : momentum;
   return std::sqrt(m / (r * h * wall_jet_profile_i2()));
 }
 
 Eigen::Vector3d WallJet::velocity(const Eigen::Vector3d& p) const {
-  if (momentum <= 0) return Eigen::Vector3d::Zero();
   const Eigen::Vector2d d = p.head<2>() - origin;
-  const double z = std::max(p.z(), 0.0);
-  const double rho = d.norm();
+  return velocity(d, d.norm(), p.z());
+}
+
+Eigen::Vector3d WallJet::velocity(const Eigen::Vector2d& d, double rho, double height) const {
+  if (momentum <= 0) return Eigen::Vector3d::Zero();
+  const double z = std::max(height, 0.0);
   const double r = std::max(rho, 0.25 * handoff_radius);
   const Eigen::Vector2d er = rho > 1e-9 ? Eigen::Vector2d(d / rho) : Eigen::Vector2d::Zero();
   const double h = half_height(r);
-  const double um = peak_speed(r);
+  const double um = peak_speed(r, h);
   const double eta = z / h;
   const double u = um * wall_jet_profile(eta);
   // Continuity in cylindrical coordinates: w(z) = -(1/r) d/dr [r U_m z_1/2 F(eta)],

@@ -50,6 +50,13 @@ struct WallJet {
   double peak_speed(double r) const;
   // Velocity (m/s) at a point given relative to the ground (z = height above it).
   Eigen::Vector3d velocity(const Eigen::Vector3d& ground_relative) const;
+  // The same, given the point's horizontal offset from the origin, its
+  // length (what a caller that has it already need not compute again) and
+  // the height z.
+  Eigen::Vector3d velocity(const Eigen::Vector2d& offset, double distance, double z) const;
+
+ private:
+  double peak_speed(double r, double h) const;  // at r, with h = half_height(r)
 };
 
 // The jet of a rotor of thrust `thrust` (N) and disk area `disk_area` (m^2),

@@ -68,9 +68,12 @@ class WorkerPool {
     for (;;) {
       // A region follows another within microseconds inside a step: spin a
       // little before sleeping.
+      // (The clock is read every 256 turns: reading it is a good part of a turn.)
       const auto spin_until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
-      for (unsigned spins = 0; generation_.load() == seen && std::chrono::steady_clock::now() < spin_until; ++spins)
+      for (unsigned spins = 0; generation_.load() == seen; ++spins) {
+        if (spins % 256 == 255 && std::chrono::steady_clock::now() >= spin_until) break;
         pause(spins);
+      }
       void (*task)(void*, unsigned) = nullptr;
       void* context = nullptr;
       unsigned tasks = 0;

@@ -36,6 +36,7 @@ class GroundCells {
   Eigen::Vector2d centre_of(const Eigen::Vector2d& p) const;
   double cell_size() const { return size_; }
   double cell_area() const { return size_ * size_; }
+  const GroundCoverMap* covers() const { return map_; }  // the map the cells read
   // Every cell centre within `radius` of p (creating them).
   std::vector<Eigen::Vector2d> centres_near(const Eigen::Vector2d& p, double radius) const;
 

@@ -152,6 +152,7 @@ void Stepper::set_wake_age(const AircraftState& s) {
 void Stepper::reset(const AircraftState& state, double height_above_terrain, double t) {
   wake_.pose = state;
   wake_.time = t;
+  wake_.steps = 0;
   wake_.ground_z = state.position.z() - height_above_terrain;
   set_thrust(state);
   set_wake_age(state);
@@ -372,6 +373,7 @@ void Stepper::step(const AircraftState& next, double height_above_terrain, bool 
   // Release the new markers at the tips.
   wake_.pose = next;
   wake_.time = t1;
+  ++wake_.steps;
   set_thrust(next);
   set_wake_age(next);
   for (size_t i = 0; i < wake_.rotors.size(); ++i)
@@ -393,20 +395,22 @@ void Stepper::coarsen() {
   if (model_.options.coarsen_revolutions <= 0) return;
   for (size_t i = 0; i < wake_.rotors.size(); ++i) {
     const RotorSpec& r = model_.aircraft.rotors[i];
-    const double from = model_.options.coarsen_revolutions * 2.0 * std::numbers::pi / r.omega();
+    // The age, in whole steps, at which a marker is judged.
+    const long at = std::max(2L, std::lround(model_.options.coarsen_revolutions * 2.0 * std::numbers::pi /
+                                             r.omega() / model_.dt));
     RotorWakeState& w = wake_.rotors[i];
     for (size_t b = 0; b < w.markers.size(); ++b) {
       auto& m = w.markers[b];
       auto& age = w.ages[b];
       auto& retained = w.retained[b];
-      // Each step one marker per filament ages past `from`: the one
-      // released on an odd step goes, so the old wake keeps every second
-      // marker (the step count from the release time, which is a whole
-      // number of steps since the wake started).
+      // Each step one marker per filament reaches that age: the one
+      // released on an odd step since the wake started goes, so the old
+      // wake keeps every second marker. (Ages are whole numbers of steps
+      // to within rounding, read as such.)
       size_t j = 1;
-      while (j + 1 < m.size() && age[j] < from) ++j;
-      if (j + 1 >= m.size() || age[j] - model_.dt >= from) continue;  // none crossed this step
-      if (std::lround((wake_.time - age[j]) / model_.dt) % 2 != 0) {
+      while (j + 1 < m.size() && std::lround(age[j] / model_.dt) < at) ++j;
+      if (j + 1 >= m.size() || std::lround(age[j] / model_.dt) != at) continue;
+      if ((wake_.steps - at) % 2 != 0) {
         m.erase(m.begin() + long(j));
         age.erase(age.begin() + long(j));
         retained.erase(retained.begin() + long(j));

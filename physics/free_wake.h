@@ -93,6 +93,7 @@ struct RotorWakeState {
 // the wake), read by every velocity query.
 struct WakeState {
   double time = 0, ground_z = 0;  // s; the ground plane's height, m
+  long steps = 0;                 // steps since the wake started (markers are released one a step)
   AircraftState pose;             // the aircraft at `time`
   std::vector<RotorWakeState> rotors;
   // The vortex lines of this state, and their tree: what every velocity

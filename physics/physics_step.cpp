@@ -24,6 +24,9 @@ void step(const PhysicsModel& model, PhysicsState& state, const StepInput& input
   require(dt > 0 && std::isfinite(dt), "step: dt must be > 0 s (got " + std::to_string(dt) + ")");
   require(next.position.allFinite() && std::isfinite(input.height_above_terrain),
           "step: the aircraft state must be finite");
+  // A state made for another model (or for this one before it was moved)
+  // would read covers that are not, or no longer, there.
+  require(state.dust.cells.covers() == &model.dust.covers, "step: the state was made for another model");
   if (!state.started) {
     state.wake = start_wake(model.wake, next, input.height_above_terrain, 0.0);
     state.aircraft = next;

@@ -27,8 +27,8 @@ struct StageTimes {
 };
 
 // Advances `state` by input.dt. Throws std::invalid_argument for a dt that is
-// not > 0 or a non-finite pose (the state is then unchanged), WakeDivergence
-// if the wake diverges. Two threads may step two states of one model.
+// not > 0, a non-finite pose, or a state made for another model (the state
+// is then unchanged), WakeDivergence if the wake diverges. Two threads may step two states of one model.
 void step(const PhysicsModel& model, PhysicsState& state, const StepInput& input, StageTimes* times = nullptr);
 
 }  // namespace brownout::physics

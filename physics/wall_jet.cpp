@@ -21,8 +21,8 @@ struct ProfileTable {
   static constexpr double kStep = 1e-3, kEnd = 12.0;  // f(12) ~ 1e-42: the jet is over
   // Below this the profile is evaluated, not interpolated: its eta^(1/7)
   // has no bounded second derivative at the wall. Above it linear
-  // interpolation errs by at most kStep^2 / 8 max|f''| = 6e-6 (at
-  // eta = 0.05, f'' = -1.48 (6/49) eta^(-13/7) = -47).
+  // interpolation errs by at most kStep^2 / 8 max|f''| = 6.2e-6 (at
+  // eta = 0.05, f'' = -50: -47 from eta^(1/7), the rest from the erfc).
   static constexpr double kExactBelow = 0.05;
   std::vector<double> cumulative, profile;
   double i1 = 0, i2 = 0, peak_eta = 0;
@@ -50,7 +50,8 @@ struct ProfileTable {
   }
 
   double integral(double eta) const {
-    if (eta <= 0) return 0.0;
+    if (!(eta > 0)) return 0.0;
+    if (!(eta < kEnd)) return i1;
     const double x = eta / kStep;
     const size_t k = size_t(x);
     if (k + 1 >= cumulative.size()) return i1;
@@ -58,7 +59,7 @@ struct ProfileTable {
   }
 
   double value(double eta) const {
-    if (eta < kExactBelow) return verhoff_profile(eta);
+    if (!(eta >= kExactBelow && eta < kEnd)) return verhoff_profile(eta);  // NaN too
     const double x = eta / kStep;
     const size_t k = size_t(x);
     if (k + 1 >= profile.size()) return verhoff_profile(eta);

@@ -370,6 +370,47 @@ TEST(FreeWake, TandemCh47fHoverReport) {
   EXPECT_GT(lat, 1.2 * lon);
 }
 
+// The old wake at 2 delta-psi: along every filament of both UH-60M rotors
+// (main and tail, at different speeds), markers one step apart in age up
+// to coarsen_revolutions, two steps apart past it (never three: no two
+// neighbours both removed), whatever time the wake started at; and one
+// step apart everywhere when coarsening is off.
+TEST(FreeWake, TheOldWakeKeepsEverySecondMarker) {
+  const AircraftSpec a = preset("UH-60M");
+  const AircraftState s = hover_state(a, 1.0);
+  for (double coarsen : {2.0, 0.0})
+    for (double start_steps : {0.0, 0.5, 1e4 + 0.37}) {
+      WakeOptions o;
+      o.coarsen_revolutions = coarsen;
+      FreeWake wake(a, kMassUh60, Atmosphere{}, o, Wind{}, nullptr);
+      const double dt = wake.time_step();
+      wake.reset(s, s.position.z(), start_steps * dt);
+      const double main_revolution = 2.0 * std::numbers::pi / a.rotors[0].omega();
+      while (wake.time() < start_steps * dt + 3.5 * main_revolution) wake.step(s, s.position.z(), false);
+      size_t judged = 0;
+      for (size_t i = 0; i < a.rotors.size(); ++i) {
+        const double from = coarsen * 2.0 * std::numbers::pi / a.rotors[i].omega();
+        const RotorWakeState& w = wake.wake_state().rotors[i];
+        for (const std::vector<double>& ages : w.ages) {
+          ASSERT_GT(ages.size(), 10u);
+          for (size_t j = 1; j < ages.size(); ++j) {
+            const long gap = std::lround((ages[j] - ages[j - 1]) / dt);
+            // Past the mark by more than a step the spacing is 2; before it, 1.
+            const long expected = coarsen > 0 && ages[j - 1] > from + dt ? 2 : 1;
+            if (coarsen > 0 && std::abs(ages[j - 1] - from) <= 1.5 * dt) {
+              EXPECT_TRUE(gap == 1 || gap == 2) << "rotor " << i << " at the mark, gap " << gap;
+              continue;
+            }
+            EXPECT_EQ(gap, expected) << "rotor " << i << " marker " << j << " age " << ages[j] << " s, start "
+                                     << start_steps << " steps, coarsen " << coarsen;
+            judged += ages[j - 1] > from + dt && coarsen > 0;
+          }
+        }
+      }
+      if (coarsen > 0) EXPECT_GT(judged, 40u);  // the old wake was there to judge
+    }
+}
+
 // The wake's state is plain data: a copy taken mid-flight, restored later,
 // makes the wake go on bit for bit as it did from there; a state of another
 // aircraft is refused.

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -50,6 +51,35 @@ TEST(ParallelFor, ManyRegionsInARowAndFromTwoCallersAtOnce) {
   a.join();
   b.join();
   EXPECT_EQ(sum.load(), 2L * 2000 * 63 * 64 / 2);
+}
+
+// On a machine of two cores or more a region of two tasks runs on the kept
+// workers (the other tests would pass on spawned threads alone).
+TEST(ParallelFor, ARegionOfTwoRunsOnTheKeptWorkers) {
+  if (std::thread::hardware_concurrency() < 2) GTEST_SKIP() << "one core";
+  const size_t before = regions_run_on_workers();
+  std::vector<int> seen(2, 0);
+  parallel_for(2, 2, [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) seen[i] = 1;
+  }, 1);
+  EXPECT_EQ(regions_run_on_workers(), before + 1);
+  EXPECT_EQ(seen, std::vector<int>({1, 1}));
+}
+
+// An exception from either chunk reaches the caller once both are done,
+// and the workers go on serving regions.
+TEST(ParallelFor, AnExceptionInAChunkReachesTheCallerAndThePoolGoesOn) {
+  for (size_t throwing : {size_t(0), size_t(1)}) {
+    std::atomic<int> done{0};
+    EXPECT_THROW(parallel_for(2, 2, [&](size_t begin, size_t) {
+      if (begin == throwing) throw std::runtime_error("chunk");
+      ++done;
+    }, 1), std::runtime_error);
+    EXPECT_EQ(done.load(), 1);
+    std::atomic<int> count{0};
+    parallel_for(100, 2, [&](size_t b, size_t e) { count += int(e - b); }, 1);
+    EXPECT_EQ(count.load(), 100);
+  }
 }
 
 // A region inside a region's task runs too (on threads of its own).

@@ -168,6 +168,10 @@ TEST(PhysicsStep, RefusesABadStepAndLeavesTheStateUnchanged) {
   EXPECT_THROW(step(model, state, StepInput{bad, 10.0, 1.0 / 60}), std::invalid_argument);
   EXPECT_THROW(step(model, state, StepInput{s, INFINITY, 1.0 / 60}), std::invalid_argument);
   EXPECT_TRUE(same_state(state, before));
+  // A state made for another model is refused.
+  const PhysicsModel other = uh60_over_fine_dust(2);
+  EXPECT_THROW(step(other, state, StepInput{s, s.position.z(), 1.0 / 60}), std::invalid_argument);
+  EXPECT_TRUE(same_state(state, before));
 }
 
 }  // namespace

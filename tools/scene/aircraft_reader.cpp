@@ -142,7 +142,10 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
     flow.wake.age_revolutions = wk.number("age_revolutions", flow.wake.age_revolutions);
     wk.require_range("age_revolutions", flow.wake.age_revolutions, 0.5, 40.0);
     flow.wake.coarsen_revolutions = wk.number("coarsen_revolutions", flow.wake.coarsen_revolutions);
-    if (flow.wake.coarsen_revolutions != 0.0) wk.require_range("coarsen_revolutions", flow.wake.coarsen_revolutions, 1.0, 40.0);
+    if (flow.wake.coarsen_revolutions != 0.0 &&
+        !(flow.wake.coarsen_revolutions >= 1.0 && flow.wake.coarsen_revolutions <= 40.0))
+      wk.fail("coarsen_revolutions", "must be 0 (never) or in [1, 40] (got " +
+                                         format_number(flow.wake.coarsen_revolutions) + ")");
     flow.wake.core_radius_chords = wk.number("core_radius_chords", flow.wake.core_radius_chords);
     wk.require_range("core_radius_chords", flow.wake.core_radius_chords, 0.05, 5.0);
     flow.wake.delta = wk.number("delta", flow.wake.delta);

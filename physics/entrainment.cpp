@@ -143,38 +143,28 @@ void entrain(const DustModel& model, DustState& state, const AirAtDust& air, con
   for (size_t i = 0; i < released.size(); ++i) at[i] = released[i].position;
   air.at(at, air_velocity);
   std::vector<DustCluster>& clusters = state.clusters;
-  for (size_t i = 0; i < released.size(); ++i) released[i].velocity = air_velocity[i];
-  // At the budget the clusters farthest from the aircraft make room, among
-  // the airborne and the new alike: all that must go are found in one pass
+  for (size_t i = 0; i < released.size(); ++i) {
+    released[i].velocity = air_velocity[i];
+    clusters.push_back(released[i]);
+  }
+  // Over the budget the clusters farthest from the aircraft make room, the
+  // new ones as much as the others: all that must go are found in one pass
   // (nth_element, ties by index so the choice is the same on every
-  // machine); the airborne ones are removed from the back, the new ones
-  // not added.
+  // machine), then removed from the back.
   const size_t budget = model.options.cluster_budget;
-  const size_t n = clusters.size(), total = n + released.size();
-  std::vector<char> drop_new(released.size(), 0);
-  if (total > budget) {
-    const size_t go = total - budget;
-    auto position = [&](size_t i) -> const Eigen::Vector3d& { return i < n ? clusters[i].position : released[i - n].position; };
-    std::vector<double> dist2(total);
-    for (size_t i = 0; i < total; ++i) dist2[i] = (position(i).head<2>() - hub).squaredNorm();
-    std::vector<uint32_t> order(total);
+  if (clusters.size() > budget) {
+    const size_t go = clusters.size() - budget;
+    std::vector<double> dist2(clusters.size());
+    for (size_t i = 0; i < clusters.size(); ++i) dist2[i] = (clusters[i].position.head<2>() - hub).squaredNorm();
+    std::vector<uint32_t> order(clusters.size());
     std::iota(order.begin(), order.end(), 0u);
     auto farther = [&](uint32_t a, uint32_t b) { return dist2[a] != dist2[b] ? dist2[a] > dist2[b] : a < b; };
     std::nth_element(order.begin(), order.begin() + long(go) - 1, order.end(), farther);
     order.resize(go);
     // Descending, so the last cluster that swap-and-pop moves is never one still to go.
     std::sort(order.begin(), order.end(), std::greater<>());
-    for (uint32_t i : order) {
-      if (i >= n) {
-        drop_new[i - n] = 1;
-        state.removed[size_t(model.source_cover(released[i - n]))] += released[i - n].mass;
-      } else {
-        remove_cluster(model, state, i, state.removed);
-      }
-    }
+    for (uint32_t i : order) remove_cluster(model, state, i, state.removed);
   }
-  for (size_t i = 0; i < released.size(); ++i)
-    if (!drop_new[i]) clusters.push_back(released[i]);
 }
 
 }  // namespace brownout::physics

@@ -38,11 +38,8 @@ void parallel_for(size_t n, unsigned threads, Fn&& fn, size_t min_chunk = 256) {
   };
   if (run_on_workers(threads, task, &region)) return;
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) {
-    const size_t begin = std::min(n, t * chunk), end = std::min(n, begin + chunk);
-    pool.emplace_back([&fn, begin, end] { fn(begin, end); });
-  }
-  fn(size_t(0), std::min(n, chunk));
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back([&region, task, t] { task(&region, t); });
+  task(&region, 0);
   for (auto& th : pool) th.join();
 }
 

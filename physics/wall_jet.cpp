@@ -52,18 +52,19 @@ struct ProfileTable {
   double integral(double eta) const {
     if (!(eta > 0)) return 0.0;
     if (!(eta < kEnd)) return i1;
-    const double x = eta / kStep;
-    const size_t k = size_t(x);
-    if (k + 1 >= cumulative.size()) return i1;
-    return cumulative[k] + (x - k) * (cumulative[k + 1] - cumulative[k]);
+    return interpolate(cumulative, eta);
   }
 
   double value(double eta) const {
     if (!(eta >= kExactBelow && eta < kEnd)) return verhoff_profile(eta);  // NaN too
+    return interpolate(profile, eta);
+  }
+
+  // Linear between grid points, for 0 <= eta < kEnd (the last point is kEnd).
+  static double interpolate(const std::vector<double>& at_grid, double eta) {
     const double x = eta / kStep;
-    const size_t k = size_t(x);
-    if (k + 1 >= profile.size()) return verhoff_profile(eta);
-    return profile[k] + (x - k) * (profile[k + 1] - profile[k]);
+    const size_t k = std::min(size_t(x), at_grid.size() - 2);
+    return at_grid[k] + (x - k) * (at_grid[k + 1] - at_grid[k]);
   }
 };
 

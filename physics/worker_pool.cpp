@@ -1,6 +1,6 @@
 #include "physics/worker_pool.h"
 
-#include <unistd.h>
+#include <pthread.h>
 
 #include <algorithm>
 #include <atomic>
@@ -18,6 +18,10 @@ namespace {
 // threads of its own, never on the pool it is part of.
 thread_local bool in_region = false;
 
+// Set in a forked child, which the workers do not follow (checked at every
+// region: a flag, where asking for the process id is a system call).
+std::atomic<bool> forked{false};
+
 // One turn of a wait loop: the CPU's pause hint (no system call) for the
 // first thousands of turns, then a yield to whatever else wants the core.
 inline void pause(unsigned spins) {
@@ -34,13 +38,15 @@ inline void pause(unsigned spins) {
 
 class WorkerPool {
  public:
-  WorkerPool() : pid_(getpid()) {}
+  WorkerPool() {
+    pthread_atfork(nullptr, nullptr, [] { forked.store(true); });
+  }
   // Never destroyed (see pool()): no worker outlives it, and nothing at
   // exit can reach a destroyed one.
   ~WorkerPool() = delete;
 
   bool run(unsigned tasks, void (*task)(void*, unsigned), void* context) {
-    if (in_region || getpid() != pid_) return false;
+    if (in_region || forked.load()) return false;
     std::unique_lock<std::mutex> owner(owner_, std::try_to_lock);
     if (!owner.owns_lock()) return false;
     // Workers are started as regions first ask for them, up to one per
@@ -121,7 +127,6 @@ class WorkerPool {
     }
   }
 
-  const pid_t pid_;
   std::vector<std::thread> threads_;  // started by the owner only
   std::mutex owner_;                  // held by the one caller running a region
   std::mutex mutex_;

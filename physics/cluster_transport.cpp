@@ -36,22 +36,31 @@ void advance_cluster(DustCluster& c, const Eigen::Vector3d& u, double terminal, 
 
 void AirAtDust::at(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const {
   const auto start = std::chrono::steady_clock::now();
-  wake_velocity(wake, state, p, out);
+  wake_velocity(wake, state, p, out, scratch);
   if (seconds) *seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void transport_clusters(const DustModel& model, DustState& state, const AirAtDust& air, double dt) {
-  std::vector<Eigen::Vector3d> at(state.clusters.size()), air_velocity(state.clusters.size());
-  for (size_t i = 0; i < at.size(); ++i) at[i] = state.clusters[i].position;
+void transport_clusters(const DustModel& model, DustState& state, const AirAtDust& air, double dt,
+                        DustScratch* scratch) {
+  DustScratch own;
+  DustScratch& s = scratch ? *scratch : own;
+  std::vector<DustCluster>& clusters = state.clusters;
+  std::vector<Eigen::Vector3d> &at = s.at, &air_velocity = s.air;
+  at.resize(clusters.size());
+  air_velocity.resize(clusters.size());
+  for (size_t i = 0; i < at.size(); ++i) at[i] = clusters[i].position;
   air.at(at, air_velocity);
-  for (size_t i = 0; i < state.clusters.size();) {
-    DustCluster& d = state.clusters[i];
+  // (One thread: the work per cluster is too light to pay for moving the
+  // clusters to another core's cache; measured slower on two.)
+  for (size_t i = 0; i < clusters.size();) {
+    DustCluster& d = clusters[i];
     const SizeClass& size = model.classes[size_t(d.bin)];
     const Eigen::Vector3d u = air_velocity[i];
     advance_cluster(d, u, size.terminal, size.tau, dt);
     // K: calm air plus the wake's turbulence, growing with the puff.
     const Eigen::Vector3d wind = model.options.wind.velocity(d.position.z() - air.ground_z());
-    const double k = model.options.atmospheric_diffusivity + model.options.turbulence_coefficient * (u - wind).norm() * d.sigma;
+    const double k =
+        model.options.atmospheric_diffusivity + model.options.turbulence_coefficient * (u - wind).norm() * d.sigma;
     if (d.sigma < model.options.max_sigma) diffuse_cluster(d, k, dt);
     // A centroid that reaches the ground deposits: none is ever below it.
     if (d.position.z() <= air.ground_z()) {

@@ -48,13 +48,16 @@ inline void diffuse_cluster(DustCluster& c, double diffusivity, double dt) {
 
 struct DustModel;
 struct DustState;
+struct DustScratch;
 struct AirAtDust;
 
 // The transport step: every cluster moves under drag and gravity in the air
 // at its centroid, spreads with K = K_air + c |u - wind| sigma (the wake's
 // turbulence growing with the puff) until model.options.max_sigma, and deposits
 // when its centroid reaches the ground (its mass to state.deposited).
-void transport_clusters(const DustModel& model, DustState& state, const AirAtDust& air, double dt);
+// `scratch`: the step's buffers (null: its own).
+void transport_clusters(const DustModel& model, DustState& state, const AirAtDust& air, double dt,
+                        DustScratch* scratch = nullptr);
 
 // The recycling step: clusters beyond model.options.recycle_radius R of the hub are
 // removed (their mass to state.removed).

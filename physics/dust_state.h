@@ -4,6 +4,7 @@
 // recycle in cluster_transport.cpp); DustModel is what they read.
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -39,12 +40,28 @@ inline void remove_cluster(const DustModel& model, DustState& state, size_t i, s
   state.clusters.pop_back();
 }
 
+// Buffers the dust's steps reuse (they keep their capacity from step to
+// step): the caller's, one per step running at a time. Nothing in them
+// carries over from one step to the next: a fresh one gives the same bits.
+struct DustScratch {
+  std::vector<Eigen::Vector3d> at, air;  // query points, and the air there
+  std::vector<GroundCell*> active;       // the cells that can lift
+  std::vector<DustCluster> released;     // this step's new clusters
+  struct Candidate {                     // a cluster the budget may evict
+    double distance2;                    // from the hub, m^2
+    uint32_t index;
+  };
+  std::vector<Candidate> candidates;
+  std::vector<uint32_t> evicted;
+};
+
 // The air as the dust reads it: the wake's velocity (the free vortices by
 // the tree code, the wall jet, the wind) at a batch of points.
 struct AirAtDust {
   const WakeModel& wake;
   const WakeState& state;
-  double* seconds = nullptr;  // if set, the wall time of every query is added to it
+  double* seconds = nullptr;       // if set, the wall time of every query is added to it
+  WakeScratch* scratch = nullptr;  // the wake's buffers for the queries (null: their own)
   void at(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const;
   double ground_z() const { return state.ground_z; }  // the one ground plane, m
 };

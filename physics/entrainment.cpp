@@ -83,12 +83,17 @@ double GroundCells::pending_mass() const {
   return std::accumulate(m.begin(), m.end(), 0.0);
 }
 
-void entrain(const DustModel& model, DustState& state, const AirAtDust& air, const Eigen::Vector2d& hub, double dt) {
+void entrain(const DustModel& model, DustState& state, const AirAtDust& air, const Eigen::Vector2d& hub, double dt,
+             DustScratch* scratch) {
+  DustScratch own;
+  DustScratch& s = scratch ? *scratch : own;
   GroundCells& cells = state.cells;
   // The cells that can lift, and the air at each one's cover's
   // displacement height, in one batch.
-  std::vector<GroundCell*> active;
-  std::vector<Eigen::Vector3d> at, air_velocity;
+  std::vector<GroundCell*>& active = s.active;
+  std::vector<Eigen::Vector3d> &at = s.at, &air_velocity = s.air;
+  active.clear();
+  at.clear();
   for (const Eigen::Vector2d& c : cells.centres_near(hub, model.options.active_radius * model.reference_radius)) {
     GroundCell& cell = cells.at(c);
     if (cell.cover == GroundCoverMap::kBare) continue;
@@ -97,7 +102,8 @@ void entrain(const DustModel& model, DustState& state, const AirAtDust& air, con
   }
   air_velocity.resize(at.size());
   air.at(at, air_velocity);
-  std::vector<DustCluster> released;
+  std::vector<DustCluster>& released = s.released;
+  released.clear();
   for (size_t n = 0; n < active.size(); ++n) {
     GroundCell& cell = *active[n];
     const GroundCover& cover = model.covers.covers()[size_t(cell.cover)];
@@ -154,16 +160,20 @@ void entrain(const DustModel& model, DustState& state, const AirAtDust& air, con
   const size_t budget = model.options.cluster_budget;
   if (clusters.size() > budget) {
     const size_t go = clusters.size() - budget;
-    std::vector<double> dist2(clusters.size());
-    for (size_t i = 0; i < clusters.size(); ++i) dist2[i] = (clusters[i].position.head<2>() - hub).squaredNorm();
-    std::vector<uint32_t> order(clusters.size());
-    std::iota(order.begin(), order.end(), 0u);
-    auto farther = [&](uint32_t a, uint32_t b) { return dist2[a] != dist2[b] ? dist2[a] > dist2[b] : a < b; };
-    std::nth_element(order.begin(), order.begin() + long(go) - 1, order.end(), farther);
-    order.resize(go);
+    std::vector<DustScratch::Candidate>& candidates = s.candidates;
+    candidates.resize(clusters.size());
+    for (size_t i = 0; i < clusters.size(); ++i)
+      candidates[i] = {(clusters[i].position.head<2>() - hub).squaredNorm(), uint32_t(i)};
+    auto farther = [](const DustScratch::Candidate& a, const DustScratch::Candidate& b) {
+      return a.distance2 != b.distance2 ? a.distance2 > b.distance2 : a.index < b.index;
+    };
+    std::nth_element(candidates.begin(), candidates.begin() + long(go) - 1, candidates.end(), farther);
+    std::vector<uint32_t>& evicted = s.evicted;
+    evicted.resize(go);
+    for (size_t k = 0; k < go; ++k) evicted[k] = candidates[k].index;
     // Descending, so the last cluster that swap-and-pop moves is never one still to go.
-    std::sort(order.begin(), order.end(), std::greater<>());
-    for (uint32_t i : order) remove_cluster(model, state, i, state.removed);
+    std::sort(evicted.begin(), evicted.end(), std::greater<>());
+    for (uint32_t i : evicted) remove_cluster(model, state, i, state.removed);
   }
 }
 

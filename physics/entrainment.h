@@ -58,6 +58,7 @@ class GroundCells {
 
 struct DustModel;
 struct DustState;
+struct DustScratch;
 struct AirAtDust;
 
 // The entrainment step: the cells within model.options.active_radius R of the hub
@@ -65,7 +66,8 @@ struct AirAtDust;
 // air from `air`, u* by the log law over the cover's roughness), and every
 // emission_interval release what they lifted as one cluster per size. At
 // the cluster budget the cluster farthest from the hub makes room (its mass
-// to state.removed).
-void entrain(const DustModel& model, DustState& state, const AirAtDust& air, const Eigen::Vector2d& hub, double dt);
+// to state.removed). `scratch`: the step's buffers (null: its own).
+void entrain(const DustModel& model, DustState& state, const AirAtDust& air, const Eigen::Vector2d& hub, double dt,
+             DustScratch* scratch = nullptr);
 
 }  // namespace brownout::physics

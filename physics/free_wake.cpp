@@ -34,20 +34,24 @@ namespace {
 struct Reader {
   const WakeModel& model_;
   const WakeState& wake_;
+  WakeScratch* scratch_ = nullptr;  // null: buffers of the call's own
 
   Eigen::Vector3d hub(size_t i) const;
   Eigen::Vector3d shaft_axis(size_t i) const;
   size_t marker_count() const;
   void induced_velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out, bool direct) const;
   void velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const;
-  std::vector<Eigen::Vector3d> flat_markers() const;
-  // Velocity at every marker into `out` (flattened in rotor/blade/marker order).
+  // Every marker into `out`, in rotor/blade/marker order.
+  void flat_markers(std::vector<Eigen::Vector3d>& out) const;
+  // The markers flattened into scratch_->markers (scratch_ must be set),
+  // and the velocity at each into `out`.
   void marker_velocities(std::vector<Eigen::Vector3d>& out) const;
 };
 
 struct Stepper {
   const WakeModel& model_;
   WakeState& wake_;
+  WakeScratch* scratch_ = nullptr;  // null: buffers of the step's own
 
   void reset(const AircraftState& state, double height_above_terrain, double t);
   void step(const AircraftState& next, double height_above_terrain, bool then_queried);
@@ -241,27 +245,32 @@ void Stepper::build_segments(const AircraftState& s, double t) {
 
 void Reader::induced_velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out,
                               bool direct) const {
+  WakeScratch own;
+  WakeScratch& s = scratch_ ? *scratch_ : own;
   const size_t n = p.size();
-  PointSet points, result;
+  PointSet &points = s.points, &result = s.induced;
   points.resize(n);
   result.resize(n);
   for (size_t k = 0; k < n; ++k) {
     points.x[k] = float(p[k].x());
     points.y[k] = float(p[k].y());
     points.z[k] = float(p[k].z() - wake_.ground_z);  // ground-relative: images mirror exactly
+    result.x[k] = result.y[k] = result.z[k] = 0.0f;
   }
   if (direct || !wake_.tree_current)
     parallel_for(n, model_.options.threads, [&](size_t begin, size_t end) {
       add_induced_velocity(wake_.segments, true, points, begin, end, result);
     });
   else
-    wake_.tree.add_velocity(points, result, model_.options.threads);
+    wake_.tree.add_velocity(points, result, model_.options.threads, &s.tree);
   for (size_t k = 0; k < n; ++k) out[k] = Eigen::Vector3d(result.x[k], result.y[k], result.z[k]);
 }
 
 
 void Reader::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const {
-  induced_velocity(p, out, false);
+  WakeScratch own;
+  WakeScratch& s = scratch_ ? *scratch_ : own;
+  const size_t n = p.size();
   // The wall layer under the free wake: the inviscid image wake slips along
   // the ground at full speed, a real outwash is zero at the wall and rises
   // as the wall jet's inner layer (the 1/7 power of Verhoff's profile) up
@@ -270,26 +279,25 @@ void Reader::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vecto
   if (model_.options.wall_jet)
     for (const RotorWakeState& w : wake_.rotors)
       wall_layer = std::max(wall_layer, wall_jet_peak_eta() * w.jet.thickness);
-  // Each point on its own (the wall jet's profile costs as much as the
-  // tree's sum), so the points are shared among the threads.
-  parallel_for(p.size(), model_.options.threads, [&](size_t begin, size_t end) {
+  // 1. The far wake first: past the hand-off the flow near the ground is
+  // each rotor's wall jet, blended with the free wake across the hand-off;
+  // each point on its own (the profile costs as much as the tree's sum),
+  // shared among the threads. The free wake's share at each point, and
+  // the points where it has any, the only ones the free vortices are
+  // summed at (in the outwash of a landing nearly every cluster is past
+  // the blend, its free share exactly 0).
+  s.share.resize(n);
+  s.jets.resize(n);
+  parallel_for(n, model_.options.threads, [&](size_t begin, size_t end) {
     for (size_t k = begin; k < end; ++k) {
       const double z = p[k].z() - wake_.ground_z;
-      if (z < wall_layer) {
-        const double f = std::pow(std::max(z, 0.0) / wall_layer, 1.0 / 7.0);
-        out[k].x() *= f;
-        out[k].y() *= f;
-      }
-      // The far wake: past the hand-off the flow near the ground is each
-      // rotor's wall jet, blended with the free wake across the hand-off.
-      if (model_.options.wall_jet) {
-        const Eigen::Vector3d g(p[k].x(), p[k].y(), z);
-        Eigen::Vector3d jets = Eigen::Vector3d::Zero();
-        double free_share = 1.0;
+      Eigen::Vector3d jets = Eigen::Vector3d::Zero();
+      double free_share = 1.0;
+      if (model_.options.wall_jet)
         for (size_t i = 0; i < wake_.rotors.size(); ++i) {
           const WallJet& jet = wake_.rotors[i].jet;
           if (jet.momentum <= 0) continue;
-          const Eigen::Vector2d offset = g.head<2>() - jet.origin;
+          const Eigen::Vector2d offset = p[k].head<2>() - jet.origin;
           const double rho = offset.norm();
           const double weight = handoff_weight(model_, i, rho) *
                                 handoff_height_weight(z, model_.aircraft.rotors[i].radius, model_.options);
@@ -297,28 +305,52 @@ void Reader::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vecto
           jets += weight * jet.velocity(offset, rho, z);
           free_share = std::min(free_share, 1.0 - weight);
         }
-        out[k] = free_share * out[k] + jets;
-      }
-      // Wind: the forcing term of marker convection.
-      out[k] += model_.wind.velocity(z);
+      s.share[k] = free_share;
+      s.jets[k] = jets;
     }
   });
+  s.free.clear();
+  s.free_points.clear();
+  for (size_t k = 0; k < n; ++k)
+    if (s.share[k] > 0) {
+      s.free.push_back(uint32_t(k));
+      s.free_points.push_back(p[k]);
+    }
+  // 2. The free vortices (and their images) where they have a share.
+  s.free_induced.resize(s.free.size());
+  induced_velocity(s.free_points, s.free_induced, false);
+  // 3. Together, with the wall layer, and the wind: the forcing term of
+  // marker convection.
+  for (size_t k = 0; k < n; ++k) out[k] = s.jets[k];
+  for (size_t j = 0; j < s.free.size(); ++j) {
+    const size_t k = s.free[j];
+    Eigen::Vector3d induced = s.free_induced[j];
+    const double z = p[k].z() - wake_.ground_z;
+    if (z < wall_layer) {
+      const double f = std::pow(std::max(z, 0.0) / wall_layer, 1.0 / 7.0);
+      induced.x() *= f;
+      induced.y() *= f;
+    }
+    out[k] = model_.options.wall_jet ? Eigen::Vector3d(s.share[k] * induced + s.jets[k]) : induced;
+  }
+  if (model_.wind.speed != 0.0)
+    for (size_t k = 0; k < n; ++k) out[k] += model_.wind.velocity(p[k].z() - wake_.ground_z);
   // External sources, in one thread (the flow is the caller's).
   if (model_.external)
-    for (size_t k = 0; k < p.size(); ++k) out[k] += model_.external->velocity(p[k], wake_.time);
+    for (size_t k = 0; k < n; ++k) out[k] += model_.external->velocity(p[k], wake_.time);
 }
 
 
-std::vector<Eigen::Vector3d> Reader::flat_markers() const {
-  std::vector<Eigen::Vector3d> all;
+void Reader::flat_markers(std::vector<Eigen::Vector3d>& all) const {
+  all.clear();
   all.reserve(marker_count());
   for (const RotorWakeState& w : wake_.rotors)
     for (const auto& f : w.markers) all.insert(all.end(), f.begin(), f.end());
-  return all;
 }
 
 void Reader::marker_velocities(std::vector<Eigen::Vector3d>& out) const {
-  const std::vector<Eigen::Vector3d> markers = flat_markers();
+  flat_markers(scratch_->markers);
+  const std::vector<Eigen::Vector3d>& markers = scratch_->markers;
   out.resize(markers.size());
   // The vortices move with what they induce (their faded circulation), the
   // wind and external flow, and the wall jet in the share they handed to it.
@@ -347,24 +379,24 @@ void Stepper::step(const AircraftState& next, double height_above_terrain, bool 
   // Heun's method: u_n at x_n, predictor x* = x_n + dt u_n, then
   // x_{n+1} = x_n + dt/2 (u_n + u(x*)), tips moved to t_{n+1} for u(x*).
   // The segments of x_n were built at the end of the last step (or reset).
-  std::vector<Eigen::Vector3d> u0, u1;
-  Reader{model_, wake_}.marker_velocities(u0);
-  std::vector<std::vector<std::vector<Eigen::Vector3d>>> start(wake_.rotors.size());
+  WakeScratch own;
+  WakeScratch& s = scratch_ ? *scratch_ : own;
+  std::vector<Eigen::Vector3d> &u0 = s.u0, &u1 = s.u1, &start = s.start;
+  Reader{model_, wake_, &s}.marker_velocities(u0);
+  start = s.markers;  // x_n, flattened
   size_t k = 0;
-  for (size_t i = 0; i < wake_.rotors.size(); ++i) {
-    start[i] = wake_.rotors[i].markers;
-    for (auto& f : wake_.rotors[i].markers)
+  for (auto& w : wake_.rotors)
+    for (auto& f : w.markers)
       for (auto& m : f) m += model_.dt * u0[k++];
-  }
   const double t1 = wake_.time + model_.dt;
   wake_.ground_z = next.position.z() - height_above_terrain;
   build_segments(next, t1);
-  Reader{model_, wake_}.marker_velocities(u1);
+  Reader{model_, wake_, &s}.marker_velocities(u1);
   k = 0;
   for (size_t i = 0; i < wake_.rotors.size(); ++i)
     for (size_t b = 0; b < wake_.rotors[i].markers.size(); ++b)
       for (size_t j = 0; j < wake_.rotors[i].markers[b].size(); ++j, ++k) {
-        Eigen::Vector3d m = start[i][b][j] + 0.5 * model_.dt * (u0[k] + u1[k]);
+        Eigen::Vector3d m = start[k] + 0.5 * model_.dt * (u0[k] + u1[k]);
         // The ground holds markers: never below it, free to slide along it.
         m.z() = std::max(m.z(), wake_.ground_z);
         wake_.rotors[i].markers[b][j] = m;
@@ -510,18 +542,18 @@ WakeState start_wake(const WakeModel& model, const AircraftState& pose, double h
 }
 
 void step_wake(const WakeModel& model, WakeState& state, const AircraftState& next, double height_above_terrain,
-               bool then_queried) {
-  Stepper{model, state}.step(next, height_above_terrain, then_queried);
+               bool then_queried, WakeScratch* scratch) {
+  Stepper{model, state, scratch}.step(next, height_above_terrain, then_queried);
 }
 
 void wake_velocity(const WakeModel& model, const WakeState& state, std::span<const Eigen::Vector3d> points,
-                   std::span<Eigen::Vector3d> out) {
-  Reader{model, state}.velocity(points, out);
+                   std::span<Eigen::Vector3d> out, WakeScratch* scratch) {
+  Reader{model, state, scratch}.velocity(points, out);
 }
 
 void wake_induced_velocity(const WakeModel& model, const WakeState& state, std::span<const Eigen::Vector3d> points,
-                           std::span<Eigen::Vector3d> out, bool direct) {
-  Reader{model, state}.induced_velocity(points, out, direct);
+                           std::span<Eigen::Vector3d> out, bool direct, WakeScratch* scratch) {
+  Reader{model, state, scratch}.induced_velocity(points, out, direct);
 }
 
 Eigen::Vector3d rotor_hub(const WakeModel& model, const WakeState& state, size_t rotor) {
@@ -554,7 +586,7 @@ void FreeWake::reset(const AircraftState& state, double height_above_terrain, do
 }
 
 void FreeWake::step(const AircraftState& next, double height_above_terrain, bool then_queried) {
-  step_wake(model_, wake_, next, height_above_terrain, then_queried);
+  step_wake(model_, wake_, next, height_above_terrain, then_queried, &scratch_);
 }
 
 void FreeWake::restore(WakeState state) {

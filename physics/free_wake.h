@@ -103,6 +103,22 @@ struct WakeState {
   bool tree_current = false;  // tree is of segments
 };
 
+// Buffers the wake's steps and queries reuse (they keep their capacity
+// from call to call): the caller's, one per step or query running at a
+// time. Nothing in them carries over from one call to the next: a fresh
+// one gives the same bits. Where a function takes a null scratch it uses
+// buffers of its own, allocated for the call.
+struct WakeScratch {
+  std::vector<Eigen::Vector3d> markers, start;  // every marker flattened; where Heun's step started
+  std::vector<Eigen::Vector3d> u0, u1;          // the markers' velocities at both ends of the step
+  PointSet points, induced;                     // query points and what the vortices induce, float SoA
+  std::vector<double> share;                    // the free wake's share at each query point (the rest the wall jet's)
+  std::vector<Eigen::Vector3d> jets;            // the wall jets there
+  std::vector<uint32_t> free;                   // the points where the free wake has a share
+  std::vector<Eigen::Vector3d> free_points, free_induced;  // those points, and what the vortices induce there
+  VortexTreeScratch tree;
+};
+
 // The wake's steps and queries as functions of one const model and one
 // state: any number of states may share a model, each advanced or queried
 // from its own thread (a query writes nothing).
@@ -116,14 +132,14 @@ WakeState start_wake(const WakeModel& model, const AircraftState& pose, double h
 // the tree for the queries is not built (until then a query sums directly:
 // slower, never stale). Throws WakeDivergence if a marker is not finite.
 void step_wake(const WakeModel& model, WakeState& state, const AircraftState& next, double height_above_terrain,
-               bool then_queried = true);
+               bool then_queried = true, WakeScratch* scratch = nullptr);
 // Total air velocity (wake + images + wall jet + wind + external) at world points.
 void wake_velocity(const WakeModel& model, const WakeState& state, std::span<const Eigen::Vector3d> points,
-                   std::span<Eigen::Vector3d> out);
+                   std::span<Eigen::Vector3d> out, WakeScratch* scratch = nullptr);
 // Only what the free vortices (and their images) induce, by the direct sum
 // over every segment (`direct`) or by the tree code.
 void wake_induced_velocity(const WakeModel& model, const WakeState& state, std::span<const Eigen::Vector3d> points,
-                           std::span<Eigen::Vector3d> out, bool direct);
+                           std::span<Eigen::Vector3d> out, bool direct, WakeScratch* scratch = nullptr);
 // Rotor i's hub, and its shaft axis (unit, up through the disk), world frame.
 Eigen::Vector3d rotor_hub(const WakeModel& model, const WakeState& state, size_t rotor);
 Eigen::Vector3d rotor_shaft_axis(const WakeModel& model, const WakeState& state, size_t rotor);
@@ -194,6 +210,7 @@ class FreeWake {
  private:
   const WakeModel model_;
   WakeState wake_;
+  WakeScratch scratch_;  // the steps' (the const queries use their own)
 };
 
 }  // namespace brownout::physics

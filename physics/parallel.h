@@ -4,6 +4,7 @@
 // on the number of threads.
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <thread>
 #include <type_traits>
@@ -41,6 +42,29 @@ void parallel_for(size_t n, unsigned threads, Fn&& fn, size_t min_chunk = 256) {
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back([&region, task, t] { task(&region, t); });
   task(&region, 0);
   for (auto& th : pool) th.join();
+}
+
+// For items whose cost varies (boxes of points beside the vortices or far
+// from them): `threads` threads take `grain` items at a time from a shared
+// counter until none are left, calling fn(thread, begin, end), `thread` in
+// [0, threads) for the caller's per-thread scratch. No thread waits for
+// another's longer share. Which thread takes an item changes from run to
+// run: fn must give each item a result that depends on the item alone.
+template <class Fn>
+void parallel_for_dynamic(size_t n, unsigned threads, size_t grain, Fn&& fn) {
+  grain = std::max<size_t>(1, grain);
+  const size_t grabs = (n + grain - 1) / grain;
+  threads = unsigned(std::clamp<size_t>(grabs, 1, std::max(1u, threads)));
+  std::atomic<size_t> next{0};
+  parallel_for(
+      threads, threads,
+      [&](size_t t0, size_t t1) {
+        for (size_t t = t0; t < t1; ++t)
+          for (size_t g = next.fetch_add(1, std::memory_order_relaxed); g < grabs;
+               g = next.fetch_add(1, std::memory_order_relaxed))
+            fn(unsigned(t), g * grain, std::min(n, (g + 1) * grain));
+      },
+      1);
 }
 
 }  // namespace brownout::physics

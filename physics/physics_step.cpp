@@ -19,6 +19,12 @@ void require(bool ok, const std::string& what) {
 }  // namespace
 
 void step(const PhysicsModel& model, PhysicsState& state, const StepInput& input, StageTimes* times) {
+  PhysicsWorkspace workspace;
+  step(model, state, input, workspace, times);
+}
+
+void step(const PhysicsModel& model, PhysicsState& state, const StepInput& input, PhysicsWorkspace& workspace,
+          StageTimes* times) {
   const double dt = input.dt;
   const AircraftState& next = input.aircraft;
   require(dt > 0 && std::isfinite(dt), "step: dt must be > 0 s (got " + std::to_string(dt) + ")");
@@ -50,19 +56,19 @@ void step(const PhysicsModel& model, PhysicsState& state, const StepInput& input
     // done: the tree is built after the last (the one after which the
     // loop's own test fails).
     const bool last = !(state.wake.time + h + 0.5 * h < t1);
-    step_wake(model.wake, state.wake, mid, mid.position.z() - ground_z, last);
+    step_wake(model.wake, state.wake, mid, mid.position.z() - ground_z, last, &workspace.wake);
   }
   state.aircraft = next;
   state.time = t1;
   const auto c1 = clock::now();
   // 2. The dust, in the air of the wake's state at the frame's end.
   double flow = 0;  // the air's share of entrainment and transport, s
-  const AirAtDust air{model.wake, state.wake, &flow};
+  const AirAtDust air{model.wake, state.wake, &flow, &workspace.wake};
   const Eigen::Vector2d hub = rotor_hub(model.wake, state.wake, 0).head<2>();
-  entrain(model.dust, state.dust, air, hub, dt);
+  entrain(model.dust, state.dust, air, hub, dt, &workspace.dust);
   const double entrainment_flow = flow;
   const auto c2 = clock::now();
-  transport_clusters(model.dust, state.dust, air, dt);
+  transport_clusters(model.dust, state.dust, air, dt, &workspace.dust);
   recycle_clusters(model.dust, state.dust, hub);
   const auto c3 = clock::now();
   if (times) {

@@ -7,6 +7,7 @@
 #include "physics/aircraft_state.h"
 #include "physics/physics_model.h"
 #include "physics/physics_state.h"
+#include "physics/physics_workspace.h"
 
 namespace brownout::physics {
 
@@ -26,9 +27,14 @@ struct StageTimes {
   double transport = 0;    // clusters: drag, diffusion, deposition, recycling, without the air
 };
 
-// Advances `state` by input.dt. Throws std::invalid_argument for a dt that is
-// not > 0, a non-finite pose, or a state made for another model (the state
-// is then unchanged), WakeDivergence if the wake diverges. Two threads may step two states of one model.
+// Advances `state` by input.dt, in `workspace`'s buffers. Throws
+// std::invalid_argument for a dt that is not > 0, a non-finite pose, or a
+// state made for another model (the state is then unchanged),
+// WakeDivergence if the wake diverges. Two threads may step two states of
+// one model, each with its own workspace.
+void step(const PhysicsModel& model, PhysicsState& state, const StepInput& input, PhysicsWorkspace& workspace,
+          StageTimes* times = nullptr);
+// The same with a workspace of its own, allocated for the call (the same bits).
 void step(const PhysicsModel& model, PhysicsState& state, const StepInput& input, StageTimes* times = nullptr);
 
 }  // namespace brownout::physics

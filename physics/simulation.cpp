@@ -12,7 +12,7 @@ Simulation::Simulation(AircraftSpec aircraft, double mass_kg, GroundCoverMap cov
       state_(model_) {}
 
 void Simulation::update(const AircraftState& next, double hat, double dt) {
-  step(model_, state_, StepInput{next, hat, dt}, &times_);
+  step(model_, state_, StepInput{next, hat, dt}, workspace_, &times_);
 }
 
 VisibilityMetrics Simulation::metrics(const Eigen::Vector3d& eye_body,

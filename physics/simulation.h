@@ -30,6 +30,7 @@
 #include "physics/mass_budget.h"
 #include "physics/physics_model.h"
 #include "physics/physics_state.h"
+#include "physics/physics_workspace.h"
 #include "physics/physics_step.h"
 #include "physics/simulation_options.h"
 #include "physics/snapshot.h"
@@ -98,6 +99,7 @@ class Simulation {
  private:
   const PhysicsModel model_;
   PhysicsState state_;  // its ground cells point at model_.dust.covers
+  PhysicsWorkspace workspace_;  // the steps' buffers
   StageTimes times_;
 };
 

@@ -64,8 +64,9 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void add_far(
 
 // Sorts keys (a 30-bit Morton code above a 32-bit index) by code, then
 // index: three stable passes of 10 bits (the indices arrive in order).
-void sort_keys(std::vector<uint64_t>& keys) {
-  std::vector<uint64_t> other(keys.size());
+// `other` is the passes' second buffer.
+void sort_keys(std::vector<uint64_t>& keys, std::vector<uint64_t>& other) {
+  other.resize(keys.size());
   for (int pass = 0; pass < 3; ++pass) {
     const int shift = 32 + 10 * pass;
     size_t count[1025] = {};
@@ -252,9 +253,12 @@ int32_t VortexTree::build_node(const SegmentSet& s, std::vector<uint32_t>& order
   return index;
 }
 
-VortexTreeCounts VortexTree::add_velocity(const PointSet& points, PointSet& u, unsigned threads) const {
+VortexTreeCounts VortexTree::add_velocity(const PointSet& points, PointSet& u, unsigned threads,
+                                          VortexTreeScratch* scratch) const {
   const size_t n = points.size();
   if (n == 0 || nodes_.empty()) return {};
+  VortexTreeScratch own;
+  VortexTreeScratch& buffers = scratch ? *scratch : own;
   // Boxes of neighbours: the points along a Morton curve over their cube.
   float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
   const std::vector<float>* coords[3] = {&points.x, &points.y, &points.z};
@@ -264,7 +268,8 @@ VortexTreeCounts VortexTree::add_velocity(const PointSet& points, PointSet& u, u
       hi[a] = std::max(hi[a], v);
     }
   const float extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-3f});
-  std::vector<uint64_t> keys(n);
+  std::vector<uint64_t>& keys = buffers.keys;
+  keys.resize(n);
   for (size_t k = 0; k < n; ++k) {
     uint32_t code = 0;
     for (int a = 0; a < 3; ++a) {
@@ -275,17 +280,23 @@ VortexTreeCounts VortexTree::add_velocity(const PointSet& points, PointSet& u, u
     }
     keys[k] = (uint64_t(code) << 32) | k;
   }
-  sort_keys(keys);
+  sort_keys(keys, buffers.sorting);
 
   const size_t per_box = options_.points_per_box;
   const size_t boxes = (n + per_box - 1) / per_box;
   const float theta = float(options_.theta), clearance = float(options_.core_clearance);
+  // Boxes beside the vortices cost many times those far from them: the
+  // threads take them two at a time as they finish (each box's sums are
+  // its own, in a fixed order, whichever thread takes it).
+  const unsigned workers = threads ? threads : default_thread_count();
+  if (buffers.threads.size() < workers) buffers.threads.resize(workers);
   std::atomic<size_t> near_pairs{0}, far_terms{0};
-  parallel_for(boxes, threads ? threads : default_thread_count(), [&](size_t b0, size_t b1) {
-    PointSet bp, bu;
-    std::vector<std::pair<uint32_t, uint32_t>> near;  // runs of segments in sorted_, [first, last)
-    std::vector<int32_t> far, stack;
-    SegmentSet gathered;
+  parallel_for_dynamic(boxes, workers, 2, [&](unsigned thread, size_t b0, size_t b1) {
+    VortexTreeScratch::Thread& t = buffers.threads[thread];
+    PointSet &bp = t.points, &bu = t.u;
+    auto& near = t.near;  // runs of segments in sorted_, [first, last)
+    auto &far = t.far, &stack = t.stack;
+    SegmentSet& gathered = t.gathered;
     size_t chunk_near = 0, chunk_far = 0;
     for (size_t box = b0; box < b1; ++box) {
       const size_t first = box * per_box, count = std::min(per_box, n - first);
@@ -364,7 +375,7 @@ VortexTreeCounts VortexTree::add_velocity(const PointSet& points, PointSet& u, u
     }
     near_pairs += chunk_near;
     far_terms += chunk_far;
-  }, 1);
+  });
   return {near_pairs.load(), far_terms.load()};
 }
 

@@ -30,6 +30,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "physics/biot_savart.h"
@@ -72,14 +73,30 @@ struct VortexExpansion {
   float t[18];  // 7.5 sum s l_j (d_k d_m + l_k l_m / 12), (k, m) as xx 2xy 2xz yy 2yz zz, m^6/s
 };
 
+// Buffers a tree evaluation reuses (they keep their capacity from call to
+// call): the caller's, one per evaluation running at a time. What they
+// hold between calls changes no result.
+struct VortexTreeScratch {
+  struct Thread {
+    PointSet points, u;                                 // a box's points and their sums
+    std::vector<std::pair<uint32_t, uint32_t>> near;    // runs of near segments
+    std::vector<int32_t> far, stack;                    // far nodes; the walk's stack
+    SegmentSet gathered;                                // the near segments, padded
+  };
+  std::vector<uint64_t> keys, sorting;  // Morton keys of the points; the sort's second buffer
+  std::vector<Thread> threads;   // one per thread
+};
+
 class VortexTree {
  public:
   // Builds the tree over `segments` (ground-relative, as for the kernel).
   void build(const SegmentSet& segments, const VortexTreeOptions& options);
 
   // Adds to u the velocity induced at every point by every segment and its
-  // image, `threads` threads (0: all cores). Returns what it evaluated.
-  VortexTreeCounts add_velocity(const PointSet& points, PointSet& u, unsigned threads) const;
+  // image, `threads` threads (0: all cores), in `scratch`'s buffers (if
+  // null, its own). Returns what it evaluated.
+  VortexTreeCounts add_velocity(const PointSet& points, PointSet& u, unsigned threads,
+                                VortexTreeScratch* scratch = nullptr) const;
 
   size_t segment_count() const { return sorted_.size(); }
   size_t node_count() const { return nodes_.size(); }

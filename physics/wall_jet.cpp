@@ -19,6 +19,7 @@ double verhoff_profile(double eta) {
 // vertical velocity needs int_0^eta f at every evaluation.
 struct ProfileTable {
   static constexpr double kStep = 1e-3, kEnd = 12.0;  // f(12) ~ 1e-42: the jet is over
+  static constexpr double kPerStep = 1e3;             // 1 / kStep
   // Below this the profile is evaluated, not interpolated: its eta^(1/7)
   // has no bounded second derivative at the wall. Above it linear
   // interpolation errs by at most kStep^2 / 8 max|f''| = 6.2e-6 (at
@@ -62,7 +63,7 @@ struct ProfileTable {
 
   // Linear between grid points, for 0 <= eta < kEnd (the last point is kEnd).
   static double interpolate(const std::vector<double>& at_grid, double eta) {
-    const double x = eta / kStep;
+    const double x = eta * kPerStep;
     const size_t k = std::min(size_t(x), at_grid.size() - 2);
     return at_grid[k] + (x - k) * (at_grid[k + 1] - at_grid[k]);
   }
@@ -90,15 +91,17 @@ double WallJet::half_height(double r) const {
 double WallJet::peak_speed(double r) const {
   if (momentum <= 0) return 0.0;
   r = std::max(r, 0.25 * handoff_radius);
-  return peak_speed(r, half_height(r));
+  const double h = half_height(r);
+  return peak_speed(r, h, 1.0 / (r * h));
 }
 
-double WallJet::peak_speed(double r, double h) const {
+double WallJet::peak_speed(double r, double h, double inv_rh) const {
   // Momentum lost to wall friction past the hand-off (momentum integral
   // with a constant skin friction coefficient: dm/dr = -c_f m / (2 z_1/2 I2)),
   // m = m_h (h / z_1/2(r_h))^-k, as exp(-k ln(h / z_1/2(r_h))).
-  const double m = r > handoff_radius ? momentum * std::exp(-friction_exponent * std::log(h / thickness)) : momentum;
-  return std::sqrt(m / (r * h * wall_jet_profile_i2()));
+  const double m =
+      r > handoff_radius ? momentum * std::exp(-friction_exponent * std::log(h * inv_thickness)) : momentum;
+  return std::sqrt(m * inv_rh * inv_i2);
 }
 
 Eigen::Vector3d WallJet::velocity(const Eigen::Vector3d& p) const {
@@ -108,12 +111,16 @@ Eigen::Vector3d WallJet::velocity(const Eigen::Vector3d& p) const {
 
 Eigen::Vector3d WallJet::velocity(const Eigen::Vector2d& d, double rho, double height) const {
   if (momentum <= 0) return Eigen::Vector3d::Zero();
+  // Three divisions (1/rho, 1/r, 1/h) serve every quotient below: this
+  // runs at every cluster each step.
   const double z = std::max(height, 0.0);
   const double r = std::max(rho, 0.25 * handoff_radius);
-  const Eigen::Vector2d er = rho > 1e-9 ? Eigen::Vector2d(d / rho) : Eigen::Vector2d::Zero();
+  const double inv_r = 1.0 / r;
+  const Eigen::Vector2d er = rho > 1e-9 ? Eigen::Vector2d(d * (1.0 / rho)) : Eigen::Vector2d::Zero();
   const double h = half_height(r);
-  const double um = peak_speed(r, h);
-  const double eta = z / h;
+  const double inv_h = 1.0 / h;
+  const double um = peak_speed(r, h, inv_r * inv_h);
+  const double eta = z * inv_h;
   const double u = um * wall_jet_profile(eta);
   // Continuity in cylindrical coordinates: w(z) = -(1/r) d/dr [r U_m z_1/2 F(eta)],
   // F(eta) = int_0^eta f, eta = z / z_1/2, differentiated in closed form.
@@ -124,8 +131,9 @@ Eigen::Vector3d WallJet::velocity(const Eigen::Vector2d& d, double rho, double h
   // (h' = 0 where half_height holds z_1/2 at half its hand-off value.)
   const double dh = h > 0.5 * thickness ? kWallJetSpreadRate : 0.0;
   const double k = r > handoff_radius ? friction_exponent : 0.0;
-  const double dflux = um * h * wall_jet_profile_integral(eta) * (0.5 + 0.5 * r * dh / h * (1.0 - k)) - r * u * eta * dh;
-  return Eigen::Vector3d(u * er.x(), u * er.y(), -dflux / r);
+  const double dflux =
+      um * h * wall_jet_profile_integral(eta) * (0.5 + 0.5 * r * dh * inv_h * (1.0 - k)) - r * u * eta * dh;
+  return Eigen::Vector3d(u * er.x(), u * er.y(), -dflux * inv_r);
 }
 
 WallJet make_wall_jet(double thrust, double disk_area, double rho, double nu,
@@ -143,6 +151,8 @@ WallJet make_wall_jet(double thrust, double disk_area, double rho, double nu,
   // M = 2 pi rho r_h U_m^2 z_1/2 I2, so U_m = 2 v_i I1 / I2.
   const double um = 2.0 * vi * i1 / i2;
   jet.thickness = q / (2.0 * std::numbers::pi * handoff_radius * um * i1);
+  jet.inv_thickness = 1.0 / jet.thickness;
+  jet.inv_i2 = 1.0 / i2;
   // Only the part of the wake that reached the ground feeds the jet: its
   // momentum scales with the strength, its thickness stays.
   jet.momentum = jet.strength * thrust / (2.0 * std::numbers::pi * rho);

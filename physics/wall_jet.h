@@ -44,6 +44,8 @@ struct WallJet {
   double handoff_radius = 0;  // r_h, m
   double thickness = 0;       // z_1/2 at r_h, m
   double friction_exponent = 0;  // k: m(r) = m_h (z_1/2 / z_1/2(r_h))^-k
+  double inv_thickness = 0;      // 1 / thickness, 1/m
+  double inv_i2 = 0;             // 1 / wall_jet_profile_i2()
 
   // Half-velocity height z_1/2 (m) and peak speed U_m (m/s) at radius r (m).
   double half_height(double r) const;
@@ -56,7 +58,7 @@ struct WallJet {
   Eigen::Vector3d velocity(const Eigen::Vector2d& offset, double distance, double z) const;
 
  private:
-  double peak_speed(double r, double h) const;  // at r, with h = half_height(r)
+  double peak_speed(double r, double h, double inv_rh) const;  // at r, h = half_height(r), inv_rh = 1 / (r h)
 };
 
 // The jet of a rotor of thrust `thrust` (N) and disk area `disk_area` (m^2),

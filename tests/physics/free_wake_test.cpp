@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -407,8 +408,74 @@ TEST(FreeWake, TheOldWakeKeepsEverySecondMarker) {
           }
         }
       }
-      if (coarsen > 0) EXPECT_GT(judged, 40u);  // the old wake was there to judge
+      if (coarsen > 0) {
+        EXPECT_GT(judged, 40u);  // the old wake was there to judge
+      }
     }
+}
+
+// The air is queried where the free wake has a share: past the hand-off
+// blend (2 R out, within 1 R of the ground) it is the wall jet's alone, to
+// the bit, whatever else is queried with it; inside, what the vortices
+// induce by the tree agrees with the direct sum; in the blend the air is
+// the two weighted by the hand-off's smoothstep.
+TEST(FreeWake, PastTheHandOffTheAirIsTheWallJetsAloneAndTheRestTheBlend) {
+  const AircraftSpec a = preset("UH-60M");
+  const double R = a.rotors[0].radius;
+  FreeWake wake(a, kMassUh60, Atmosphere{}, WakeOptions{}, Wind{});
+  const AircraftState s = hover_state(a, 1.0);
+  wake.reset(s, s.position.z(), 0.0);
+  run_hover(wake, s, 3.0, 3.0, 1, nullptr);
+  const WallJet& jet = wake.wall_jet(0);
+  ASSERT_GT(jet.momentum, 0.0);
+  for (size_t i = 1; i < a.rotors.size(); ++i) ASSERT_EQ(wake.wall_jet(i).momentum, 0.0) << "rotor " << i;
+  const Eigen::Vector3d hub = wake.hub(0);
+  const double ground = wake.ground_height();
+  auto ring = [&](double r_over_R, double z_over_R, int k) {
+    const double az = 0.37 * k;
+    return Eigen::Vector3d(hub.x() + r_over_R * R * std::cos(az), hub.y() + r_over_R * R * std::sin(az),
+                           ground + z_over_R * R);
+  };
+  std::vector<Eigen::Vector3d> past, inside, blend;
+  for (int k = 0; k < 4000; ++k) past.push_back(ring(2.05 + 3.0 * (k % 97) / 97.0, 0.02 + 0.9 * (k % 13) / 13.0, k));
+  for (int k = 0; k < 200; ++k) inside.push_back(ring(0.3 + 0.6 * (k % 11) / 11.0, 0.05 + 0.5 * (k % 7) / 7.0, k));
+  for (int k = 0; k < 200; ++k) blend.push_back(ring(1.05 + 0.9 * (k % 17) / 17.0, 0.05 + 0.4 * (k % 5) / 5.0, k));
+  std::vector<Eigen::Vector3d> all = past;
+  all.insert(all.end(), inside.begin(), inside.end());
+  all.insert(all.end(), blend.begin(), blend.end());
+  std::vector<Eigen::Vector3d> u(all.size());
+  wake.velocity(all, u);
+  for (size_t k = 0; k < past.size(); ++k) {
+    const Eigen::Vector3d expected = jet.velocity(Eigen::Vector3d(past[k].x(), past[k].y(), past[k].z() - ground));
+    ASSERT_EQ(u[k], expected) << "point " << k << " at " << past[k].transpose();
+  }
+  // Inside the blend the free wake alone, but for the wall layer near the
+  // ground (none of these points is that low): the tree against the direct sum.
+  std::vector<Eigen::Vector3d> direct(inside.size());
+  wake.induced_velocity(inside, direct, true);
+  double err2 = 0, ref2 = 0;
+  for (size_t k = 0; k < inside.size(); ++k) {
+    err2 += (u[past.size() + k] - direct[k]).squaredNorm();
+    ref2 += direct[k].squaredNorm();
+  }
+  EXPECT_LT(std::sqrt(err2 / ref2), 1e-3);
+  // In the blend (1-2 R out, below 1 R: WakeOptions' hand-off) the free
+  // wake's share falls as a smoothstep of the distance, w = x^2 (3 - 2x)
+  // with x = (r / R - 1) / 1: (1 - w) times what the vortices induce (the
+  // direct sum here) plus w times the wall jet.
+  std::vector<Eigen::Vector3d> blend_direct(blend.size());
+  wake.induced_velocity(blend, blend_direct, true);
+  double blend_err2 = 0, blend_ref2 = 0;
+  for (size_t k = 0; k < blend.size(); ++k) {
+    const Eigen::Vector3d g(blend[k].x() - jet.origin.x(), blend[k].y() - jet.origin.y(), blend[k].z() - ground);
+    const double x = std::clamp(g.head<2>().norm() / R - 1.0, 0.0, 1.0), w = x * x * (3.0 - 2.0 * x);
+    const Eigen::Vector3d expected =
+        (1.0 - w) * blend_direct[k] + w * jet.velocity(Eigen::Vector3d(blend[k].x(), blend[k].y(), g.z()));
+    blend_err2 += (u[past.size() + inside.size() + k] - expected).squaredNorm();
+    blend_ref2 += expected.squaredNorm();
+  }
+  EXPECT_LT(std::sqrt(blend_err2 / blend_ref2), 1e-3);
+  EXPECT_GT(blend_ref2, 0.0);
 }
 
 // The wake's state is plain data: a copy taken mid-flight, restored later,

@@ -95,6 +95,26 @@ TEST(PhysicsStep, OneAndTwoThreadsGiveTheSameBits) {
   EXPECT_TRUE(same_state(a, b));
 }
 
+// A workspace holds buffers, not state: one workspace lent in turn to two
+// states of one model (a hover and a descent, frame by frame) leaves each
+// as its own fresh workspaces every step would.
+TEST(PhysicsStep, AWorkspaceCarriesNothingFromOneStepToTheNext) {
+  const PhysicsModel model = uh60_over_fine_dust(2);
+  PhysicsState hover(model), descent(model), hover_fresh(model), descent_fresh(model);
+  PhysicsWorkspace shared;
+  for (int k = 1; k <= 45; ++k) {
+    const AircraftState h = flight_pose(0, k / 60.0), d = flight_pose(1, k / 60.0);
+    step(model, hover, StepInput{h, h.position.z(), 1.0 / 60}, shared);
+    step(model, descent, StepInput{d, d.position.z(), 1.0 / 60}, shared);
+  }
+  fly(model, hover_fresh, 0, 0, 45);
+  fly(model, descent_fresh, 1, 0, 45);
+  EXPECT_TRUE(same_state(hover, hover_fresh));
+  EXPECT_TRUE(same_state(descent, descent_fresh));
+  EXPECT_GT(descent.dust.clusters.size(), 100u);
+  EXPECT_GT(shared.dust.at.capacity(), 100u);  // the buffers were used
+}
+
 // A state is plain data: a copy taken mid-flight goes on as the original.
 TEST(PhysicsStep, ACopiedStateIsACheckpoint) {
   const PhysicsModel model = uh60_over_fine_dust(2);

@@ -45,14 +45,23 @@ void fly(const physics::AircraftSpec& aircraft, const physics::SimulationOptions
   double handed_out = 0;
   std::vector<double> step_ms;  // every step
   std::vector<size_t> counts;   // clusters after it
+  std::vector<physics::StageTimes> split;  // each step's stages
+  std::vector<double> hand_ms;             // each step's clusters() call
   for (int frame = 1; frame <= 30 * 60; ++frame) {
     const physics::AircraftState state = path.state_at(frame / 60.0);
     const auto step_start = std::chrono::steady_clock::now();
     // update: state, height above terrain (flat ground here), dt.
+    const physics::StageTimes before = sim.stage_times();
     sim.update(state, state.position.z(), 1.0 / 60.0);
+    const auto update_end = std::chrono::steady_clock::now();
+    const physics::StageTimes& after = sim.stage_times();
+    split.push_back({after.wake - before.wake, after.flow - before.flow, after.entrainment - before.entrainment,
+                     after.transport - before.transport});
     // clusters: what the image generator draws this frame.
     const std::vector<physics::ClusterView> clusters = sim.clusters();
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - step_start).count();
+    const auto step_end = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(step_end - step_start).count();
+    hand_ms.push_back(std::chrono::duration<double, std::milli>(step_end - update_end).count());
     step_ms.push_back(ms);
     counts.push_back(clusters.size());
     handed_out += clusters.size();
@@ -63,13 +72,24 @@ void fly(const physics::AircraftSpec& aircraft, const physics::SimulationOptions
     }
   }
   const size_t peak = *std::max_element(counts.begin(), counts.end());
-  std::vector<double> full_ms;
+  std::vector<double> full_ms, wake, flow, entrainment, transport, hand;
   for (size_t k = 0; k < counts.size(); ++k)
-    if (10 * counts[k] >= 9 * peak) full_ms.push_back(step_ms[k]);
+    if (10 * counts[k] >= 9 * peak) {
+      full_ms.push_back(step_ms[k]);
+      wake.push_back(1e3 * split[k].wake);
+      flow.push_back(1e3 * split[k].flow);
+      entrainment.push_back(1e3 * split[k].entrainment);
+      transport.push_back(1e3 * split[k].transport);
+      hand.push_back(hand_ms[k]);
+    }
   std::printf("%s: step time (update + clusters): all %zu steps p50 %.2f ms p99 %.2f ms; "
               "%zu steps with %zu-%zu clusters (budget %zu) p50 %.2f ms p99 %.2f ms\n",
               label, step_ms.size(), percentile(step_ms, 50), percentile(step_ms, 99), full_ms.size(),
               (9 * peak + 9) / 10, peak, options.cluster_budget, percentile(full_ms, 50), percentile(full_ms, 99));
+  std::printf("%s: at the fullest, stage medians: wake %.2f ms, air at the dust %.2f ms, entrainment %.2f ms, "
+              "transport %.2f ms, clusters() %.2f ms\n",
+              label, percentile(wake, 50), percentile(flow, 50), percentile(entrainment, 50),
+              percentile(transport, 50), percentile(hand, 50));
 }
 
 }  // namespace

@@ -26,8 +26,12 @@ double terminal_speed(double d, double rho_p, const Atmosphere& air) {
 
 void advance_cluster(DustCluster& c, const Eigen::Vector3d& u, double terminal, double tau,
                      double dt) {
+  advance_cluster(c, u, terminal, tau, std::exp(-dt / tau), dt);
+}
+
+void advance_cluster(DustCluster& c, const Eigen::Vector3d& u, double terminal, double tau, double decay,
+                     double dt) {
   const Eigen::Vector3d v_eq = u - Eigen::Vector3d(0, 0, terminal);
-  const double decay = std::exp(-dt / tau);
   const Eigen::Vector3d dv = c.velocity - v_eq;
   c.position += v_eq * dt + dv * (tau * (1.0 - decay));
   c.velocity = v_eq + dv * decay;
@@ -50,13 +54,17 @@ void transport_clusters(const DustModel& model, DustState& state, const AirAtDus
   air_velocity.resize(clusters.size());
   for (size_t i = 0; i < at.size(); ++i) at[i] = clusters[i].position;
   air.at(at, air_velocity);
+  // e^{-dt/tau} depends on the size class alone: once per class.
+  std::vector<double>& decay = s.decay;
+  decay.resize(model.classes.size());
+  for (size_t b = 0; b < decay.size(); ++b) decay[b] = std::exp(-dt / model.classes[b].tau);
   // (One thread: the work per cluster is too light to pay for moving the
   // clusters to another core's cache; measured slower on two.)
   for (size_t i = 0; i < clusters.size();) {
     DustCluster& d = clusters[i];
     const SizeClass& size = model.classes[size_t(d.bin)];
     const Eigen::Vector3d u = air_velocity[i];
-    advance_cluster(d, u, size.terminal, size.tau, dt);
+    advance_cluster(d, u, size.terminal, size.tau, decay[size_t(d.bin)], dt);
     // K: calm air plus the wake's turbulence, growing with the puff.
     const Eigen::Vector3d wind = model.options.wind.velocity(d.position.z() - air.ground_z());
     const double k =

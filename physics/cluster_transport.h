@@ -39,6 +39,10 @@ double terminal_speed(double diameter, double density, const Atmosphere& air);
 // Stable for any dt: dust response times (ms) are far below a 60 Hz step.
 void advance_cluster(DustCluster& c, const Eigen::Vector3d& air_velocity, double terminal,
                      double tau, double dt);
+// The same with decay = e^{-dt/tau} given (the transport computes it once
+// a step per size class).
+void advance_cluster(DustCluster& c, const Eigen::Vector3d& air_velocity, double terminal, double tau,
+                     double decay, double dt);
 
 // Spread growth by turbulent diffusion: d(sigma^2)/dt = 2 K, exact for K
 // constant over the step.

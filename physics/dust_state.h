@@ -45,6 +45,7 @@ inline void remove_cluster(const DustModel& model, DustState& state, size_t i, s
 // carries over from one step to the next: a fresh one gives the same bits.
 struct DustScratch {
   std::vector<Eigen::Vector3d> at, air;  // query points, and the air there
+  std::vector<double> decay;             // e^{-dt/tau} of each size class
   std::vector<GroundCell*> active;       // the cells that can lift
   std::vector<DustCluster> released;     // this step's new clusters
   struct Candidate {                     // a cluster the budget may evict

@@ -1,4 +1,4 @@
-# The physics library: pure C++ and Eigen, no OpenGL and no file formats.
+# The physics library: pure C++, Eigen and SLEEF, no OpenGL and no file formats.
 add_library(brownout_physics
   biot_savart.cpp
   obscuration.cpp
@@ -6,6 +6,7 @@ add_library(brownout_physics
   ground_cover.cpp
   ground_cover_map.cpp
   cluster_transport.cpp
+  deterministic_math.cpp
   dust_model.cpp
   mass_budget.cpp
   worker_pool.cpp
@@ -39,4 +40,6 @@ if(BROWNOUT_SANITIZE)
 endif()
 target_include_directories(brownout_physics PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/brownout>)
-target_link_libraries(brownout_physics PUBLIC Eigen3::Eigen)
+# SLEEF's pure-C elementary functions: the same bits on every CPU
+# (deterministic_math.h).
+target_link_libraries(brownout_physics PUBLIC Eigen3::Eigen PRIVATE PkgConfig::SLEEF)

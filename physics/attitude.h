@@ -7,6 +7,8 @@
 
 #include <Eigen/Dense>
 
+#include "physics/deterministic_math.h"
+
 namespace brownout::physics {
 
 // The body axes in the world frame: forward, right and up. (The body frame
@@ -19,13 +21,13 @@ struct BodyAxes {
 
 inline BodyAxes body_axes(double heading_rad, double pitch_rad, double roll_rad) {
   // Level axes for the heading, then pitch about right, then roll about forward.
-  const Eigen::Vector3d f0(std::sin(heading_rad), std::cos(heading_rad), 0.0);
-  const Eigen::Vector3d r0(std::cos(heading_rad), -std::sin(heading_rad), 0.0);
+  const Eigen::Vector3d f0(dmath::sin(heading_rad), dmath::cos(heading_rad), 0.0);
+  const Eigen::Vector3d r0(dmath::cos(heading_rad), -dmath::sin(heading_rad), 0.0);
   const Eigen::Vector3d u0(0.0, 0.0, 1.0);
-  const double cp = std::cos(pitch_rad), sp = std::sin(pitch_rad);
+  const double cp = dmath::cos(pitch_rad), sp = dmath::sin(pitch_rad);
   const Eigen::Vector3d f1 = f0 * cp + u0 * sp;
   const Eigen::Vector3d u1 = u0 * cp - f0 * sp;
-  const double cr = std::cos(roll_rad), sr = std::sin(roll_rad);
+  const double cr = dmath::cos(roll_rad), sr = dmath::sin(roll_rad);
   return {f1, r0 * cr - u1 * sr, u1 * cr + r0 * sr};
 }
 

@@ -5,13 +5,14 @@
 
 #include "physics/dust_state.h"
 #include "physics/ground_cover.h"
+#include "physics/deterministic_math.h"
 
 namespace brownout::physics {
 
 double response_time(double d, double rho_p, double w, const Atmosphere& air) {
   const double re = w * d / air.kinematic_viscosity();
   // tau = 4 rho_p D / (3 rho_a C_D |w|) with C_D = 24/Re (1 + 0.15 Re^0.687).
-  return rho_p * d * d / (18.0 * air.dynamic_viscosity * (1.0 + 0.15 * std::pow(re, 0.687)));
+  return rho_p * d * d / (18.0 * air.dynamic_viscosity * (1.0 + 0.15 * dmath::pow(re, 0.687)));
 }
 
 double terminal_speed(double d, double rho_p, const Atmosphere& air) {
@@ -26,7 +27,7 @@ double terminal_speed(double d, double rho_p, const Atmosphere& air) {
 
 void advance_cluster(DustCluster& c, const Eigen::Vector3d& u, double terminal, double tau,
                      double dt) {
-  advance_cluster(c, u, terminal, tau, std::exp(-dt / tau), dt);
+  advance_cluster(c, u, terminal, tau, dmath::exp(-dt / tau), dt);
 }
 
 void advance_cluster(DustCluster& c, const Eigen::Vector3d& u, double terminal, double tau, double decay,
@@ -57,7 +58,7 @@ void transport_clusters(const DustModel& model, DustState& state, const AirAtDus
   // e^{-dt/tau} depends on the size class alone: once per class.
   std::vector<double>& decay = s.decay;
   decay.resize(model.classes.size());
-  for (size_t b = 0; b < decay.size(); ++b) decay[b] = std::exp(-dt / model.classes[b].tau);
+  for (size_t b = 0; b < decay.size(); ++b) decay[b] = dmath::exp(-dt / model.classes[b].tau);
   // (One thread: the work per cluster is too light to pay for moving the
   // clusters to another core's cache; measured slower on two.)
   for (size_t i = 0; i < clusters.size();) {
@@ -83,7 +84,7 @@ void transport_clusters(const DustModel& model, DustState& state, const AirAtDus
 }
 
 void recycle_clusters(const DustModel& model, DustState& state, const Eigen::Vector2d& hub) {
-  const double r2 = std::pow(model.options.recycle_radius * model.reference_radius, 2);
+  const double r2 = (model.options.recycle_radius * model.reference_radius) * (model.options.recycle_radius * model.reference_radius);
   for (size_t i = 0; i < state.clusters.size();) {
     if ((state.clusters[i].position.head<2>() - hub).squaredNorm() > r2) {
       remove_cluster(model, state, i, state.removed);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "physics/parallel.h"
+#include "physics/deterministic_math.h"
 
 namespace brownout::physics {
 
@@ -74,9 +75,9 @@ Eigen::Vector3d Reader::hub(size_t i) const {
 
 Eigen::Vector3d shaft_axis_body(const RotorSpec& r) {
   // Up through the disk: body -z, leaning forward (+x) and right (+y).
-  return Eigen::Vector3d(std::sin(r.shaft_tilt_forward) * std::cos(r.shaft_tilt_right),
-                         std::sin(r.shaft_tilt_right),
-                         -std::cos(r.shaft_tilt_forward) * std::cos(r.shaft_tilt_right));
+  return Eigen::Vector3d(dmath::sin(r.shaft_tilt_forward) * dmath::cos(r.shaft_tilt_right),
+                         dmath::sin(r.shaft_tilt_right),
+                         -dmath::cos(r.shaft_tilt_forward) * dmath::cos(r.shaft_tilt_right));
 }
 
 // 1 for a vortex within handoff_height R of the ground, fading to 0 at 1.5
@@ -116,7 +117,7 @@ Eigen::Vector3d tip(const WakeModel& model_, size_t i, int blade, const Aircraft
   const Eigen::Vector3d e1 = (fwd - fwd.dot(axis) * axis).normalized();
   const Eigen::Vector3d e2 = axis.cross(e1);
   const double psi = r.direction * r.omega() * t + 2.0 * std::numbers::pi * blade / r.blades;
-  return s.position + w * r.hub_body + r.radius * (std::cos(psi) * e1 + std::sin(psi) * e2);
+  return s.position + w * r.hub_body + r.radius * (dmath::cos(psi) * e1 + dmath::sin(psi) * e2);
 }
 
 void Stepper::set_thrust(const AircraftState& s) {
@@ -318,7 +319,7 @@ void Reader::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vecto
     }
   // 2. The free vortices (and their images) where they have a share.
   s.free_induced.resize(s.free.size());
-  induced_velocity(s.free_points, s.free_induced, false);
+  Reader{model_, wake_, &s}.induced_velocity(s.free_points, s.free_induced, false);
   // 3. Together, with the wall layer, and the wind: the forcing term of
   // marker convection.
   for (size_t k = 0; k < n; ++k) out[k] = s.jets[k];
@@ -326,8 +327,8 @@ void Reader::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vecto
     const size_t k = s.free[j];
     Eigen::Vector3d induced = s.free_induced[j];
     const double z = p[k].z() - wake_.ground_z;
-    if (z < wall_layer) {
-      const double f = std::pow(std::max(z, 0.0) / wall_layer, 1.0 / 7.0);
+    if (wall_layer > 0 && z < wall_layer) {  // (no layer before any jet: 0 / 0)
+      const double f = dmath::pow(std::max(z, 0.0) / wall_layer, 1.0 / 7.0);
       induced.x() *= f;
       induced.y() *= f;
     }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics/deterministic_math.h"
+
 namespace brownout::physics {
 namespace {
 
@@ -83,7 +85,7 @@ const char* ground_cover_preset_names() {
 double sphere_drag_coefficient(double re) {
   re = std::max(re, 1e-12);
   if (re > 1000.0) return 0.44;  // Newton's regime
-  return 24.0 / re * (1.0 + 0.15 * std::pow(re, 0.687));
+  return 24.0 / re * (1.0 + 0.15 * dmath::pow(re, 0.687));
 }
 
 double equation1_threshold_speed(const GroundCover& c, const Atmosphere& air) {
@@ -105,7 +107,7 @@ double shao_lu_threshold_friction_velocity(double d, double rho_p, const Atmosph
 }
 
 double friction_velocity(double speed, double height, double roughness) {
-  return kKarman * speed / std::log((height + roughness) / roughness);
+  return kKarman * speed / dmath::log((height + roughness) / roughness);
 }
 
 double threshold_friction_velocity(const GroundCover& c, const Atmosphere& air) {

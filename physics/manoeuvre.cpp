@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "physics/deterministic_math.h"
+
 namespace brownout::physics {
 namespace {
 
@@ -92,7 +94,7 @@ ManoeuvreFlight fly_manoeuvres(const std::vector<Manoeuvre>& manoeuvres, const F
     if (!(a->initial_height > a->flare_height)) refuse(0, "initial_height must be above flare_height");
     if (!(a->deceleration >= 0)) refuse(0, "deceleration must be >= 0");
     if (!(a->hover_time >= 0)) refuse(0, "hover_time must be >= 0");
-    const double length = (a->initial_height - a->flare_height) / std::sin(a->glide_slope);
+    const double length = (a->initial_height - a->flare_height) / dmath::sin(a->glide_slope);
     const double v = a->initial_speed;
     const double decel = a->deceleration > 0 ? a->deceleration : v * v / (2 * length);
     const double braking = v * v / (2 * decel);
@@ -100,8 +102,8 @@ ManoeuvreFlight fly_manoeuvres(const std::vector<Manoeuvre>& manoeuvres, const F
       refuse(0, "deceleration " + std::to_string(decel) + " m/s^2 cannot stop from " + std::to_string(v) +
                     " m/s within the glide path's " + std::to_string(length) + " m (needs " +
                     std::to_string(v * v / (2 * length)) + ")");
-    const Eigen::Vector3d along(std::sin(a->course) * std::cos(a->glide_slope),
-                                std::cos(a->course) * std::cos(a->glide_slope), -std::sin(a->glide_slope));
+    const Eigen::Vector3d along(dmath::sin(a->course) * dmath::cos(a->glide_slope),
+                                dmath::cos(a->course) * dmath::cos(a->glide_slope), -dmath::sin(a->glide_slope));
     const Eigen::Vector3d hover_point = a->touchdown + Eigen::Vector3d(0, 0, a->flare_height);
     const Eigen::Vector3d entry = hover_point - along * length;
     path = std::make_unique<PathBuilder>(entry, along * v);
@@ -134,7 +136,7 @@ ManoeuvreFlight fly_manoeuvres(const std::vector<Manoeuvre>& manoeuvres, const F
       const Eigen::Vector2d d = x->to - p.head<2>();
       if (d.norm() < 1e-6) refuse(i, "to is where the aircraft already is");
       path->move(Eigen::Vector3d(d.x(), d.y(), 0).normalized(), d.norm(), x->speed, kGentleAccel);
-      heading = std::atan2(d.x(), d.y());
+      heading = dmath::atan2(d.x(), d.y());
     } else if (const auto* o = std::get_if<TakeOff>(&m)) {
       require_positive(i, "climb_rate", o->climb_rate);
       require_positive(i, "speed", o->speed);
@@ -144,8 +146,8 @@ ManoeuvreFlight fly_manoeuvres(const std::vector<Manoeuvre>& manoeuvres, const F
       const double rise = ground + o->hover_height - p.z();
       if (rise > 0) path->move(Eigen::Vector3d::UnitZ(), rise, o->climb_rate, kGentleAccel);
       path->phase(Eigen::Vector3d::Zero(), 1.0);
-      const Eigen::Vector3d climb(std::sin(heading) * std::cos(o->climb_angle),
-                                  std::cos(heading) * std::cos(o->climb_angle), std::sin(o->climb_angle));
+      const Eigen::Vector3d climb(dmath::sin(heading) * dmath::cos(o->climb_angle),
+                                  dmath::cos(heading) * dmath::cos(o->climb_angle), dmath::sin(o->climb_angle));
       path->phase(climb * o->acceleration, o->speed / o->acceleration);
     }
   }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "physics/deterministic_math.h"
+
 namespace brownout::physics {
 
 double central_optical_depth(const Cluster& cluster) {
@@ -14,15 +16,15 @@ double central_optical_depth(const Cluster& cluster) {
 double optical_depth_at_impact(const Cluster& cluster, double impact_parameter) {
   const double s = cluster.sigma;
   return central_optical_depth(cluster) *
-         std::exp(-impact_parameter * impact_parameter / (2.0 * s * s));
+         dmath::exp(-impact_parameter * impact_parameter / (2.0 * s * s));
 }
 
-double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
+double normal_cdf(double x) { return 0.5 * dmath::erfc(-x / std::numbers::sqrt2); }
 
 double cutoff_impact_parameter(const Cluster& cluster, double epsilon) {
   const double tau0 = central_optical_depth(cluster);
   if (!(tau0 > epsilon)) return 0.0;
-  return cluster.sigma * std::sqrt(2.0 * std::log(tau0 / epsilon));
+  return cluster.sigma * std::sqrt(2.0 * dmath::log(tau0 / epsilon));
 }
 
 double optical_depth_along_segment(const Cluster& cluster, const Eigen::Vector3d& origin,
@@ -35,7 +37,7 @@ double optical_depth_along_segment(const Cluster& cluster, const Eigen::Vector3d
   const double sigma = cluster.sigma;
   // Beyond 7 sigma the line sees exp(-24.5) ~ 2e-11 of tau0: nothing.
   if (b2 > 49.0 * sigma * sigma) return 0.0;
-  const double tau_line = central_optical_depth(cluster) * std::exp(-b2 / (2.0 * sigma * sigma));
+  const double tau_line = central_optical_depth(cluster) * dmath::exp(-b2 / (2.0 * sigma * sigma));
   // The density along the ray is a Gaussian in s: the visible part is the
   // difference of two normal CDFs (docs/model.md, Obscuration).
   const double upper = std::isinf(s_end) ? 1.0 : normal_cdf((s_end - s_centre) / sigma);
@@ -50,7 +52,7 @@ double transmittance_along_segment(std::span<const Cluster> clusters,
   double tau = 0.0;
   for (const Cluster& c : clusters)
     tau += optical_depth_along_segment(c, origin, direction, s_begin, s_end);
-  return std::exp(-tau);
+  return dmath::exp(-tau);
 }
 
 }  // namespace brownout::physics

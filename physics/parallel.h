@@ -1,7 +1,8 @@
 #pragma once
-// Splits [0, n) into contiguous chunks, one per thread. Each index is
-// handled by exactly one thread in a fixed order, so results do not depend
-// on the number of threads.
+// Parallel loops over [0, n) whose every index is handled exactly once:
+// parallel_for in contiguous chunks, one per thread; parallel_for_dynamic
+// in small runs taken as threads finish. Either way each index's work is
+// its own, so results do not depend on the number of threads.
 
 #include <algorithm>
 #include <atomic>

@@ -22,7 +22,7 @@ struct StepInput {
 // Wall time spent in each stage of a step, s (for benchmarks): added to.
 struct StageTimes {
   double wake = 0;         // free-wake steps
-  double flow = 0;         // the air at the clusters and ground cells (the tree code)
+  double flow = 0;         // the air at the clusters and ground cells (wall jet, tree code, wind)
   double entrainment = 0;  // lift-off and release, without the air
   double transport = 0;    // clusters: drag, diffusion, deposition, recycling, without the air
 };

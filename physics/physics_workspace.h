@@ -1,7 +1,8 @@
 #pragma once
 // A step's scratch: the buffers the wake and the dust reuse from one step
-// to the next, so that a step at 60 Hz allocates nothing once the cloud
-// has grown. The caller owns it (Simulation holds one), one per state being
+// to the next, so that a step at 60 Hz does not allocate its per-cluster
+// and per-marker arrays again (the tree's build and a few small per-rotor
+// vectors still do). The caller owns it (Simulation holds one), one per state being
 // stepped at a time; it carries nothing from step to step that changes a
 // result (a fresh workspace gives the same bits), and it is not part of
 // the state: a checkpoint is the PhysicsState alone.

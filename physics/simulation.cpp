@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "physics/obscuration.h"
+#include "physics/deterministic_math.h"
 
 namespace brownout::physics {
 
@@ -45,7 +46,9 @@ std::vector<ClusterView> Simulation::clusters() const {
     c.sigma = d.sigma;
     c.count = d.count();
     c.diameter = d.diameter;
-    out[i] = {d.position, d.sigma, 0.5 * d.diameter, c.count, 1.0 - std::exp(-central_optical_depth(c))};
+    // (Past tau 40, e^-tau is below half an ulp of 1: the opacity is 1.)
+    const double tau0 = central_optical_depth(c);
+    out[i] = {d.position, d.sigma, 0.5 * d.diameter, c.count, tau0 > 40.0 ? 1.0 : 1.0 - dmath::exp(-tau0)};
   }
   return out;
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "physics/deterministic_math.h"
+
 namespace brownout::physics {
 namespace {
 
@@ -23,7 +25,7 @@ std::vector<T> smoothed(const std::vector<T>& v, double sigma) {
   if (sigma < 0.5 || v.size() < 3) return v;
   const int half = int(std::ceil(3 * sigma));
   std::vector<double> w(size_t(2 * half + 1));
-  for (int j = -half; j <= half; ++j) w[size_t(j + half)] = std::exp(-0.5 * j * j / (sigma * sigma));
+  for (int j = -half; j <= half; ++j) w[size_t(j + half)] = dmath::exp(-0.5 * j * j / (sigma * sigma));
   std::vector<T> out(v.size());
   const long n = long(v.size());
   for (long i = 0; i < n; ++i) {
@@ -102,7 +104,7 @@ void Trajectory::build_attitude_table(const AttitudeOptions& o) {
   } else {
     for (const Kinematics& k : kin)
       if (k.velocity.head<2>().norm() > 2.0) {
-        heading = std::atan2(k.velocity.x(), k.velocity.y());
+        heading = dmath::atan2(k.velocity.x(), k.velocity.y());
         break;
       }
   }
@@ -110,7 +112,7 @@ void Trajectory::build_attitude_table(const AttitudeOptions& o) {
   for (size_t i = 0; i < count; ++i) {
     const Eigen::Vector2d v = kin[i].velocity.head<2>();
     const double w = smoothstep(0.5, 2.0, v.norm());
-    if (w > 0) heading += w * wrap(std::atan2(v.x(), v.y()) - heading);
+    if (w > 0) heading += w * wrap(dmath::atan2(v.x(), v.y()) - heading);
     headings[i] = heading;
   }
   const double sigma = o.smoothing_s / table_dt_;
@@ -123,12 +125,12 @@ void Trajectory::build_attitude_table(const AttitudeOptions& o) {
   table_.resize(count);
   for (size_t i = 0; i < count; ++i) {
     const double h = headings[i];
-    const Eigen::Vector3d forward(std::sin(h), std::cos(h), 0), right(std::cos(h), -std::sin(h), 0);
+    const Eigen::Vector3d forward(dmath::sin(h), dmath::cos(h), 0), right(dmath::cos(h), -dmath::sin(h), 0);
     // The rotor carries weight plus the vertical acceleration; its tilt
     // makes the horizontal part (small-angle trim, no fuselage drag).
     const double lift = std::max(kGravity + accel[i].z(), 0.2 * kGravity);
-    const double pitch = o.trim_pitch - std::atan2(accel[i].dot(forward), lift);
-    const double roll = std::atan2(accel[i].dot(right), lift);
+    const double pitch = o.trim_pitch - dmath::atan2(accel[i].dot(forward), lift);
+    const double roll = dmath::atan2(accel[i].dot(right), lift);
     table_[i] = {h, pitch, roll};
   }
 }

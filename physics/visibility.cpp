@@ -7,6 +7,7 @@
 
 #include "physics/obscuration.h"
 #include "physics/parallel.h"
+#include "physics/deterministic_math.h"
 
 namespace brownout::physics {
 namespace {
@@ -34,7 +35,7 @@ VisibilityMetrics visibility_metrics(std::span<const Cluster> clusters, const Vi
   m.landing_transmittance = transmittance_along_segment(clusters, view.eye, to_landing.normalized(), 0.0,
                                                         to_landing.norm());
   // Horizon ahead.
-  const Eigen::Vector3d ahead(std::sin(view.heading), std::cos(view.heading), 0.0);
+  const Eigen::Vector3d ahead(dmath::sin(view.heading), dmath::cos(view.heading), 0.0);
   m.horizon_transmittance =
       transmittance_along_segment(clusters, view.eye, ahead, 0.0, std::numeric_limits<double>::infinity());
   // The lower field of view: rays from 2 deg below the horizon to the
@@ -50,9 +51,9 @@ VisibilityMetrics visibility_metrics(std::span<const Cluster> clusters, const Vi
         const double depression =
             2.0 * M_PI / 180 + (view.lowest_depression - 2.0 * M_PI / 180) * j / (rows - 1);
         const double az = view.heading + view.horizontal_fov * (double(i) / (columns - 1) - 0.5);
-        const Eigen::Vector3d d(std::sin(az) * std::cos(depression),
-                                std::cos(az) * std::cos(depression), -std::sin(depression));
-        visible[k] = transmittance_along_segment(clusters, view.eye, d, 0.0, height / std::sin(depression)) > 0.5;
+        const Eigen::Vector3d d(dmath::sin(az) * dmath::cos(depression),
+                                dmath::cos(az) * dmath::cos(depression), -dmath::sin(depression));
+        visible[k] = transmittance_along_segment(clusters, view.eye, d, 0.0, height / dmath::sin(depression)) > 0.5;
       }
     }, 8);
   int seen = 0;

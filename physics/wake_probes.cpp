@@ -5,6 +5,8 @@
 #include <numbers>
 #include <vector>
 
+#include "physics/deterministic_math.h"
+
 namespace brownout::physics {
 
 double disk_mean_inflow(const FreeWake& wake, size_t rotor, int radial, int azimuthal) {
@@ -17,7 +19,7 @@ double disk_mean_inflow(const FreeWake& wake, size_t rotor, int radial, int azim
     const double rr = (i + 0.5) / radial * r.radius;
     for (int j = 0; j < azimuthal; ++j) {
       const double psi = 2.0 * std::numbers::pi * (j + 0.5) / azimuthal;
-      points.push_back(hub + rr * (std::cos(psi) * e1 + std::sin(psi) * e2));
+      points.push_back(hub + rr * (dmath::cos(psi) * e1 + dmath::sin(psi) * e2));
       weight.push_back(rr);  // annulus area grows with r
     }
   }

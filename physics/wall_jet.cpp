@@ -5,6 +5,8 @@
 #include <numbers>
 #include <vector>
 
+#include "physics/deterministic_math.h"
+
 namespace brownout::physics {
 
 namespace {
@@ -12,13 +14,13 @@ namespace {
 // Verhoff (1963): u/U_m = 1.48 eta^(1/7) [1 - erf(0.68 eta)].
 double verhoff_profile(double eta) {
   if (eta <= 0) return 0.0;
-  return 1.48 * std::pow(eta, 1.0 / 7.0) * std::erfc(0.68 * eta);
+  return 1.48 * dmath::pow(eta, 1.0 / 7.0) * dmath::erfc(0.68 * eta);
 }
 
 // Cumulative integral of the profile on a fine grid, built once: the
 // vertical velocity needs int_0^eta f at every evaluation.
 struct ProfileTable {
-  static constexpr double kStep = 1e-3, kEnd = 12.0;  // f(12) ~ 1e-42: the jet is over
+  static constexpr double kStep = 1e-3, kEnd = 12.0;  // f(12) = 1.8e-30: the jet is over
   static constexpr double kPerStep = 1e3;             // 1 / kStep
   // Below this the profile is evaluated, not interpolated: its eta^(1/7)
   // has no bounded second derivative at the wall. Above it linear
@@ -26,7 +28,7 @@ struct ProfileTable {
   // eta = 0.05, f'' = -50: -47 from eta^(1/7), the rest from the erfc).
   static constexpr double kExactBelow = 0.05;
   std::vector<double> cumulative, profile;
-  double i1 = 0, i2 = 0, peak_eta = 0;
+  double i1 = 0, i2 = 0, inv_i2 = 0, peak_eta = 0;
 
   ProfileTable() {
     const size_t n = size_t(kEnd / kStep) + 1;
@@ -35,8 +37,8 @@ struct ProfileTable {
     for (size_t k = 0; k < n; ++k) profile[k] = verhoff_profile(k * kStep);
     // First cell exactly: near the wall f ~ 1.48 eta^(1/7), int = 1.295 eta^(8/7).
     cumulative[0] = 0.0;
-    cumulative[1] = 1.48 * 7.0 / 8.0 * std::pow(kStep, 8.0 / 7.0);
-    double sq = 0.5 * kStep * std::pow(profile[1], 2), best = 0;
+    cumulative[1] = 1.48 * 7.0 / 8.0 * dmath::pow(kStep, 8.0 / 7.0);
+    double sq = 0.5 * kStep * profile[1] * profile[1], best = 0;
     for (size_t k = 2; k < n; ++k) {
       const double a = profile[k - 1], b = profile[k];
       cumulative[k] = cumulative[k - 1] + 0.5 * kStep * (a + b);
@@ -48,6 +50,7 @@ struct ProfileTable {
     }
     i1 = cumulative.back();
     i2 = sq;
+    inv_i2 = 1.0 / i2;
   }
 
   double integral(double eta) const {
@@ -57,7 +60,8 @@ struct ProfileTable {
   }
 
   double value(double eta) const {
-    if (!(eta >= kExactBelow && eta < kEnd)) return verhoff_profile(eta);  // NaN too
+    if (eta >= kEnd) return 0.0;  // above the jet, f < 2e-30: 0 (a cluster high over a thin jet)
+    if (!(eta >= kExactBelow)) return verhoff_profile(eta);  // NaN too
     return interpolate(profile, eta);
   }
 
@@ -95,13 +99,29 @@ double WallJet::peak_speed(double r) const {
   return peak_speed(r, h, 1.0 / (r * h));
 }
 
+namespace {
+
+// e^y for the friction's small exponents: Taylor to y^9 (error below
+// |y|^10 / 10! = 2.7e-10 for |y| <= 0.5, against 12 ns for the library's
+// exp at every cluster); beyond, the library's.
+double exp_small(double y) {
+  if (!(std::abs(y) <= 0.5)) return dmath::exp(y);
+  double p = 1.0 / 362880.0;  // 1/9!
+  for (double c : {1.0 / 40320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0})
+    p = p * y + c;
+  return p;
+}
+
+}  // namespace
+
 double WallJet::peak_speed(double r, double h, double inv_rh) const {
   // Momentum lost to wall friction past the hand-off (momentum integral
   // with a constant skin friction coefficient: dm/dr = -c_f m / (2 z_1/2 I2)),
-  // m = m_h (h / z_1/2(r_h))^-k, as exp(-k ln(h / z_1/2(r_h))).
+  // m = m_h (h / z_1/2(r_h))^-k, as exp(-k ln(h / z_1/2(r_h))); k is about
+  // 0.03, so the exponent is small (0.06 at r = 10 R).
   const double m =
-      r > handoff_radius ? momentum * std::exp(-friction_exponent * std::log(h * inv_thickness)) : momentum;
-  return std::sqrt(m * inv_rh * inv_i2);
+      r > handoff_radius ? momentum * exp_small(-friction_exponent * dmath::log(h / thickness)) : momentum;
+  return std::sqrt(m * inv_rh * table().inv_i2);
 }
 
 Eigen::Vector3d WallJet::velocity(const Eigen::Vector3d& p) const {
@@ -111,7 +131,7 @@ Eigen::Vector3d WallJet::velocity(const Eigen::Vector3d& p) const {
 
 Eigen::Vector3d WallJet::velocity(const Eigen::Vector2d& d, double rho, double height) const {
   if (momentum <= 0) return Eigen::Vector3d::Zero();
-  // Three divisions (1/rho, 1/r, 1/h) serve every quotient below: this
+  // Three divisions (1/rho, 1/r, 1/h) serve most quotients below: this
   // runs at every cluster each step.
   const double z = std::max(height, 0.0);
   const double r = std::max(rho, 0.25 * handoff_radius);
@@ -151,14 +171,12 @@ WallJet make_wall_jet(double thrust, double disk_area, double rho, double nu,
   // M = 2 pi rho r_h U_m^2 z_1/2 I2, so U_m = 2 v_i I1 / I2.
   const double um = 2.0 * vi * i1 / i2;
   jet.thickness = q / (2.0 * std::numbers::pi * handoff_radius * um * i1);
-  jet.inv_thickness = 1.0 / jet.thickness;
-  jet.inv_i2 = 1.0 / i2;
   // Only the part of the wake that reached the ground feeds the jet: its
   // momentum scales with the strength, its thickness stays.
   jet.momentum = jet.strength * thrust / (2.0 * std::numbers::pi * rho);
   // Bradshaw & Gee (1960) wall-jet skin friction, c_f = 0.0315 Re^-0.182 with
   // Re = U_m z_1/2 / nu, taken at the hand-off (it varies as r^0.2 at most).
-  const double cf = 0.0315 * std::pow(um * jet.thickness / nu, -0.182);
+  const double cf = 0.0315 * dmath::pow(um * jet.thickness / nu, -0.182);
   jet.friction_exponent = cf / (2.0 * kWallJetSpreadRate * i2);
   return jet;
 }

@@ -44,8 +44,6 @@ struct WallJet {
   double handoff_radius = 0;  // r_h, m
   double thickness = 0;       // z_1/2 at r_h, m
   double friction_exponent = 0;  // k: m(r) = m_h (z_1/2 / z_1/2(r_h))^-k
-  double inv_thickness = 0;      // 1 / thickness, 1/m
-  double inv_i2 = 0;             // 1 / wall_jet_profile_i2()
 
   // Half-velocity height z_1/2 (m) and peak speed U_m (m/s) at radius r (m).
   double half_height(double r) const;

@@ -2,15 +2,17 @@
 
 #include <cmath>
 
+#include "physics/deterministic_math.h"
+
 namespace brownout::physics {
 
 Eigen::Vector3d Wind::velocity(double z) const {
   if (speed == 0.0 || z <= 0.0) return Eigen::Vector3d::Zero();
   // eq. 2, the log law, scaled to U_r at z_r.
-  const double u = speed * std::log((z + roughness) / roughness) /
-                   std::log((reference_height + roughness) / roughness);
+  const double u = speed * dmath::log((z + roughness) / roughness) /
+                   dmath::log((reference_height + roughness) / roughness);
   // Blowing from `from`, so towards the opposite direction.
-  return -u * Eigen::Vector3d(std::sin(from_rad), std::cos(from_rad), 0.0);
+  return -u * Eigen::Vector3d(dmath::sin(from_rad), dmath::cos(from_rad), 0.0);
 }
 
 GriddedFlow::GriddedFlow(Eigen::Vector3d origin, Eigen::Vector3d spacing, int nx, int ny, int nz,

@@ -69,6 +69,14 @@ add_dependencies(tools_tests brownout)
 brownout_test(capi_tests capi/capi_test.cpp)
 target_link_libraries(capi_tests PRIVATE brownout_c)
 
+# The physics' bits whichever libm variants glibc picks for the CPU
+# (tests/determinism/libm_variants_test.cmake).
+add_test(NAME determinism.libm_variants COMMAND ${CMAKE_COMMAND}
+  -DBROWNOUT=$<TARGET_FILE:brownout> -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/golden/mixed_zone_chase.yaml
+  -DWORK_DIR=${PROJECT_BINARY_DIR}/libm-variants
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/libm_variants_test.cmake)
+set_tests_properties(determinism.libm_variants PROPERTIES TIMEOUT 300)
+
 # The install: into a folder of the build tree, then only what was
 # installed (tests/install/install_test.cmake). Needs the whole build.
 add_test(NAME install.package COMMAND ${CMAKE_COMMAND}

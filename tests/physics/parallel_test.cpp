@@ -1,6 +1,6 @@
 // parallel_for on the kept workers (physics/worker_pool.h): every index
 // handled once, in the chunks that make results independent of the thread
-// count, from one caller or from two at once (one of which then runs on
+// count (and parallel_for_dynamic's runs), from one caller or from two at once (one of which then runs on
 // threads of its own), and many regions in a row.
 #include "physics/parallel.h"
 
@@ -32,6 +32,26 @@ TEST(ParallelFor, EveryIndexOnceInFixedChunks) {
       const size_t chunk = (n + used - 1) / used;
       for (size_t i = 0; i < n; ++i) EXPECT_EQ(first[i], int(i / chunk * chunk)) << n << " " << threads;
     }
+}
+
+// parallel_for_dynamic: every index exactly once, in runs of `grain`
+// starting at multiples of it, each run on a thread index below the count
+// asked for (more threads than cores too: the spawned-thread path).
+TEST(ParallelForDynamic, EveryIndexOnceInRunsOfTheGrainOnThreadsBelowTheCount) {
+  for (unsigned threads : {1u, 2u, 5u})
+    for (size_t grain : {size_t(1), size_t(3), size_t(64)})
+      for (size_t n : {size_t(0), size_t(1), size_t(10), size_t(1001)}) {
+        std::vector<std::atomic<int>> seen(n);
+        std::atomic<bool> bad_run{false}, bad_thread{false};
+        parallel_for_dynamic(n, threads, grain, [&](unsigned thread, size_t begin, size_t end) {
+          if (begin % grain != 0 || end - begin > grain || end > n || begin >= end) bad_run = true;
+          if (thread >= threads) bad_thread = true;
+          for (size_t i = begin; i < end; ++i) seen[i]++;
+        });
+        for (size_t i = 0; i < n; ++i) EXPECT_EQ(seen[i].load(), 1) << i << " of " << n;
+        EXPECT_FALSE(bad_run) << n << " " << grain << " " << threads;
+        EXPECT_FALSE(bad_thread) << n << " " << grain << " " << threads;
+      }
 }
 
 TEST(ParallelFor, ManyRegionsInARowAndFromTwoCallersAtOnce) {

@@ -95,23 +95,48 @@ TEST(PhysicsStep, OneAndTwoThreadsGiveTheSameBits) {
   EXPECT_TRUE(same_state(a, b));
 }
 
+// Every buffer of a workspace, its sizes kept, filled with NaN (or an
+// index out of range): what a step must never read before writing.
+void poison(PhysicsWorkspace& w) {
+  const double nan = std::nan("");
+  const Eigen::Vector3d nan3(nan, nan, nan);
+  for (auto* v : {&w.wake.markers, &w.wake.start, &w.wake.u0, &w.wake.u1, &w.wake.jets, &w.wake.free_points,
+                  &w.wake.free_induced, &w.dust.at, &w.dust.air})
+    std::fill(v->begin(), v->end(), nan3);
+  for (auto* v : {&w.wake.share, &w.dust.decay}) std::fill(v->begin(), v->end(), nan);
+  for (PointSet* p : {&w.wake.points, &w.wake.induced})
+    for (auto* v : {&p->x, &p->y, &p->z}) std::fill(v->begin(), v->end(), float(nan));
+  std::fill(w.wake.free.begin(), w.wake.free.end(), ~0u);
+  std::fill(w.wake.tree.keys.begin(), w.wake.tree.keys.end(), ~0ull);
+  for (auto& t : w.wake.tree.threads)
+    for (PointSet* p : {&t.points, &t.u})
+      for (auto* v : {&p->x, &p->y, &p->z}) std::fill(v->begin(), v->end(), float(nan));
+  for (auto& d : w.dust.released) d.position = nan3;
+  std::fill(w.dust.evicted.begin(), w.dust.evicted.end(), ~0u);
+}
+
 // A workspace holds buffers, not state: one workspace lent in turn to two
-// states of one model (a hover and a descent, frame by frame) leaves each
-// as its own fresh workspaces every step would.
+// states of one model (a hover and a descent, frame by frame), its buffers
+// poisoned after every step, leaves each as fresh workspaces every step
+// would, over 2 s (the wall jet forms, the budget evicts).
 TEST(PhysicsStep, AWorkspaceCarriesNothingFromOneStepToTheNext) {
   const PhysicsModel model = uh60_over_fine_dust(2);
   PhysicsState hover(model), descent(model), hover_fresh(model), descent_fresh(model);
   PhysicsWorkspace shared;
-  for (int k = 1; k <= 45; ++k) {
+  const int frames = 120;
+  for (int k = 1; k <= frames; ++k) {
     const AircraftState h = flight_pose(0, k / 60.0), d = flight_pose(1, k / 60.0);
     step(model, hover, StepInput{h, h.position.z(), 1.0 / 60}, shared);
+    poison(shared);
     step(model, descent, StepInput{d, d.position.z(), 1.0 / 60}, shared);
+    poison(shared);
   }
-  fly(model, hover_fresh, 0, 0, 45);
-  fly(model, descent_fresh, 1, 0, 45);
+  fly(model, hover_fresh, 0, 0, frames);
+  fly(model, descent_fresh, 1, 0, frames);
   EXPECT_TRUE(same_state(hover, hover_fresh));
   EXPECT_TRUE(same_state(descent, descent_fresh));
-  EXPECT_GT(descent.dust.clusters.size(), 100u);
+  EXPECT_EQ(hover.dust.clusters.size(), 2000u);  // at the budget
+  EXPECT_GT(hover.wake.rotors[0].jet.momentum, 0.0);  // the wall jet formed
   EXPECT_GT(shared.dust.at.capacity(), 100u);  // the buffers were used
 }
 

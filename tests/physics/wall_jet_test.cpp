@@ -72,6 +72,22 @@ TEST(WallJet, CarriesTheThrustsMomentumAndTheSlipstreamsVolumeAtTheHandoff) {
   EXPECT_NEAR(jet.velocity({rh, 0, 0.0}).norm(), 0.0, 1e-12);  // no slip at the wall
 }
 
+// Past the hand-off the peak speed is the momentum integral's,
+// U_m = sqrt(m_h (z_1/2 / z_1/2(r_h))^-k / (r z_1/2 I2)), out to 50 r_h
+// (the friction factor is summed as a short series: within 1e-9 here).
+TEST(WallJet, ThePeakSpeedFollowsTheFrictionLawAtEveryDistance) {
+  const double thrust = 22000 * 0.45359237 * 9.80665, area = std::numbers::pi * 8.18 * 8.18;
+  const double rh = 1.5 * 8.18;
+  const WallJet jet = make_wall_jet(thrust, area, kRho, kNu, {0, 0}, rh, 1.0);
+  ASSERT_GT(jet.friction_exponent, 0.01);
+  for (double r = rh; r <= 50 * rh; r *= 1.1) {
+    const double h = jet.half_height(r);
+    const double m = jet.momentum * std::pow(h / jet.thickness, -jet.friction_exponent);
+    const double expected = std::sqrt(m / (r * h * wall_jet_profile_i2()));
+    EXPECT_NEAR(jet.peak_speed(r) / expected, 1.0, 1e-9) << "r = " << r << " m";
+  }
+}
+
 TEST(WallJet, IsDivergenceFree) {
   const WallJet jet = make_wall_jet(1e5, 210.0, kRho, kNu, {3, -2}, 12.0, 1.0);
   // div u = (1/r) d(r u_r)/dr + dw/dz, by central differences at points in

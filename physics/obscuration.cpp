@@ -19,7 +19,14 @@ double optical_depth_at_impact(const Cluster& cluster, double impact_parameter) 
          dmath::exp(-impact_parameter * impact_parameter / (2.0 * s * s));
 }
 
-double normal_cdf(double x) { return 0.5 * dmath::erfc(-x / std::numbers::sqrt2); }
+double normal_cdf(double x) {
+  // Past 9 (in sigmas) the tail is below 1.2e-19: 0 or 1, without the
+  // erfc, which costs ~5x glibc's in its deterministic form. Most clusters
+  // a metrics ray meets lie wholly between its ends.
+  if (x > 9.0) return 1.0;
+  if (x < -9.0) return 0.0;
+  return 0.5 * dmath::erfc(-x / std::numbers::sqrt2);
+}
 
 double cutoff_impact_parameter(const Cluster& cluster, double epsilon) {
   const double tau0 = central_optical_depth(cluster);

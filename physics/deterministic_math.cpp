@@ -13,5 +13,6 @@ double tan(double x) { return Sleef_tand1_u10purec(x); }
 double atan(double x) { return Sleef_atand1_u10purec(x); }
 double atan2(double y, double x) { return Sleef_atan2d1_u10purec(y, x); }
 double erfc(double x) { return Sleef_erfcd1_u15purec(x); }
+double seventh_root(double x) { return x > 0 ? exp(log(x) / 7.0) : x == 0 ? 0.0 : Sleef_powd1_u10purec(x, 1.0 / 7.0); }
 
 }  // namespace brownout::physics::dmath

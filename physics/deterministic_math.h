@@ -25,5 +25,8 @@ double tan(double x);
 double atan(double x);
 double atan2(double y, double x);
 double erfc(double x);
+// x^(1/7) for x >= 0 (the wall jet's inner layer) as e^(ln x / 7): a
+// fifth of pow's cost, within a few ulp.
+double seventh_root(double x);
 
 }  // namespace brownout::physics::dmath

@@ -328,7 +328,7 @@ void Reader::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vecto
     Eigen::Vector3d induced = s.free_induced[j];
     const double z = p[k].z() - wake_.ground_z;
     if (wall_layer > 0 && z < wall_layer) {  // (no layer before any jet: 0 / 0)
-      const double f = dmath::pow(std::max(z, 0.0) / wall_layer, 1.0 / 7.0);
+      const double f = dmath::seventh_root(std::max(z, 0.0) / wall_layer);
       induced.x() *= f;
       induced.y() *= f;
     }

@@ -14,7 +14,16 @@ namespace {
 // Verhoff (1963): u/U_m = 1.48 eta^(1/7) [1 - erf(0.68 eta)].
 double verhoff_profile(double eta) {
   if (eta <= 0) return 0.0;
-  return 1.48 * dmath::pow(eta, 1.0 / 7.0) * dmath::erfc(0.68 * eta);
+  // Near the wall (where the table does not reach and clusters settle)
+  // erfc by its series, 1 - (2/sqrt(pi)) x (1 - x^2/3 + x^4/10 - x^6/42 +
+  // x^8/216), whose next term is below 1e-16 of it for x < 0.05: the
+  // deterministic erfc and pow cost 40-80 ns each.
+  const double x = 0.68 * eta, x2 = x * x;
+  const double erfc_x =
+      x < 0.05 ? 1.0 - 2.0 / std::sqrt(std::numbers::pi) * x *
+                           (1.0 + x2 * (-1.0 / 3.0 + x2 * (1.0 / 10.0 + x2 * (-1.0 / 42.0 + x2 / 216.0))))
+               : dmath::erfc(x);
+  return 1.48 * dmath::seventh_root(eta) * erfc_x;
 }
 
 // Cumulative integral of the profile on a fine grid, built once: the

@@ -28,6 +28,15 @@ TEST(WallJet, TheTabulatedProfileIsVerhoffsWithin1e5) {
   EXPECT_LT(worst, 1e-5);
   EXPECT_EQ(wall_jet_profile(0.0), 0.0);
   EXPECT_EQ(wall_jet_profile(-1.0), 0.0);
+  // Near the wall, below the table, it is the formula itself (its erfc
+  // summed as a series there): to 1e-14, relative.
+  double worst_near = 0;
+  for (int i = 1; i <= 10000; ++i) {
+    const double eta = 0.05 * i / 10000.0;
+    const double exact = 1.48 * std::pow(eta, 1.0 / 7.0) * std::erfc(0.68 * eta);
+    worst_near = std::max(worst_near, std::abs(wall_jet_profile(eta) / exact - 1.0));
+  }
+  EXPECT_LT(worst_near, 1e-14);
 }
 
 TEST(WallJetProfile, PeaksNearTheWallAndHalvesAtTheHalfHeight) {

@@ -35,7 +35,7 @@ namespace {
 struct Reader {
   const WakeModel& model_;
   const WakeState& wake_;
-  WakeScratch* scratch_ = nullptr;  // null: buffers of the call's own
+  WakeScratch* scratch_ = nullptr;  // the queries' buffers (set by every entry point that queries)
 
   Eigen::Vector3d hub(size_t i) const;
   Eigen::Vector3d shaft_axis(size_t i) const;
@@ -44,15 +44,15 @@ struct Reader {
   void velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const;
   // Every marker into `out`, in rotor/blade/marker order.
   void flat_markers(std::vector<Eigen::Vector3d>& out) const;
-  // The markers flattened into scratch_->markers (scratch_ must be set),
-  // and the velocity at each into `out`.
+  // The markers flattened into scratch_->markers, and the velocity at
+  // each into `out`.
   void marker_velocities(std::vector<Eigen::Vector3d>& out) const;
 };
 
 struct Stepper {
   const WakeModel& model_;
   WakeState& wake_;
-  WakeScratch* scratch_ = nullptr;  // null: buffers of the step's own
+  WakeScratch* scratch_ = nullptr;  // the step's buffers (set by step_wake)
 
   void reset(const AircraftState& state, double height_above_terrain, double t);
   void step(const AircraftState& next, double height_above_terrain, bool then_queried);
@@ -246,8 +246,7 @@ void Stepper::build_segments(const AircraftState& s, double t) {
 
 void Reader::induced_velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out,
                               bool direct) const {
-  WakeScratch own;
-  WakeScratch& s = scratch_ ? *scratch_ : own;
+  WakeScratch& s = *scratch_;
   const size_t n = p.size();
   PointSet &points = s.points, &result = s.induced;
   points.resize(n);
@@ -269,8 +268,7 @@ void Reader::induced_velocity(std::span<const Eigen::Vector3d> p, std::span<Eige
 
 
 void Reader::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vector3d> out) const {
-  WakeScratch own;
-  WakeScratch& s = scratch_ ? *scratch_ : own;
+  WakeScratch& s = *scratch_;
   const size_t n = p.size();
   // The wall layer under the free wake: the inviscid image wake slips along
   // the ground at full speed, a real outwash is zero at the wall and rises
@@ -319,7 +317,7 @@ void Reader::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vecto
     }
   // 2. The free vortices (and their images) where they have a share.
   s.free_induced.resize(s.free.size());
-  Reader{model_, wake_, &s}.induced_velocity(s.free_points, s.free_induced, false);
+  induced_velocity(s.free_points, s.free_induced, false);
   // 3. Together, with the wall layer, and the wind: the forcing term of
   // marker convection.
   for (size_t k = 0; k < n; ++k) out[k] = s.jets[k];
@@ -334,8 +332,7 @@ void Reader::velocity(std::span<const Eigen::Vector3d> p, std::span<Eigen::Vecto
     }
     out[k] = model_.options.wall_jet ? Eigen::Vector3d(s.share[k] * induced + s.jets[k]) : induced;
   }
-  if (model_.wind.speed != 0.0)
-    for (size_t k = 0; k < n; ++k) out[k] += model_.wind.velocity(p[k].z() - wake_.ground_z);
+  for (size_t k = 0; k < n; ++k) out[k] += model_.wind.velocity(p[k].z() - wake_.ground_z);
   // External sources, in one thread (the flow is the caller's).
   if (model_.external)
     for (size_t k = 0; k < n; ++k) out[k] += model_.external->velocity(p[k], wake_.time);
@@ -380,8 +377,7 @@ void Stepper::step(const AircraftState& next, double height_above_terrain, bool 
   // Heun's method: u_n at x_n, predictor x* = x_n + dt u_n, then
   // x_{n+1} = x_n + dt/2 (u_n + u(x*)), tips moved to t_{n+1} for u(x*).
   // The segments of x_n were built at the end of the last step (or reset).
-  WakeScratch own;
-  WakeScratch& s = scratch_ ? *scratch_ : own;
+  WakeScratch& s = *scratch_;
   std::vector<Eigen::Vector3d> &u0 = s.u0, &u1 = s.u1, &start = s.start;
   Reader{model_, wake_, &s}.marker_velocities(u0);
   start = s.markers;  // x_n, flattened
@@ -544,17 +540,20 @@ WakeState start_wake(const WakeModel& model, const AircraftState& pose, double h
 
 void step_wake(const WakeModel& model, WakeState& state, const AircraftState& next, double height_above_terrain,
                bool then_queried, WakeScratch* scratch) {
-  Stepper{model, state, scratch}.step(next, height_above_terrain, then_queried);
+  WakeScratch own;
+  Stepper{model, state, scratch ? scratch : &own}.step(next, height_above_terrain, then_queried);
 }
 
 void wake_velocity(const WakeModel& model, const WakeState& state, std::span<const Eigen::Vector3d> points,
                    std::span<Eigen::Vector3d> out, WakeScratch* scratch) {
-  Reader{model, state, scratch}.velocity(points, out);
+  WakeScratch own;
+  Reader{model, state, scratch ? scratch : &own}.velocity(points, out);
 }
 
 void wake_induced_velocity(const WakeModel& model, const WakeState& state, std::span<const Eigen::Vector3d> points,
                            std::span<Eigen::Vector3d> out, bool direct, WakeScratch* scratch) {
-  Reader{model, state, scratch}.induced_velocity(points, out, direct);
+  WakeScratch own;
+  Reader{model, state, scratch ? scratch : &own}.induced_velocity(points, out, direct);
 }
 
 Eigen::Vector3d rotor_hub(const WakeModel& model, const WakeState& state, size_t rotor) {

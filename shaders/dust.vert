@@ -101,37 +101,60 @@ void main() {
   // Every vertex of the instance makes the same choice from the same
   // inputs. The octagon is drawn as it is only when it lies on screen;
   // otherwise a rectangle is: its bounding box clipped to the screen, or the
-  // whole screen when a corner needs clipping (behind the near plane or past
-  // the far one). Any cover of the right pixels gives the same result, since
-  // the outputs below are exact functions of the vertex's NDC. Triangles
-  // that reach far off screen must not be drawn: llvmpipe (Mesa 22.3)
-  // interpolates noperspective outputs across them with errors of up to 2x
-  // in the optical depth, in straight-edged seams (and NaN when w != 1).
-  // Every vertex is emitted already divided by w (w = 1), which keeps
-  // screen-linear interpolation exact.
-  bool in_front = L > b_max * 1.0001;
-  vec2 lo = vec2(1e30), hi = vec2(-1e30);
+  // whole screen when the eye is within b_max of the centroid. Any cover of
+  // the right pixels gives the same result, since the outputs below are
+  // exact functions of the vertex's NDC. Triangles that reach far off screen
+  // must not be drawn: llvmpipe (Mesa 22.3) interpolates noperspective
+  // outputs across them with errors of up to 2x in the optical depth, in
+  // straight-edged seams (and NaN when w != 1). Every vertex is emitted
+  // already divided by w (w = 1), which keeps screen-linear interpolation
+  // exact.
+  bool eye_outside = L > b_max * 1.0001;
+  bool in_front = eye_outside;
+  vec4 q[8];
   for (int k = 0; k < 8; ++k) {
     float a = (float(k) + 0.5) * (PI / 4.0);
-    vec4 q = u_view_projection * vec4(c + h * OCTAGON_CORNER * (cos(a) * u + sin(a) * v), 1.0);
-    in_front = in_front && q.w > u_near && q.w < u_far;
-    vec2 p = q.xy / max(q.w, 1e-30);
-    lo = min(lo, p);
-    hi = max(hi, p);
+    q[k] = u_view_projection * vec4(c + h * OCTAGON_CORNER * (cos(a) * u + sin(a) * v), 1.0);
+    in_front = in_front && q[k].w > u_near && q[k].w < u_far;
+  }
+  // An octagon that reaches behind the eye's plane (a cluster beside or
+  // behind the eye, whose cone of rays straddles that plane): forward rays
+  // meet the octagon's plane only where the view depth w > 0, and every
+  // point of that plane is at least L from the eye, so a point of it on
+  // screen (|x| <= w tan_x, |y| <= w tan_y) has w >= L / sqrt(1 + tan_x^2 +
+  // tan_y^2). Clipped to half that depth, the octagon's projection holds
+  // every pixel it covers, and its bounding box is finite. (Drawing the
+  // whole screen for it instead cost the demo's in-cloud frame two thirds
+  // of its time: hundreds of clusters beside the cockpit.)
+  float min_depth = 0.5 * L * length(u_forward) /
+                    sqrt(dot(u_forward, u_forward) + dot(u_ray_right, u_ray_right) + dot(u_ray_up, u_ray_up));
+  vec2 lo = vec2(1e30), hi = vec2(-1e30);
+  for (int k = 0; k < 8; ++k) {
+    vec4 a = q[k], b = q[(k + 1) % 8];
+    if (a.w >= min_depth) {
+      lo = min(lo, a.xy / a.w);
+      hi = max(hi, a.xy / a.w);
+    }
+    if ((a.w - min_depth) * (b.w - min_depth) < 0.0) {
+      vec4 p = mix(a, b, (min_depth - a.w) / (b.w - a.w));
+      lo = min(lo, p.xy / p.w);
+      hi = max(hi, p.xy / p.w);
+    }
   }
   vec2 target_lo = u_target_bounds.xy, target_hi = u_target_bounds.zw;
   bool on_screen = in_front && all(greaterThanEqual(lo, target_lo)) && all(lessThanEqual(hi, target_hi));
   vec2 ndc;
   if (on_screen) {
-    vec4 q = u_view_projection * vec4(c + h * (unit.x * u + unit.y * v), 1.0);
-    ndc = q.xy / q.w;
+    vec4 p = u_view_projection * vec4(c + h * (unit.x * u + unit.y * v), 1.0);
+    ndc = p.xy / p.w;
   } else {
-    if (!in_front) {
+    if (!eye_outside) {
       lo = target_lo;
       hi = target_hi;
     }
     lo = clamp(lo, target_lo, target_hi);
     hi = clamp(hi, target_lo, target_hi);
+    hi = max(hi, lo);  // nothing on screen: an empty rectangle
     // Strip vertices 0-3 make the rectangle; 4-7 repeat the last corner
     // (degenerate triangles, no fragments).
     int i = min(gl_VertexID, 3);

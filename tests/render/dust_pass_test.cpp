@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "physics/obscuration.h"
+#include "render/dust_pass.h"
+#include "render/framebuffer.h"
 #include "render_test_support.h"
 
 namespace brownout::render {
@@ -352,6 +354,64 @@ TEST(DustPass, FaintClustersAreSkippedAndBehindTheEyeInvisible) {
   EXPECT_EQ(renderer.last_dust_stats().drawn, 0u);
   for (int y = 0; y < cam.height; ++y)
     for (int x = 0; x < cam.width; ++x) ASSERT_EQ(image.pixel(x, y)[0], 0);
+}
+
+// Fragments the exact pass shades for `clusters` over the sky, and those a
+// perfect cover would (line optical depth above epsilon: dust_count.frag).
+std::pair<unsigned long long, unsigned long long> shaded_and_needed(const Camera& cam,
+                                                                     const std::vector<Cluster>& clusters) {
+  const Gl& gl = shared_context().gl();
+  Framebuffer distance(gl, cam.width, cam.height, {ColorFormat::kR32f}, false);
+  Framebuffer target(gl, cam.width, cam.height, {ColorFormat::kRgba32f}, false);
+  distance.bind();
+  const float sky[4] = {1e30f, 1e30f, 1e30f, 1e30f}, zero[4] = {0, 0, 0, 0};
+  gl.ClearBufferfv(GL_COLOR, 0, sky);
+  const RenderSettings s = testing::unlit_settings();
+  DustPass exact(gl, shader_dir()), count(gl, shader_dir(), "dust_count.frag");
+  target.bind();
+  gl.ClearBufferfv(GL_COLOR, 0, zero);
+  const unsigned long long shaded = exact.draw(cam, s, clusters, distance.color_texture(0), true).fragments;
+  gl.ClearBufferfv(GL_COLOR, 0, zero);
+  const unsigned long long needed = count.draw(cam, s, clusters, distance.color_texture(0), true).fragments;
+  return {shaded, needed};
+}
+
+TEST(DustPass, AClusterBesideTheEyeIsDrawnOnlyWhereItsConeMeetsTheScreen) {
+  // Centroid beside or behind the eye, outside b_max, its cone of rays
+  // straddling the eye's plane, in a wide view (100 deg across, the cockpit
+  // default): drawn over the bounding box of its octagon's part in front of
+  // the eye, not over the whole screen (what made the demo's in-cloud frame
+  // three times slower: hundreds of clusters beside the cockpit), and
+  // still exact wherever its depth is above the cutoff.
+  const Cluster c = white_cluster({0, 0, 20}, 5.0, 3.0);
+  const double b_max = physics::cutoff_impact_parameter(c, 1e-3);
+  const std::vector<Cluster> clusters = {c};
+  int wholly_off = 0, partly_on = 0;
+  for (double d : {1.05, 1.5, 3.0, 6.0})
+    for (double angle_deg : {50.0, 70.0, 90.0, 110.0, 130.0}) {
+      const Eigen::Vector3d eye = c.position - d * b_max * Eigen::Vector3d(0, 1, 0);
+      const Eigen::Vector3d ahead =
+          Eigen::AngleAxisd(angle_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d(0, 1, 0);
+      Camera cam = look_at(eye, eye + ahead);
+      cam.width = 160;
+      cam.height = 90;
+      cam.vertical_fov_rad = 2.0 * std::atan(std::tan(50.0 * M_PI / 180.0) * 90.0 / 160.0);
+      const Image image = render(cam, clusters, testing::unlit_settings());
+      const Comparison cmp = compare_all_pixels(image, cam, clusters, 1e-3);
+      EXPECT_LE(cmp.max_error, kSeamTolerance) << "eye at " << d << " b_max, " << angle_deg << " deg off axis";
+      const auto [shaded, needed] = shaded_and_needed(cam, clusters);
+      // The rectangle round the cone's trace, at most twice its area here.
+      EXPECT_LE(double(shaded), 2.0 * double(needed) + 0.05 * cam.width * cam.height)
+          << "eye at " << d << " b_max, " << angle_deg << " deg off axis";
+      if (needed == 0) {
+        ++wholly_off;
+        EXPECT_EQ(shaded, 0u) << "eye at " << d << " b_max, " << angle_deg << " deg off axis";
+      } else {
+        ++partly_on;
+      }
+    }
+  EXPECT_GT(wholly_off, 3);
+  EXPECT_GT(partly_on, 3);
 }
 
 }  // namespace

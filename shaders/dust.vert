@@ -120,14 +120,18 @@ void main() {
   // An octagon that reaches behind the eye's plane (a cluster beside or
   // behind the eye, whose cone of rays straddles that plane): forward rays
   // meet the octagon's plane only where the view depth w > 0, and every
-  // point of that plane is at least L from the eye, so a point of it on
-  // screen (|x| <= w tan_x, |y| <= w tan_y) has w >= L / sqrt(1 + tan_x^2 +
-  // tan_y^2). Clipped to half that depth, the octagon's projection holds
-  // every pixel it covers, and its bounding box is finite. (Drawing the
-  // whole screen for it instead cost the demo's in-cloud frame two thirds
-  // of its time: hundreds of clusters beside the cockpit.)
+  // point of that plane is at least L from the eye, so a point of it on the
+  // target (|x| <= k_x w tan_x, |y| <= k_y w tan_y, k the target's NDC
+  // half-extent: 1 for the frame, a border cell more for a coarse level)
+  // has w >= L / sqrt(1 + (k_x tan_x)^2 + (k_y tan_y)^2). Clipped to half
+  // that depth, the octagon's projection holds every pixel it covers, and
+  // its bounding box is finite. (Drawing the whole screen for it instead
+  // cost the demo's in-cloud frame two thirds of its time: hundreds of
+  // clusters beside the cockpit.)
+  vec2 k = max(abs(u_target_bounds.xy), abs(u_target_bounds.zw));
   float min_depth = 0.5 * L * length(u_forward) /
-                    sqrt(dot(u_forward, u_forward) + dot(u_ray_right, u_ray_right) + dot(u_ray_up, u_ray_up));
+                    sqrt(dot(u_forward, u_forward) + k.x * k.x * dot(u_ray_right, u_ray_right) +
+                         k.y * k.y * dot(u_ray_up, u_ray_up));
   vec2 lo = vec2(1e30), hi = vec2(-1e30);
   for (int k = 0; k < 8; ++k) {
     vec4 a = q[k], b = q[(k + 1) % 8];

@@ -7,11 +7,13 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "physics/obscuration.h"
 #include "render/dust_pass.h"
 #include "render/framebuffer.h"
+#include "render/image_compare.h"
 #include "render_test_support.h"
 
 namespace brownout::render {
@@ -356,10 +358,14 @@ TEST(DustPass, FaintClustersAreSkippedAndBehindTheEyeInvisible) {
     for (int x = 0; x < cam.width; ++x) ASSERT_EQ(image.pixel(x, y)[0], 0);
 }
 
-// Fragments the exact pass shades for `clusters` over the sky, and those a
-// perfect cover would (line optical depth above epsilon: dust_count.frag).
-std::pair<unsigned long long, unsigned long long> shaded_and_needed(const Camera& cam,
-                                                                     const std::vector<Cluster>& clusters) {
+// Fragments the exact pass shades for `clusters` over the sky, those a
+// perfect cover would (line optical depth above epsilon: dust_count.frag),
+// and how many clusters it drew (not culled on the CPU).
+struct Coverage {  // NOLINT
+  unsigned long long shaded = 0, needed = 0;
+  size_t drawn = 0;
+};
+Coverage shaded_and_needed(const Camera& cam, const std::vector<Cluster>& clusters) {
   const Gl& gl = shared_context().gl();
   Framebuffer distance(gl, cam.width, cam.height, {ColorFormat::kR32f}, false);
   Framebuffer target(gl, cam.width, cam.height, {ColorFormat::kRgba32f}, false);
@@ -370,10 +376,13 @@ std::pair<unsigned long long, unsigned long long> shaded_and_needed(const Camera
   DustPass exact(gl, shader_dir()), count(gl, shader_dir(), "dust_count.frag");
   target.bind();
   gl.ClearBufferfv(GL_COLOR, 0, zero);
-  const unsigned long long shaded = exact.draw(cam, s, clusters, distance.color_texture(0), true).fragments;
+  Coverage c;
+  const DustDrawStats stats = exact.draw(cam, s, clusters, distance.color_texture(0), true);
+  c.shaded = stats.fragments;
+  c.drawn = stats.drawn;
   gl.ClearBufferfv(GL_COLOR, 0, zero);
-  const unsigned long long needed = count.draw(cam, s, clusters, distance.color_texture(0), true).fragments;
-  return {shaded, needed};
+  c.needed = count.draw(cam, s, clusters, distance.color_texture(0), true).fragments;
+  return c;
 }
 
 TEST(DustPass, AClusterBesideTheEyeIsDrawnOnlyWhereItsConeMeetsTheScreen) {
@@ -382,7 +391,8 @@ TEST(DustPass, AClusterBesideTheEyeIsDrawnOnlyWhereItsConeMeetsTheScreen) {
   // default): drawn over the bounding box of its octagon's part in front of
   // the eye, not over the whole screen (what made the demo's in-cloud frame
   // three times slower: hundreds of clusters beside the cockpit), and
-  // still exact wherever its depth is above the cutoff.
+  // still exact wherever its depth is above the cutoff. The fast pass,
+  // whose coarse levels reach a border cell past the screen, the same.
   const Cluster c = white_cluster({0, 0, 20}, 5.0, 3.0);
   const double b_max = physics::cutoff_impact_parameter(c, 1e-3);
   const std::vector<Cluster> clusters = {c};
@@ -396,19 +406,29 @@ TEST(DustPass, AClusterBesideTheEyeIsDrawnOnlyWhereItsConeMeetsTheScreen) {
       cam.width = 160;
       cam.height = 90;
       cam.vertical_fov_rad = 2.0 * std::atan(std::tan(50.0 * M_PI / 180.0) * 90.0 / 160.0);
+      const std::string where = "eye at " + std::to_string(d) + " b_max, " + std::to_string(angle_deg) + " deg off axis";
       const Image image = render(cam, clusters, testing::unlit_settings());
       const Comparison cmp = compare_all_pixels(image, cam, clusters, 1e-3);
-      EXPECT_LE(cmp.max_error, kSeamTolerance) << "eye at " << d << " b_max, " << angle_deg << " deg off axis";
-      const auto [shaded, needed] = shaded_and_needed(cam, clusters);
+      EXPECT_LE(cmp.max_error, kSeamTolerance) << where;
+      const Coverage cover = shaded_and_needed(cam, clusters);
       // The rectangle round the cone's trace, at most twice its area here.
-      EXPECT_LE(double(shaded), 2.0 * double(needed) + 0.05 * cam.width * cam.height)
-          << "eye at " << d << " b_max, " << angle_deg << " deg off axis";
-      if (needed == 0) {
+      EXPECT_LE(double(cover.shaded), 2.0 * double(cover.needed) + 0.05 * cam.width * cam.height) << where;
+      if (cover.drawn > 0 && cover.needed == 0) {
         ++wholly_off;
-        EXPECT_EQ(shaded, 0u) << "eye at " << d << " b_max, " << angle_deg << " deg off axis";
-      } else {
+        EXPECT_EQ(cover.shaded, 0u) << where;
+      } else if (cover.needed > 0) {
         ++partly_on;
       }
+      // The fast pass at 640 x 360: levels 0-3 over these distances.
+      Camera wide = cam;
+      wide.width = 640;
+      wide.height = 360;
+      RenderSettings fast = testing::unlit_settings();
+      fast.exact_dust = false;
+      const Image exact_image = render(wide, clusters, testing::unlit_settings());
+      const Image fast_image = render(wide, clusters, fast);
+      const CompareResult r = compare_images(exact_image, fast_image, CompareTolerance{});
+      EXPECT_LE(r.max_difference, 2) << where << ": " << r.summary(CompareTolerance{});
     }
   EXPECT_GT(wholly_off, 3);
   EXPECT_GT(partly_on, 3);

@@ -379,9 +379,10 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
   }
   build_ranges(1, top, camera, distance_texture, scissor);
 
-  // Coarse levels, every one from 1 to the top (the upsampling passes
-  // through each), then the full-resolution one into the target.
+  // Coarse levels with clusters, then the full-resolution one into the
+  // target. A level without clusters is neither cleared nor read.
   for (int l = 1; l <= top; ++l) {
+    if (stats.per_level[size_t(l)] == 0) continue;
     Level& level = levels_[size_t(l)];
     level.accumulation->bind();
     // Cleared whole: no cell keeps another frame's dust.
@@ -390,7 +391,6 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
     gl_.ClearBufferfv(GL_COLOR, 1, zero);
     if (region) gl_.Enable(GL_SCISSOR_TEST);
     scissor(l);
-    if (stats.per_level[size_t(l)] == 0) continue;
     gl_.ActiveTexture(GL_TEXTURE0);
     gl_.BindTexture(GL_TEXTURE_2D, level.range->color_texture(0));
     stats.fragments += draw_level(l, camera, s, count_fragments);
@@ -404,9 +404,13 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
   gl_.BindTexture(GL_TEXTURE_2D, distance_texture);
   stats.fragments += draw_level(0, camera, s, count_fragments);
 
-  // Upsampling, coarsest first: each level added into the next finer one,
-  // the first into the target, so the frame's pixels are visited once
-  // however many levels there are.
+  // Upsampling, coarsest first: each level with clusters added into the
+  // next finer one with clusters, the finest into the target, so the
+  // frame's pixels are visited once however many levels there are. A level
+  // without clusters is passed over (the demo's cloud has none at 1/2:
+  // that pass cost 10 ms of the frame); a cell's distance range covers
+  // those of all its descendants, so the shader's weights hold across any
+  // step of levels.
   gl_.Enable(GL_BLEND);
   gl_.BlendEquation(GL_FUNC_ADD);
   gl_.BlendFunc(GL_ONE, GL_ONE);
@@ -417,25 +421,28 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
   upsample_.set("u_target_range", 3);
   upsample_.set("u_depth_slack", kDepthSlack);
   gl_.BindVertexArray(empty_vao_);
-  for (int l = top; l >= 1; --l) {
+  for (int l = top; l >= 1;) {
+    int into = l - 1;
+    while (into >= 1 && stats.per_level[size_t(into)] == 0) --into;
     const Level& source = levels_[size_t(l)];
-    const bool to_frame = l == 1;
+    const bool to_frame = into == 0;
     if (to_frame)
       target.bind();
     else
-      levels_[size_t(l - 1)].accumulation->bind();
-    scissor(l - 1);
+      levels_[size_t(into)].accumulation->bind();
+    scissor(into);
     upsample_.set("u_coarse_target", to_frame ? 0 : 1);
-    upsample_.set("u_target_cell", float(std::ldexp(1.0, l - 1)));
+    upsample_.set("u_target_cell", float(std::ldexp(1.0, into)));
     upsample_.set("u_source_cell", float(std::ldexp(1.0, l)));
     const GLuint textures[4] = {source.accumulation->color_texture(0), source.accumulation->color_texture(1),
                                 source.range->color_texture(0),
-                                to_frame ? distance_texture : levels_[size_t(l - 1)].range->color_texture(0)};
+                                to_frame ? distance_texture : levels_[size_t(into)].range->color_texture(0)};
     for (int t = 0; t < 4; ++t) {
       gl_.ActiveTexture(GLenum(GL_TEXTURE0 + t));
       gl_.BindTexture(GL_TEXTURE_2D, textures[t]);
     }
     gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    l = into;
   }
   target.bind();
   if (region) gl_.Disable(GL_SCISSOR_TEST);

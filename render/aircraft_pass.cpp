@@ -122,6 +122,36 @@ AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft, const Ai
     const Eigen::Vector3d shaft(-std::sin(r.shaft_tilt_forward), 0, std::cos(r.shaft_tilt_forward));
     disc(&mesh.disc_positions, r.hub_body, shaft, r.radius);
   }
+  // The cockpit's frame: a box per bar about the eye, one face towards it.
+  AircraftMesh cockpit;
+  Builder c{cockpit};
+  for (const CockpitBar& bar : f.cockpit) {
+    const Eigen::Vector3d axis = bar.to - bar.from, middle = 0.5 * (bar.from + bar.to);
+    Eigen::Vector3d across = axis.cross(middle);  // perpendicular to the bar and the line of sight
+    if (across.squaredNorm() < 1e-12 * axis.squaredNorm() * middle.squaredNorm())
+      across = axis.unitOrthogonal();
+    across = 0.5 * bar.width * across.normalized();
+    const Eigen::Vector3d deep = 0.5 * bar.width * axis.cross(across).normalized();
+    // Corners of the section, going round; each face a quad of two triangles.
+    const Eigen::Vector3d section[4] = {across + deep, -across + deep, -across - deep, across - deep};
+    auto quad = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& cc,
+                    const Eigen::Vector3d& d, const Eigen::Vector3d& outward) {
+      c.triangle(a, b, cc, outward, outward, outward);
+      c.triangle(a, cc, d, outward, outward, outward);
+    };
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d& s0 = section[k];
+      const Eigen::Vector3d& s1 = section[(k + 1) % 4];
+      quad(bar.from + s0, bar.to + s0, bar.to + s1, bar.from + s1, s0 + s1);
+    }
+    quad(bar.from + section[0], bar.from + section[1], bar.from + section[2], bar.from + section[3], -axis);
+    quad(bar.to + section[0], bar.to + section[1], bar.to + section[2], bar.to + section[3], axis);
+  }
+  const Eigen::Vector3f eye = aircraft.pilot_eye_body.cast<float>();
+  for (size_t i = 0; i < cockpit.positions.size(); ++i) {
+    mesh.cockpit_positions.push_back(cockpit.positions[i] + eye);
+    mesh.cockpit_normals.push_back(cockpit.normals[i]);
+  }
   return mesh;
 }
 
@@ -155,16 +185,21 @@ AircraftPass::AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir
   for (const auto& p : mesh.disc_positions) bounding_radius_ = std::max(bounding_radius_, double(p.norm()));
   for (size_t i = 0; i + 2 < solid.size(); i += 9)
     bounding_radius_ = std::max(bounding_radius_, double(Eigen::Vector3f(solid[i], solid[i + 1], solid[i + 2]).norm()));
-  gl_.GenVertexArrays(2, vao_);
-  gl_.GenBuffers(2, buffers_);
+  std::vector<float> cockpit;
+  for (size_t i = 0; i < mesh.cockpit_positions.size(); ++i)
+    vertex(&cockpit, mesh.cockpit_positions[i], mesh.cockpit_normals[i], airframe.cockpit_color);
+  cockpit_count_ = GLsizei(mesh.cockpit_positions.size());
+  gl_.GenVertexArrays(3, vao_);
+  gl_.GenBuffers(3, buffers_);
   upload(gl_, vao_[0], buffers_[0], solid, 3);
   upload(gl_, vao_[1], buffers_[1], discs, 3);
+  upload(gl_, vao_[2], buffers_[2], cockpit, 3);
   check_gl(gl_, "aircraft upload");
 }
 
 AircraftPass::~AircraftPass() {
-  gl_.DeleteBuffers(2, buffers_);
-  gl_.DeleteVertexArrays(2, vao_);
+  gl_.DeleteBuffers(3, buffers_);
+  gl_.DeleteVertexArrays(3, vao_);
 }
 
 void AircraftPass::set_uniforms(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
@@ -190,6 +225,19 @@ void AircraftPass::draw(const Camera& camera, const RenderSettings& s, const phy
   program_.set("u_alpha", 1.0f);
   gl_.BindVertexArray(vao_[0]);
   gl_.DrawArrays(GL_TRIANGLES, 0, solid_count_);
+  gl_.BindVertexArray(0);
+  gl_.Disable(GL_DEPTH_TEST);
+}
+
+void AircraftPass::draw_cockpit(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
+                                const SunShadowTexture* shadow) const {
+  if (cockpit_count_ == 0) return;
+  set_uniforms(camera, s, pose, shadow);
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthFunc(GL_LESS);
+  program_.set("u_alpha", 1.0f);
+  gl_.BindVertexArray(vao_[2]);
+  gl_.DrawArrays(GL_TRIANGLES, 0, cockpit_count_);
   gl_.BindVertexArray(0);
   gl_.Disable(GL_DEPTH_TEST);
 }

@@ -27,6 +27,7 @@ namespace brownout::render {
 struct AircraftMesh {
   std::vector<Eigen::Vector3f> positions, normals;  // solid parts, triangles
   std::vector<Eigen::Vector3f> disc_positions;      // rotor discs, triangles
+  std::vector<Eigen::Vector3f> cockpit_positions, cockpit_normals;  // the cockpit's frame, triangles
 };
 AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft, const Airframe& airframe);
 
@@ -45,6 +46,12 @@ class AircraftPass {
   // `shadow`: the clouds' shadow on the sunlit airframe (none when null).
   void draw(const Camera& camera, const RenderSettings& settings, const physics::AircraftState& pose,
             const SunShadowTexture* shadow = nullptr) const;
+  // Draws the cockpit's frame (Airframe::cockpit) into the scene target
+  // like the airframe: for the aircraft's own cockpit view, whose eye is
+  // inside the airframe (which that view does not draw). Its ray distance
+  // (under a metre) keeps the dust behind it. Nothing when it has none.
+  void draw_cockpit(const Camera& camera, const RenderSettings& settings, const physics::AircraftState& pose,
+                    const SunShadowTexture* shadow = nullptr) const;
   // Draws the rotor discs into the bound disc layer (premultiplied RGBA,
   // ray distance), depth-tested against the scene, writing no depth.
   void draw_discs(const Camera& camera, const RenderSettings& settings, const physics::AircraftState& pose,
@@ -67,9 +74,9 @@ class AircraftPass {
  private:
   const Gl& gl_;
   ShaderProgram program_;
-  GLuint vao_[2] = {0, 0};
-  GLuint buffers_[2] = {0, 0};
-  GLsizei solid_count_ = 0, disc_count_ = 0;
+  GLuint vao_[3] = {0, 0, 0};
+  GLuint buffers_[3] = {0, 0, 0};
+  GLsizei solid_count_ = 0, disc_count_ = 0, cockpit_count_ = 0;
   std::vector<Eigen::Vector3f> disc_positions_;  // body frame, for disc_extent
   double bounding_radius_ = 0;
   // Model matrix and the shared uniforms of both parts.

@@ -1,7 +1,18 @@
 #pragma once
+#include <vector>
+
 #include <Eigen/Dense>
 
 namespace brownout::render {
+
+// One bar of the cockpit's frame as the pilot sees it (a canopy post, a
+// windshield bow, the glare shield's edge): straight, square in section,
+// from `from` to `to` in the body frame (x forward, y right, z down), in
+// metres from the pilot's eye. One face looks at the eye.
+struct CockpitBar {
+  Eigen::Vector3d from = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();
+  double width = 0.08;  // m
+};
 
 // The airframe's outline: a cabin (an ellipsoid) and a tail boom, sized
 // from public figures. Drawn in chase and observer views; the physics does
@@ -16,6 +27,10 @@ struct Airframe {
   double cabin_floor = 0.5;    // m above the wheels
   double tail_length = 7.0;    // m of boom behind the cabin (0: none)
   Eigen::Vector3f color = Eigen::Vector3f(0.20f, 0.22f, 0.15f);  // linear albedo
+  // The cockpit's frame, drawn in the aircraft's own cockpit view (none: no
+  // frame), and its albedo: dark paint, seen mostly against the light.
+  std::vector<CockpitBar> cockpit;
+  Eigen::Vector3f cockpit_color = Eigen::Vector3f(0.03f, 0.03f, 0.03f);
 };
 
 }  // namespace brownout::render

@@ -38,7 +38,8 @@ int FrameRenderer::add_aircraft(const physics::AircraftSpec& aircraft, const Air
 }
 
 Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings,
-                            std::span<const physics::Cluster> clusters, std::span<const AircraftPose> aircraft) {
+                            std::span<const physics::Cluster> clusters, std::span<const AircraftPose> aircraft,
+                            const AircraftPose* cockpit) {
   if (camera.width != width_ || camera.height != height_)
     throw SystemError("camera size does not match the renderer's");
 
@@ -59,6 +60,9 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   sun_shadow_.upload(shadow);
   if (terrain_) terrain_->draw(camera, settings, &sun_shadow_, aircraft_shadow_.get());
   for (const AircraftPose& a : aircraft) aircraft_.at(size_t(a.id))->draw(camera, settings, a.state, &sun_shadow_);
+  // The cockpit's frame in front of everything, in lit frames only (the
+  // unlit ones measure the dust's transmittance).
+  if (cockpit && settings.lit) aircraft_.at(size_t(cockpit->id))->draw_cockpit(camera, settings, cockpit->state, &sun_shadow_);
 
   // Rotor discs: a layer of their own against the scene's depth, and the
   // screen rectangle they can cover.

@@ -48,8 +48,11 @@ class FrameRenderer {
   int add_aircraft(const physics::AircraftSpec& aircraft, const Airframe& airframe, const TriangleMesh* model = nullptr);
 
   // Renders one frame; camera.width/height must match the renderer's size.
+  // `cockpit`: the aircraft whose cockpit the camera is in, whose cockpit
+  // frame (Airframe::cockpit) is drawn in lit frames; none when null.
   Image render(const Camera& camera, const RenderSettings& settings,
-               std::span<const physics::Cluster> clusters, std::span<const AircraftPose> aircraft = {});
+               std::span<const physics::Cluster> clusters, std::span<const AircraftPose> aircraft = {},
+               const AircraftPose* cockpit = nullptr);
   // The frame's main dust pass (not the second one over the rotor discs).
   const DustDrawStats& last_dust_stats() const { return dust_stats_; }
 

@@ -39,6 +39,7 @@ brownout_test(render_tests
   render/image_compare_test.cpp
   render/multiresolution_dust_test.cpp
   render/rotor_disc_test.cpp
+  render/cockpit_frame_test.cpp
   render/aircraft_shadow_test.cpp
   render/dither_test.cpp
   render/pad_marking_test.cpp

@@ -17,6 +17,18 @@ airframe:
   cabin_floor: "1.2 ft"
   tail_length: "18 ft"
   color: [0.55, 0.55, 0.58]
+cockpit:
+  # The frame the right-seat pilot sees: the windshield's centre post (on
+  # the centreline, 1.5 ft to the pilot's left), the outboard post, the
+  # top bow and the glare shield's edge (the chin window below it stays
+  # open). Body frame (x forward, y right, z down) from the pilot's eye.
+  # Unverified: estimates, not taken from drawings.
+  color: [0.03, 0.03, 0.03]
+  bars:
+    - {from: ["2.8 ft", "-1.5 ft", "1.6 ft"], to: ["2 ft", "-1.5 ft", "-1.3 ft"], width: "0.21 ft"}
+    - {from: ["2.5 ft", "1.7 ft", "1.6 ft"], to: ["1.5 ft", "1.55 ft", "-1.3 ft"], width: "0.25 ft"}
+    - {from: ["2 ft", "-1.5 ft", "-1.3 ft"], to: ["1.5 ft", "1.55 ft", "-1.3 ft"], width: "0.21 ft"}
+    - {from: ["2.8 ft", "-1.5 ft", "1.6 ft"], to: ["2.5 ft", "1.7 ft", "1.6 ft"], width: "0.21 ft"}
 rotors:
   - name: main
     radius: "17.5 ft"

@@ -19,6 +19,18 @@ airframe:
   cabin_floor: "1.5 ft"
   tail_length: 0
   color: [0.13, 0.15, 0.10]
+cockpit:
+  # The frame the right-seat pilot sees: the windshield's centre post (on
+  # the centreline, 2 ft to the pilot's left), the outboard post, the
+  # windshield's top bow and the glare shield's edge (the chin windows below
+  # it stay open). Body frame (x forward, y right, z down) from the pilot's
+  # eye. Unverified: estimates, not taken from drawings.
+  color: [0.03, 0.03, 0.03]
+  bars:
+    - {from: ["3.3 ft", "-2 ft", "1.8 ft"], to: ["2.4 ft", "-2 ft", "-1.5 ft"], width: "0.25 ft"}
+    - {from: ["3 ft", "2 ft", "1.8 ft"], to: ["1.9 ft", "1.8 ft", "-1.5 ft"], width: "0.3 ft"}
+    - {from: ["2.4 ft", "-2 ft", "-1.5 ft"], to: ["1.9 ft", "1.8 ft", "-1.5 ft"], width: "0.25 ft"}
+    - {from: ["3.3 ft", "-2 ft", "1.8 ft"], to: ["3 ft", "2 ft", "1.8 ft"], width: "0.25 ft"}
 rotors:
   - name: forward
     radius: "30 ft"

@@ -17,6 +17,18 @@ airframe:
   cabin_floor: "1.5 ft"
   tail_length: "20 ft"
   color: [0.13, 0.15, 0.10]   # olive drab, linear
+cockpit:
+  # The frame the right-seat pilot sees: the windshield's centre post (on
+  # the centreline, 2 ft to the pilot's left), the outboard post, the
+  # windshield's top bow and the glare shield's edge. Body frame (x forward,
+  # y right, z down) from the pilot's eye. Unverified: estimates of where
+  # these lie, not taken from drawings; a reference for the eye, not a model.
+  color: [0.03, 0.03, 0.03]
+  bars:
+    - {from: ["3.1 ft", "-2 ft", "1.7 ft"], to: ["2.3 ft", "-2 ft", "-1.4 ft"], width: "0.25 ft"}
+    - {from: ["2.8 ft", "1.8 ft", "1.7 ft"], to: ["1.8 ft", "1.65 ft", "-1.4 ft"], width: "0.3 ft"}
+    - {from: ["2.3 ft", "-2 ft", "-1.4 ft"], to: ["1.8 ft", "1.65 ft", "-1.4 ft"], width: "0.25 ft"}
+    - {from: ["3.1 ft", "-2 ft", "1.7 ft"], to: ["2.8 ft", "1.8 ft", "1.7 ft"], width: "0.25 ft"}
 rotors:
   - name: main
     radius: "26.83 ft"

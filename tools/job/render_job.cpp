@@ -173,7 +173,9 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
       render::RenderSettings settings = scene_.settings;
       if (sides_[i].scene->dust)
         settings.pad_centre = sides_[i].scene->dust->landing_point.head<2>().cast<float>();
-      panels.push_back(renderer_->render(camera, settings, clusters[i], poses));
+      const render::AircraftPose own{sides_[i].aircraft_id, pose_at(k, i)};
+      const bool frame = view.kind == ViewKind::kCockpit && view.cockpit_frame && sides_[i].aircraft_id >= 0;
+      panels.push_back(renderer_->render(camera, settings, clusters[i], poses, frame ? &own : nullptr));
       if (scene_.overlay) {
         OverlayValues values = overlay[i];
         if (sides_[i].scene->dust) values.landing_in_view = camera.sees(sides_[i].scene->dust->landing_point);

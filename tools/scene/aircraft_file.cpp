@@ -11,6 +11,9 @@ namespace brownout::tools {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
+// A cockpit frame's bars lie within this of the pilot's eye (the canopy of
+// the largest cabin; more is a typo or a unit error).
+constexpr double kMaxCockpitReach = 5.0;  // m
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -90,6 +93,26 @@ AircraftDefinition read_aircraft(YamlMap& m) {
     s.tail_length = f.length_m("tail_length", s.tail_length);
     f.require_range("tail_length", s.tail_length, 0.0, 100.0);
     s.color = f.color("color", s.color);
+    f.finish();
+  }
+  if (m.has("cockpit")) {
+    // The frame the pilot sees: bars about the eye, in the body frame.
+    YamlMap f = m.map("cockpit");
+    render::Airframe& s = definition.airframe;
+    s.cockpit_color = f.color("color", s.cockpit_color);
+    for (YamlMap& b : f.list_of_maps("bars")) {
+      render::CockpitBar bar;
+      bar.from = b.length_vector3("from");
+      bar.to = b.length_vector3("to");
+      for (const char* key : {"from", "to"})
+        if (!((key[0] == 'f' ? bar.from : bar.to).cwiseAbs().maxCoeff() <= kMaxCockpitReach))
+          b.fail(key, "must lie within " + format_number(kMaxCockpitReach) + " m of the pilot's eye");
+      if (!((bar.to - bar.from).norm() >= 0.01)) b.fail("to", "must be at least 1 cm from `from`");
+      bar.width = b.length_m("width", bar.width);
+      b.require_range("width", bar.width, 0.005, 1.0);
+      b.finish();
+      s.cockpit.push_back(bar);
+    }
     f.finish();
   }
   // Rotors: a list of mappings.

@@ -96,6 +96,7 @@ struct ViewSpec {
   double chase_height = 10.0;       // chase: above it, m
   Eigen::Vector3d observer = Eigen::Vector3d::Zero();  // observer: where it stands, m
   bool show_aircraft = true;        // draw the aircraft (never from its own cockpit by default)
+  bool cockpit_frame = false;       // cockpit view: draw the aircraft's cockpit frame (its default)
 };
 
 // One side of a comparison: an aircraft, its weight, its label.

@@ -61,6 +61,9 @@ ViewSpec read_view(YamlMap& cam, const Scene& scene) {
   }
   view.observer = position;
   view.show_aircraft = cam.boolean("show_aircraft", view.kind != ViewKind::kCockpit);
+  view.cockpit_frame = cam.boolean("cockpit_frame", view.kind == ViewKind::kCockpit);
+  if (view.cockpit_frame && view.kind != ViewKind::kCockpit)
+    cam.fail("cockpit_frame", "only a cockpit view (attach: cockpit) has a cockpit frame");
   c.width = scene.camera.width;
   c.height = scene.camera.height;
   // Default 100 degrees across in the cockpit (an over-nose view), else 50 up and down.

@@ -8,6 +8,7 @@ add_library(brownout_render
   cluster_lighting.cpp
   dust_pass.cpp
   frame_renderer.cpp
+  ground_objects.cpp
   framebuffer.cpp
   gl_context.cpp
   gl_context_egl.cpp

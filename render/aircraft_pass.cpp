@@ -210,6 +210,7 @@ void AircraftPass::set_uniforms(const Camera& camera, const RenderSettings& s, c
   program_.set("u_model", model);
   set_surface_lighting_uniforms(program_, s);
   program_.set("u_sun_depth", SunShadowTexture::kUnit);  // its own unit, shadow or not
+  program_.set("u_no_distance", 0);
   if (shadow)
     shadow->use(program_);
   else
@@ -233,6 +234,12 @@ void AircraftPass::draw_cockpit(const Camera& camera, const RenderSettings& s, c
                                 const SunShadowTexture* shadow) const {
   if (cockpit_count_ == 0) return;
   set_uniforms(camera, s, pose, shadow);
+  // Nothing lies between the frame and the eye: for the dust it is no
+  // surface. Given its distance (a metre), a coarse cell holding a post and
+  // the ground beyond would span both and serve an object between them
+  // (a rock 60 m out) with the dust linear between the two: measured up to
+  // 67 levels off the exact pass beside the posts.
+  program_.set("u_no_distance", 1);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
   program_.set("u_alpha", 1.0f);

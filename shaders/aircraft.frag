@@ -13,6 +13,10 @@ uniform vec3 u_sun_color;
 uniform vec3 u_ambient;
 uniform vec3 u_horizon;
 uniform float u_haze_extinction;
+// 1: the cockpit's frame, which writes "no surface" (-1) for the dust passes:
+// no dust lies between it and the eye (dust_pass.cpp leaves it out of the
+// coarse cells' distance ranges, and every pass adds no dust there).
+uniform int u_no_distance;
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out float o_distance;
 
@@ -20,7 +24,7 @@ layout(location = 1) out float o_distance;
 
 void main() {
   float distance_m = length(v_world - u_eye);
-  o_distance = distance_m;
+  o_distance = u_no_distance != 0 ? -1.0 : distance_m;
   if (u_lit == 0) {
     o_color = vec4(v_color * u_alpha, u_alpha);
     return;

@@ -40,6 +40,7 @@ brownout_test(render_tests
   render/multiresolution_dust_test.cpp
   render/rotor_disc_test.cpp
   render/cockpit_frame_test.cpp
+  render/ground_objects_test.cpp
   render/aircraft_shadow_test.cpp
   render/dither_test.cpp
   render/pad_marking_test.cpp

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "render/aircraft_pass.h"
+#include "render/ground_objects.h"
+#include "render/image_compare.h"
 #include "render_test_support.h"
 #include "tools/scene/aircraft_file.h"
 #include "tools/scene/data_dirs.h"
@@ -76,6 +78,46 @@ TEST(CockpitFrame, ABarHidesTheDustAheadInItsOwnCockpitViewLitOnly) {
   const Image unlit_frame = renderer.render(camera, unlit, dust, {}, &own);
   const Image unlit_without = renderer.render(camera, unlit, dust, {});
   EXPECT_EQ(unlit_frame.rgba, unlit_without.rgba);
+}
+
+TEST(CockpitFrame, TheFastDustPassMatchesTheExactOneBesideItsBars) {
+  // Low over ground strewn with rocks in a dust cloud, the frame's posts in
+  // view: a coarse cell holding a post (a metre away) and the ground beyond
+  // must not serve a rock between them with the dust linear between the
+  // two (the frame is no surface for the dust passes).
+  GroundObjectOptions rocks;
+  rocks.per_hectare = 2000;
+  rocks.radius_m = 80;
+  rocks.clear_radius_m = 3;
+  const TriangleMesh ground =
+      with_objects(testing::flat_ground(400, 0.0, Eigen::Vector3f(0.5f, 0.5f, 0.5f)),
+                   scatter_ground_objects(rocks, Eigen::Vector2d(0, 30), [](double, double) { return 0.0; }));
+  FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), 480, 270, &ground);
+  const tools::AircraftDefinition uh60 =
+      tools::load_aircraft_definition("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
+  const int id = renderer.add_aircraft(uh60.spec, uh60.airframe);
+  physics::AircraftState pose;
+  pose.position = {0, 0, 1.5};
+  const Eigen::Vector3d eye = pose.position + pose.world_from_body() * uh60.spec.pilot_eye_body;
+  Camera camera = from_attitude(eye, 0.0, -12.0 * M_PI / 180.0, 0.0);
+  camera.width = 480;
+  camera.height = 270;
+  camera.vertical_fov_rad = 2.0 * std::atan(std::tan(50.0 * M_PI / 180.0) * 270.0 / 480.0);
+  std::vector<physics::Cluster> dust;
+  for (int i = 0; i < 12; ++i)
+    dust.push_back(testing::cluster_with_depth(Eigen::Vector3d(-30.0 + 6.0 * i, 25.0 + 3.0 * (i % 3), 1.5), 4.0,
+                                               0.4, Eigen::Vector3f(0.8f, 0.7f, 0.55f)));
+  const AircraftPose own{id, pose};
+  RenderSettings fast;
+  RenderSettings exact;
+  exact.exact_dust = true;
+  const Image a = renderer.render(camera, exact, dust, {}, &own);
+  const Image b = renderer.render(camera, fast, dust, {}, &own);
+  const CompareResult r = compare_images(a, b, CompareTolerance{});
+  // Within the golden tolerance (max 6, 0.08% > 2 measured; with the frame
+  // at its own distance: max 18, 0.2% > 2, which fails it). What is left
+  // is the rocks' own small silhouettes against the ground beyond.
+  EXPECT_TRUE(r.passed) << r.summary(CompareTolerance{});
 }
 
 }  // namespace

@@ -95,6 +95,38 @@ TEST(SceneFile, KeysGivenTwiceAreErrorsAtTheSecond) {
             "s.yaml:2: b[2].k: given twice in one mapping (first at line 2)");
 }
 
+TEST(SceneFile, GroundObjectsStandAroundTheLandingPointOnTheDrawnMeshOnly) {
+  // quad.obj is 20 m square: objects out to 14 m of the landing point, 2 m
+  // clear of it, dense enough for dozens of them on it.
+  const std::string terrain = "{mesh: quad.obj, objects: {clear_radius: 2 m, radius: 14 m, per_hectare: 2000}}";
+  const std::string flight =
+      "terrain: " + terrain + "\n"
+      "aircraft: {preset: UH-60M}\n"
+      "trajectory:\n"
+      "  keyframes:\n"
+      "    - {t: 0, position: [0, 0, 8], heading_deg: 0}\n"
+      "    - {t: 1.5, position: [0, 0, 3], heading_deg: 90}\n"
+      "ground_cover: {preset: fine_dust}\n"
+      "simulation: {landing_point: [3, 4, 0]}\n";
+  const Scene s = parse_scene(flight, "s.yaml", kData);
+  ASSERT_TRUE(s.terrain->drawn);
+  // The physics' mesh is the file's; the drawn one has the objects too.
+  const size_t objects = s.terrain->drawn->triangle_count() - s.terrain->loaded->triangle_count();
+  EXPECT_GT(objects, 8u * 20u);
+  EXPECT_EQ(s.flow->terrain->triangle_count(), s.terrain->loaded->triangle_count());
+  // Centred on the landing point: none within the clear radius of it.
+  for (size_t i = s.terrain->loaded->positions.size(); i < s.terrain->drawn->positions.size(); ++i)
+    EXPECT_GT((s.terrain->drawn->positions[i].head<2>().cast<double>() - Eigen::Vector2d(3, 4)).norm(), 2.0 - 1.0);
+  std::string off = flight;
+  off.replace(off.find(terrain), terrain.size(), "{mesh: quad.obj, objects: false}");
+  const Scene none = parse_scene(off, "s.yaml", kData);
+  EXPECT_EQ(none.terrain->drawn, none.terrain->loaded);
+  std::string sparse = flight;
+  sparse.replace(sparse.find("per_hectare: 2000"), 17, "per_hectare: 200");
+  const Scene few = parse_scene(sparse, "s.yaml", kData);
+  EXPECT_LT(few.terrain->drawn->triangle_count() - few.terrain->loaded->triangle_count(), objects / 5);
+}
+
 TEST(SceneFile, TheLandingMarkingLiesAtTheLandingPointAlongTheFinalHeading) {
   const std::string flight =
       "terrain: {mesh: quad.obj}\n"

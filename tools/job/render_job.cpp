@@ -43,7 +43,7 @@ RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
   context_ = render::create_gl_context(backend);
   renderer_ = std::make_unique<render::FrameRenderer>(
       *context_, shader_dir, scene.camera.width, scene.camera.height,
-      scene.terrain ? scene.terrain->loaded.get() : nullptr);
+      scene.terrain ? (scene.terrain->drawn ? scene.terrain->drawn : scene.terrain->loaded).get() : nullptr);
   sides_.resize(scene.compare.empty() ? 1 : 2);
   sides_[0].scene = &scene;
   if (!scene.compare.empty()) {

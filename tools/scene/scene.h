@@ -20,6 +20,7 @@
 #include "physics/wind.h"
 #include "common/error.h"
 #include "render/airframe.h"
+#include "render/ground_objects.h"
 #include "render/camera.h"
 #include "render/render_settings.h"
 #include "render/triangle_mesh.h"
@@ -33,6 +34,11 @@ struct TerrainSpec {
   render::MeshLoadOptions options;
   std::shared_ptr<const render::TriangleMesh> loaded;  // read once by the parser
   bool pad_marking = true;  // paint the landing marking at the dust section's landing point
+  // Rocks and scrub around the landing point (render/ground_objects.h),
+  // drawn only: `drawn` is the mesh the renderer draws, `loaded` with them
+  // (the physics casts its rays against `loaded` alone).
+  render::GroundObjectOptions objects;
+  std::shared_ptr<const render::TriangleMesh> drawn;
 };
 
 // The flow part of a scene: aircraft, where it hovers, the ground, the air.

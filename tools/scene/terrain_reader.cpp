@@ -37,6 +37,26 @@ void read_terrain(YamlMap& root, Scene& scene, const std::filesystem::path& dir)
   spec.options.up_axis = read_up_axis(t, "up_axis", spec.mesh);
   spec.options.default_color = t.color("color", spec.options.default_color);
   spec.pad_marking = t.boolean("pad_marking", spec.pad_marking);
+  // Ground objects: `objects: false`, or a mapping of their settings.
+  if (t.has("objects")) {
+    render::GroundObjectOptions& o = spec.objects;
+    if (!t.is_map("objects")) {
+      o.enabled = t.boolean("objects");
+    } else {
+      YamlMap m = t.map("objects");
+      o.enabled = m.boolean("enabled", o.enabled);
+      const long seed = m.integer("seed", long(o.seed));
+      if (seed < 0) m.fail("seed", "must be 0 or more (got " + std::to_string(seed) + ")");
+      o.seed = std::uint64_t(seed);
+      o.per_hectare = m.number("per_hectare", o.per_hectare);
+      m.require_range("per_hectare", o.per_hectare, 0.0, 2000.0);
+      o.radius_m = m.length_m("radius", o.radius_m);
+      m.require_range("radius", o.radius_m, 0.0, 2000.0);
+      o.clear_radius_m = m.length_m("clear_radius", o.clear_radius_m);
+      m.require_range("clear_radius", o.clear_radius_m, 0.0, o.radius_m);
+      m.finish();
+    }
+  }
   t.finish();
   require_file(t, "mesh", spec.mesh);
   // Read once here: the physics casts rays against it, the renderer draws it.

@@ -217,17 +217,21 @@ void AircraftPass::set_uniforms(const Camera& camera, const RenderSettings& s, c
     program_.set("u_shadowed", 0);
 }
 
+void AircraftPass::draw_opaque(int part, GLsizei count) const {
+  // Solid parts: colour and ray distance, depth written.
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthFunc(GL_LESS);
+  program_.set("u_alpha", 1.0f);
+  gl_.BindVertexArray(vao_[part]);
+  gl_.DrawArrays(GL_TRIANGLES, 0, count);
+  gl_.BindVertexArray(0);
+  gl_.Disable(GL_DEPTH_TEST);
+}
+
 void AircraftPass::draw(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
                         const SunShadowTexture* shadow) const {
   set_uniforms(camera, s, pose, shadow);
-  gl_.Enable(GL_DEPTH_TEST);
-  gl_.DepthFunc(GL_LESS);
-  // Solid parts: colour and ray distance, depth written.
-  program_.set("u_alpha", 1.0f);
-  gl_.BindVertexArray(vao_[0]);
-  gl_.DrawArrays(GL_TRIANGLES, 0, solid_count_);
-  gl_.BindVertexArray(0);
-  gl_.Disable(GL_DEPTH_TEST);
+  draw_opaque(0, solid_count_);
 }
 
 void AircraftPass::draw_cockpit(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
@@ -240,13 +244,7 @@ void AircraftPass::draw_cockpit(const Camera& camera, const RenderSettings& s, c
   // (a rock 60 m out) with the dust linear between the two: measured up to
   // 67 levels off the exact pass beside the posts.
   program_.set("u_no_distance", 1);
-  gl_.Enable(GL_DEPTH_TEST);
-  gl_.DepthFunc(GL_LESS);
-  program_.set("u_alpha", 1.0f);
-  gl_.BindVertexArray(vao_[2]);
-  gl_.DrawArrays(GL_TRIANGLES, 0, cockpit_count_);
-  gl_.BindVertexArray(0);
-  gl_.Disable(GL_DEPTH_TEST);
+  draw_opaque(2, cockpit_count_);
 }
 
 void AircraftPass::draw_discs(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,

@@ -79,6 +79,9 @@ class AircraftPass {
   GLsizei solid_count_ = 0, disc_count_ = 0, cockpit_count_ = 0;
   std::vector<Eigen::Vector3f> disc_positions_;  // body frame, for disc_extent
   double bounding_radius_ = 0;
+  // Draws part `part` (0 the airframe, 2 the cockpit frame) opaque, depth
+  // tested and written, with the uniforms already set.
+  void draw_opaque(int part, GLsizei count) const;
   // Model matrix and the shared uniforms of both parts.
   void set_uniforms(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
                     const SunShadowTexture* shadow) const;

@@ -95,19 +95,24 @@ TEST(SceneFile, KeysGivenTwiceAreErrorsAtTheSecond) {
             "s.yaml:2: b[2].k: given twice in one mapping (first at line 2)");
 }
 
+// A UH-60M landing at (3, 4) heading east over `terrain` (its section's
+// mapping), over fine dust.
+std::string landing_over(const std::string& terrain) {
+  return "terrain: " + terrain + "\n"
+         "aircraft: {preset: UH-60M}\n"
+         "trajectory:\n"
+         "  keyframes:\n"
+         "    - {t: 0, position: [0, 0, 8], heading_deg: 0}\n"
+         "    - {t: 1.5, position: [0, 0, 3], heading_deg: 90}\n"
+         "ground_cover: {preset: fine_dust}\n"
+         "simulation: {landing_point: [3, 4, 0]}\n";
+}
+
 TEST(SceneFile, GroundObjectsStandAroundTheLandingPointOnTheDrawnMeshOnly) {
   // quad.obj is 20 m square: objects out to 14 m of the landing point, 2 m
   // clear of it, dense enough for dozens of them on it.
   const std::string terrain = "{mesh: quad.obj, objects: {clear_radius: 2 m, radius: 14 m, per_hectare: 2000}}";
-  const std::string flight =
-      "terrain: " + terrain + "\n"
-      "aircraft: {preset: UH-60M}\n"
-      "trajectory:\n"
-      "  keyframes:\n"
-      "    - {t: 0, position: [0, 0, 8], heading_deg: 0}\n"
-      "    - {t: 1.5, position: [0, 0, 3], heading_deg: 90}\n"
-      "ground_cover: {preset: fine_dust}\n"
-      "simulation: {landing_point: [3, 4, 0]}\n";
+  const std::string flight = landing_over(terrain);
   const Scene s = parse_scene(flight, "s.yaml", kData);
   ASSERT_TRUE(s.terrain->drawn);
   // The physics' mesh is the file's; the drawn one has the objects too.
@@ -128,15 +133,7 @@ TEST(SceneFile, GroundObjectsStandAroundTheLandingPointOnTheDrawnMeshOnly) {
 }
 
 TEST(SceneFile, TheLandingMarkingLiesAtTheLandingPointAlongTheFinalHeading) {
-  const std::string flight =
-      "terrain: {mesh: quad.obj}\n"
-      "aircraft: {preset: UH-60M}\n"
-      "trajectory:\n"
-      "  keyframes:\n"
-      "    - {t: 0, position: [0, 0, 8], heading_deg: 0}\n"
-      "    - {t: 1.5, position: [0, 0, 3], heading_deg: 90}\n"
-      "ground_cover: {preset: fine_dust}\n"
-      "simulation: {landing_point: [3, 4, 0]}\n";
+  const std::string flight = landing_over("{mesh: quad.obj}");
   const Scene s = parse_scene(flight, "s.yaml", kData);
   EXPECT_TRUE(s.settings.pad_marking);
   EXPECT_FLOAT_EQ(s.settings.pad_centre.x(), 3.0f);

@@ -18,6 +18,7 @@ add_library(brownout_io
   job/png_write_queue.cpp
   job/render_job.cpp
   scene/aircraft_reader.cpp
+  scene/drawn_terrain.cpp
   scene/dust_reader.cpp
   scene/ground_cover_reader.cpp
   scene/lighting_reader.cpp

@@ -4,6 +4,7 @@
 
 #include "physics/entrainment.h"
 #include "common/error.h"
+#include "tools/scene/drawn_terrain.h"
 #include "tools/scene/scene.h"
 #include "tools/scene/yaml_reader.h"
 
@@ -114,22 +115,23 @@ TEST(SceneFile, GroundObjectsStandAroundTheLandingPointOnTheDrawnMeshOnly) {
   const std::string terrain = "{mesh: quad.obj, objects: {clear_radius: 2 m, radius: 14 m, per_hectare: 2000}}";
   const std::string flight = landing_over(terrain);
   const Scene s = parse_scene(flight, "s.yaml", kData);
-  ASSERT_TRUE(s.terrain->drawn);
+  const std::shared_ptr<const render::TriangleMesh> drawn = drawn_terrain(s);
+  ASSERT_TRUE(drawn);
   // The physics' mesh is the file's; the drawn one has the objects too.
-  const size_t objects = s.terrain->drawn->triangle_count() - s.terrain->loaded->triangle_count();
+  const size_t objects = drawn->triangle_count() - s.terrain->loaded->triangle_count();
   EXPECT_GT(objects, 8u * 20u);
   EXPECT_EQ(s.flow->terrain->triangle_count(), s.terrain->loaded->triangle_count());
   // Centred on the landing point: none within the clear radius of it.
-  for (size_t i = s.terrain->loaded->positions.size(); i < s.terrain->drawn->positions.size(); ++i)
-    EXPECT_GT((s.terrain->drawn->positions[i].head<2>().cast<double>() - Eigen::Vector2d(3, 4)).norm(), 2.0 - 1.0);
+  for (size_t i = s.terrain->loaded->positions.size(); i < drawn->positions.size(); ++i)
+    EXPECT_GT((drawn->positions[i].head<2>().cast<double>() - Eigen::Vector2d(3, 4)).norm(), 2.0 - 1.0);
   std::string off = flight;
   off.replace(off.find(terrain), terrain.size(), "{mesh: quad.obj, objects: false}");
   const Scene none = parse_scene(off, "s.yaml", kData);
-  EXPECT_EQ(none.terrain->drawn, none.terrain->loaded);
+  EXPECT_EQ(drawn_terrain(none), none.terrain->loaded);
   std::string sparse = flight;
   sparse.replace(sparse.find("per_hectare: 2000"), 17, "per_hectare: 200");
   const Scene few = parse_scene(sparse, "s.yaml", kData);
-  EXPECT_LT(few.terrain->drawn->triangle_count() - few.terrain->loaded->triangle_count(), objects / 5);
+  EXPECT_LT(drawn_terrain(few)->triangle_count() - few.terrain->loaded->triangle_count(), objects / 5);
 }
 
 TEST(SceneFile, TheLandingMarkingLiesAtTheLandingPointAlongTheFinalHeading) {

@@ -8,6 +8,7 @@
 #include "tools/job/briefing_overlay.h"
 #include "tools/job/comparison_frame.h"
 #include "tools/scene/data_dirs.h"
+#include "tools/scene/drawn_terrain.h"
 
 namespace brownout::tools {
 
@@ -43,7 +44,7 @@ RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
   context_ = render::create_gl_context(backend);
   renderer_ = std::make_unique<render::FrameRenderer>(
       *context_, shader_dir, scene.camera.width, scene.camera.height,
-      scene.terrain ? (scene.terrain->drawn ? scene.terrain->drawn : scene.terrain->loaded).get() : nullptr);
+      drawn_terrain(scene).get());
   sides_.resize(scene.compare.empty() ? 1 : 2);
   sides_[0].scene = &scene;
   if (!scene.compare.empty()) {

@@ -35,10 +35,9 @@ struct TerrainSpec {
   std::shared_ptr<const render::TriangleMesh> loaded;  // read once by the parser
   bool pad_marking = true;  // paint the landing marking at the dust section's landing point
   // Rocks and scrub around the landing point (render/ground_objects.h),
-  // drawn only: `drawn` is the mesh the renderer draws, `loaded` with them
-  // (the physics casts its rays against `loaded` alone).
+  // drawn only (tools/scene/drawn_terrain.h): the physics casts its rays
+  // against `loaded` alone.
   render::GroundObjectOptions objects;
-  std::shared_ptr<const render::TriangleMesh> drawn;
 };
 
 // The flow part of a scene: aircraft, where it hovers, the ground, the air.

@@ -1,7 +1,6 @@
 // Scene file parsing and validation (docs/scene-format.md).
 #include <cmath>
 
-#include "physics/terrain_raycast.h"
 #include "tools/scene/value_limits.h"
 #include "tools/scene/section_readers.h"
 
@@ -41,21 +40,6 @@ Scene build_scene(const YamlNode& root_node, const std::string& label,
     const double end = scene.flow->trajectory ? scene.flow->trajectory->end() : 0.0;
     const double heading = scene.flow->state_at(end).heading;  // clockwise from north (+y)
     s.pad_forward = Eigen::Vector2f(float(std::sin(heading)), float(std::cos(heading)));
-  }
-  // The mesh the renderer draws: the terrain and its ground objects, about
-  // the landing point (else the terrain's middle), each on the surface.
-  if (scene.terrain) {
-    TerrainSpec& t = *scene.terrain;
-    t.drawn = t.loaded;
-    if (t.objects.enabled && !t.loaded->positions.empty()) {
-      const physics::TerrainRaycast ground(t.loaded->positions, t.loaded->indices);
-      const Eigen::Vector2d centre =
-          scene.dust ? Eigen::Vector2d(scene.dust->landing_point.head<2>()) : 0.5 * (ground.min_xy() + ground.max_xy());
-      const render::TriangleMesh objects = render::scatter_ground_objects(
-          t.objects, centre, [&ground](double x, double y) { return ground.height_at(x, y); });
-      if (!objects.positions.empty())
-        t.drawn = std::make_shared<const render::TriangleMesh>(render::with_objects(*t.loaded, objects));
-    }
   }
   // Frames far past the flight only re-simulate a parked aircraft (frame
   // 9,999,999 at 30 fps would re-run 333,333 s of physics).

@@ -84,7 +84,7 @@ void transport_clusters(const DustModel& model, DustState& state, const AirAtDus
 }
 
 void recycle_clusters(const DustModel& model, DustState& state, const Eigen::Vector2d& hub) {
-  const double r2 = (model.options.recycle_radius * model.reference_radius) * (model.options.recycle_radius * model.reference_radius);
+  const double r = model.options.recycle_radius * model.reference_radius, r2 = r * r;
   for (size_t i = 0; i < state.clusters.size();) {
     if ((state.clusters[i].position.head<2>() - hub).squaredNorm() > r2) {
       remove_cluster(model, state, i, state.removed);

@@ -125,8 +125,10 @@ AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft, const Ai
   // The cockpit's frame: a box per bar about the eye, one face towards it.
   AircraftMesh cockpit;
   Builder c{cockpit};
-  for (const CockpitBar& bar : f.cockpit) {
-    const Eigen::Vector3d axis = bar.to - bar.from, middle = 0.5 * (bar.from + bar.to);
+  for (const CockpitBar& eye_bar : f.cockpit) {
+    // The line of sight from the eye, and the bar from the body origin.
+    const Eigen::Vector3d axis = eye_bar.to - eye_bar.from, middle = 0.5 * (eye_bar.from + eye_bar.to);
+    const CockpitBar bar{aircraft.pilot_eye_body + eye_bar.from, aircraft.pilot_eye_body + eye_bar.to, eye_bar.width};
     Eigen::Vector3d across = axis.cross(middle);  // perpendicular to the bar and the line of sight
     if (across.squaredNorm() < 1e-12 * axis.squaredNorm() * middle.squaredNorm())
       across = axis.unitOrthogonal();
@@ -147,11 +149,8 @@ AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft, const Ai
     quad(bar.from + section[0], bar.from + section[1], bar.from + section[2], bar.from + section[3], -axis);
     quad(bar.to + section[0], bar.to + section[1], bar.to + section[2], bar.to + section[3], axis);
   }
-  const Eigen::Vector3f eye = aircraft.pilot_eye_body.cast<float>();
-  for (size_t i = 0; i < cockpit.positions.size(); ++i) {
-    mesh.cockpit_positions.push_back(cockpit.positions[i] + eye);
-    mesh.cockpit_normals.push_back(cockpit.normals[i]);
-  }
+  mesh.cockpit_positions = std::move(cockpit.positions);
+  mesh.cockpit_normals = std::move(cockpit.normals);
   return mesh;
 }
 

@@ -168,14 +168,14 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
     for (size_t i = 0; i < sides_.size(); ++i) {
       // Each panel follows its own aircraft (a fixed camera is the same for both).
       const render::Camera camera = camera_at(view, k, i);
+      const render::AircraftPose own{sides_[i].aircraft_id, pose_at(k, i)};
       std::vector<render::AircraftPose> poses;
-      if (view.show_aircraft && sides_[i].aircraft_id >= 0) poses.push_back({sides_[i].aircraft_id, pose_at(k, i)});
+      if (view.show_aircraft && own.id >= 0) poses.push_back(own);
       // Each panel's marking at its own landing point (an offset side lands elsewhere).
       render::RenderSettings settings = scene_.settings;
       if (sides_[i].scene->dust)
         settings.pad_centre = sides_[i].scene->dust->landing_point.head<2>().cast<float>();
-      const render::AircraftPose own{sides_[i].aircraft_id, pose_at(k, i)};
-      const bool frame = view.kind == ViewKind::kCockpit && view.cockpit_frame && sides_[i].aircraft_id >= 0;
+      const bool frame = view.kind == ViewKind::kCockpit && view.cockpit_frame && own.id >= 0;
       panels.push_back(renderer_->render(camera, settings, clusters[i], poses, frame ? &own : nullptr));
       if (scene_.overlay) {
         OverlayValues values = overlay[i];

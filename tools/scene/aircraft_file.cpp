@@ -101,12 +101,15 @@ AircraftDefinition read_aircraft(YamlMap& m) {
     render::Airframe& s = definition.airframe;
     s.cockpit_color = f.color("color", s.cockpit_color);
     for (YamlMap& b : f.list_of_maps("bars")) {
-      render::CockpitBar bar;
-      bar.from = b.length_vector3("from");
-      bar.to = b.length_vector3("to");
-      for (const char* key : {"from", "to"})
-        if (!((key[0] == 'f' ? bar.from : bar.to).cwiseAbs().maxCoeff() <= kMaxCockpitReach))
+      auto end = [&b](const char* key) {
+        const Eigen::Vector3d p = b.length_vector3(key);
+        if (!(p.cwiseAbs().maxCoeff() <= kMaxCockpitReach))
           b.fail(key, "must lie within " + format_number(kMaxCockpitReach) + " m of the pilot's eye");
+        return p;
+      };
+      render::CockpitBar bar;
+      bar.from = end("from");
+      bar.to = end("to");
       if (!((bar.to - bar.from).norm() >= 0.01)) b.fail("to", "must be at least 1 cm from `from`");
       bar.width = b.length_m("width", bar.width);
       b.require_range("width", bar.width, 0.005, 1.0);

@@ -388,6 +388,7 @@ void Stepper::step(const AircraftState& next, double height_above_terrain, bool 
   const double t1 = wake_.time + model_.dt;
   wake_.ground_z = next.position.z() - height_above_terrain;
   build_segments(next, t1);
+  for (RotorWakeState& w : wake_.rotors) w.jet.gusts.time = t1;  // u(x*) at t_{n+1}
   Reader{model_, wake_, &s}.marker_velocities(u1);
   k = 0;
   for (size_t i = 0; i < wake_.rotors.size(); ++i)
@@ -456,6 +457,10 @@ void Stepper::update_wall_jets(const AircraftState& s) {
                                    model_.air.kinematic_viscosity(), h.head<2>(),
                                    model_.options.handoff_radius * r.radius,
                                    model_.options.wall_jet ? wake_.rotors[i].jet_strength : 0.0);
+    // Each rotor its own gusts (phases seeded by its index).
+    wake_.rotors[i].jet.gusts =
+        make_wall_jet_gusts(model_.options.gust_intensity, r.blades, r.omega(), wake_.time, 0x6A09E667F3BCC908ull + i);
+    wake_.rotors[i].jet.gusts.octaves = model_.options.gust_octaves;
   }
 }
 

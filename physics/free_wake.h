@@ -44,6 +44,8 @@ struct WakeOptions {
   double handoff_radius = 1.5;    // R from the hub where the wall jet takes over (centre of the blend)
   double handoff_width = 1.0;     // R over which the vortices fade out and the jet fades in
   double handoff_height = 1.0;    // R: only vortices this close to the ground hand off
+  double gust_intensity = kGustIntensity;  // the wall jet's u'_rms / U (wall_jet.h); 0: steady
+  double gust_octaves = kGustOctaves;  // the gusts' band about the spectrum's peak (wall_jet.h)
   unsigned threads = 0;           // 0: all cores
   VortexTreeOptions tree;         // the induced velocity's tree code (vortex_tree.h)
 };

@@ -1,6 +1,7 @@
 #include "physics/wall_jet.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -162,7 +163,154 @@ Eigen::Vector3d WallJet::velocity(const Eigen::Vector2d& d, double rho, double h
   const double k = r > handoff_radius ? friction_exponent : 0.0;
   const double dflux =
       um * h * wall_jet_profile_integral(eta) * (0.5 + 0.5 * r * dh * inv_h * (1.0 - k)) - r * u * eta * dh;
-  return Eigen::Vector3d(u * er.x(), u * er.y(), -dflux * inv_r);
+  Eigen::Vector3d out(u * er.x(), u * er.y(), -dflux * inv_r);
+  if (gusts.intensity > 0) {
+    const Eigen::Vector2d g = gust(er, r, z, h, um, dh, k);
+    out += Eigen::Vector3d(g.x() * er.x(), g.x() * er.y(), g.y());
+  }
+  return out;
+}
+
+namespace {
+
+// The longitudinal von Karman spectrum's constant: F_u(k) = (2 sigma^2 L / pi)
+// / (1 + (1.339 k L)^2)^(5/6) (von Karman 1948; the form of MIL-F-8785C's
+// gust model), whose k F_u peaks at 1.339 k L = sqrt(3/2).
+constexpr double kVonKarman = 1.339;
+constexpr double kVonKarmanPeak = 1.2247448713915890;  // sqrt(3/2)
+constexpr double kLn2 = 0.69314718055994531;
+// 2^(-j/2), the ladder's frequencies over the first.
+const std::array<double, kGustModes>& ladder() {
+  static const std::array<double, kGustModes> l = [] {
+    std::array<double, kGustModes> a{};
+    for (int j = 0; j < kGustModes; ++j) a[j] = std::ldexp(j % 2 ? std::numbers::sqrt2 / 2 : 1.0, -(j / 2));
+    return a;
+  }();
+  return l;
+}
+
+double smoothstep01(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+// (c + i s)^m for m >= 0 by squaring.
+Eigen::Vector2d complex_power(Eigen::Vector2d z, int m) {
+  Eigen::Vector2d out(1.0, 0.0);
+  while (m > 0) {
+    if (m & 1) out = Eigen::Vector2d(out.x() * z.x() - out.y() * z.y(), out.x() * z.y() + out.y() * z.x());
+    z = Eigen::Vector2d(z.x() * z.x() - z.y() * z.y(), 2.0 * z.x() * z.y());
+    m >>= 1;
+  }
+  return out;
+}
+
+// The friction-free jet's int sqrt(r h(r)) dr where h = beta r + c
+// (a table integral: int sqrt(a x^2 + b x) dx).
+double travel_integral(double r, double c) {
+  const double b = kWallJetSpreadRate;
+  const double q = r * (b * r + c);
+  return (2.0 * b * r + c) * std::sqrt(q) / (4.0 * b) -
+         c * c / (8.0 * b * std::sqrt(b)) * dmath::log(2.0 * b * r + c + 2.0 * std::sqrt(b * q));
+}
+
+}  // namespace
+
+double WallJet::travel_slowness(double r) const {
+  if (momentum <= 0) return 0.0;
+  r = std::max(r, 0.25 * handoff_radius);
+  // 1 / ((I2 / I1) U_m) with U_m = sqrt(m_h / (r z_1/2 I2)).
+  return std::sqrt(r * half_height(r) * wall_jet_profile_i2() / momentum) * wall_jet_profile_i1() /
+         wall_jet_profile_i2();
+}
+
+double WallJet::travel_time(double r) const {
+  if (momentum <= 0) return 0.0;
+  r = std::max(r, 0.25 * handoff_radius);
+  // h = z_1/2 is linear in r down to r_c, where it is held at half its
+  // hand-off value: int sqrt(r h) dr in two pieces, from r_h.
+  const double c = thickness - kWallJetSpreadRate * handoff_radius;
+  const double rc = std::max(handoff_radius - 0.5 * thickness / kWallJetSpreadRate, 0.25 * handoff_radius);
+  auto integral = [&](double x) {
+    if (x >= rc) return travel_integral(x, c);
+    const double h = half_height(x);  // constant below rc
+    return travel_integral(rc, c) - 2.0 / 3.0 * std::sqrt(h) * (rc * std::sqrt(rc) - x * std::sqrt(x));
+  };
+  return (integral(r) - integral(handoff_radius)) * std::sqrt(wall_jet_profile_i2() / momentum) *
+         wall_jet_profile_i1() / wall_jet_profile_i2();
+}
+
+Eigen::Vector2d WallJet::gust(const Eigen::Vector2d& er, double r, double z, double h, double um, double dh,
+                              double k) const {
+  const double intensity = gusts.intensity;
+  if (!(intensity > 0) || !(um > 0) || gusts.top_frequency <= 0) return Eigen::Vector2d::Zero();
+  const double inv_r = 1.0 / r, inv_h = 1.0 / h;
+  // Each mode j travels out at the convection speed: phase
+  // omega_j (tau(r) - t) + m_j theta + phi_j, its local wavenumber
+  // k_j = omega_j tau'(r); its energy the von Karman spectrum's at k_j with
+  // the integral scale L = z_1/2, over the half octave it stands for.
+  const double slowness = travel_slowness(r), tau = travel_time(r);
+  const double x0 = kVonKarman * gusts.top_frequency * slowness * h;  // 1.339 k_0 L
+  const double l0 = dmath::log(x0 / kVonKarmanPeak) / kLn2;  // octaves of mode 0 above the spectrum's peak
+  // d ln x / dr: tau' ~ sqrt(r h), L = h.
+  const double dlnx = 0.5 * (inv_r + dh * inv_h) + dh * inv_h;
+  const double reach = gusts.octaves + 1.0;
+  const int lo = std::max(0, int(std::ceil(2.0 * (l0 - reach)))),
+            hi = std::min(kGustModes - 1, int(std::floor(2.0 * (l0 + reach))));
+  const double amplitude2 = intensity * intensity * 2.0 * kLn2 / (kVonKarman * std::numbers::pi);
+  double sum = 0, dsum = 0;  // S and dS/dr
+  for (int j = lo; j <= hi; ++j) {
+    // Modes within `octaves` of the peak in full, tapered to 0 an octave
+    // further: at 3 octaves, 81% of the spectrum's variance (the rest mostly
+    // in eddies shorter than 0.9 z_1/2, which the ground cells do not resolve).
+    const double l = l0 - 0.5 * j, t = std::abs(l) - gusts.octaves;
+    const double taper = 1.0 - smoothstep01(t);
+    if (taper <= 0) continue;
+    const double dtaper = t > 0 && t < 1 ? -6.0 * t * (1.0 - t) * (l > 0 ? 1.0 : -1.0) : 0.0;  // d taper / d l
+    const double x = x0 * ladder()[j], x2 = x * x;
+    const double a = std::sqrt(amplitude2 * x * dmath::exp(-5.0 / 6.0 * dmath::log(1.0 + x2)));
+    const double dlna = (0.5 - 5.0 / 6.0 * x2 / (1.0 + x2)) * dlnx;  // d ln a / dr, untapered
+    const double omega = gusts.top_frequency * ladder()[j];
+    const double alpha = omega * (tau - gusts.time) + gusts.phase[j];
+    const Eigen::Vector2d turn = complex_power(er, gusts.azimuthal[j]);
+    const double ca = dmath::cos(alpha), sa = dmath::sin(alpha);
+    const double cphi = ca * turn.x() - sa * turn.y(), sphi = sa * turn.x() + ca * turn.y();
+    sum += a * taper * cphi;
+    dsum += a * (dlna * taper + dtaper * dlnx / kLn2) * cphi - a * taper * sphi * omega * slowness;
+  }
+  // Across the jet: psi' = r U_m z_1/2 G(eta) S, G = F(eta) T(eta), the jet's
+  // own flux shape up to eta = 1 (the lower jet pulses as a whole, u'/u the
+  // same at every height there), tapered to 0 by eta = 4 (the return flow
+  // over it). u_r' = (1/r) d psi'/dz, u_z' = -(1/r) d psi'/dr: divergence-free.
+  const double eta = z * inv_h;
+  const double s = (eta - 1.0) / 3.0;
+  const double te = 1.0 - smoothstep01(s), dte = s > 0 && s < 1 ? -2.0 * s * (1.0 - s) : 0.0;  // d/d eta
+  const double f = wall_jet_profile(eta), big_f = wall_jet_profile_integral(eta);
+  const double g = big_f * te, dg = f * te + big_f * dte;
+  // d ln (r U_m h) / dr with U_m'/U_m = (m'/m - 1/r - h'/h) / 2, m'/m = -k h'/h.
+  const double p = 0.5 * (inv_r + (1.0 - k) * dh * inv_h);
+  return Eigen::Vector2d(um * dg * sum, -um * h * ((p * g - dg * eta * dh * inv_h) * sum + g * dsum));
+}
+
+WallJetGusts make_wall_jet_gusts(double intensity, int blades, double omega, double time, uint64_t seed) {
+  WallJetGusts g;
+  g.intensity = intensity;
+  g.top_frequency = blades * omega;
+  g.time = time;
+  // 2^(j/4): the azimuthal wavenumber doubles every two octaves down the
+  // ladder (docs/model.md).
+  constexpr double kQuarter[4] = {1.0, 1.1892071150027210, 1.4142135623730951, 1.6817928305074290};
+  uint64_t state = seed;
+  for (int j = 0; j < kGustModes; ++j) {
+    state += 0x9E3779B97F4A7C15ull;  // SplitMix64
+    uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    g.phase[j] = 2.0 * std::numbers::pi * double(z >> 11) * 0x1.0p-53;
+    g.azimuthal[j] = int(std::lround(std::ldexp(blades * kQuarter[j % 4], j / 4)));
+  }
+  return g;
 }
 
 WallJet make_wall_jet(double thrust, double disk_area, double rho, double nu,

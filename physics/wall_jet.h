@@ -19,6 +19,8 @@
 // the thrust, not on the disk loading (NASA 1961 full-scale surveys).
 
 #include <Eigen/Dense>
+#include <array>
+#include <cstdint>
 
 namespace brownout::physics {
 
@@ -37,6 +39,33 @@ double wall_jet_peak_eta();
 // plane wall jets at 0.073.
 inline constexpr double kWallJetSpreadRate = 0.08;
 
+// The jet's gusts (docs/model.md, Far wake: gusts): travelling modes of a
+// divergence-free stream function whose energy follows the von Karman
+// longitudinal spectrum, integral scale z_1/2, convected at the jet's
+// momentum-weighted speed. A fixed ladder of frequencies, half an octave
+// apart from the blade-passage frequency down, so that no phase jumps when
+// the jet's strength or thrust changes.
+inline constexpr int kGustModes = 24;  // 12 octaves below the blade passage
+inline constexpr double kGustIntensity = 0.2;  // u'_rms / U in the lower jet (wall jets: 0.15-0.25)
+// The band of the spectrum the modes span: within this many octaves of
+// its peak in full, tapered to nothing one octave further. A numerical
+// cut-off: one octave more changes the outwash's peak over two revolutions
+// at 2-4 R by < 3% of its mean (tests/physics/outwash_test.cpp).
+inline constexpr double kGustOctaves = 3.0;
+
+struct WallJetGusts {
+  double intensity = 0;       // u'_rms / U below z_1/2; 0: a steady jet
+  double top_frequency = 0;   // rad/s: the ladder's first mode, N_b Omega
+  double time = 0;            // s
+  double octaves = kGustOctaves;  // the band about the spectrum's peak
+  std::array<double, kGustModes> phase{};  // rad, each mode's, from the seed
+  std::array<int, kGustModes> azimuthal{};  // each mode's azimuthal wavenumber
+};
+
+// The gusts of a rotor with `blades` blades at `omega` rad/s, at `time`,
+// phases from `seed` (SplitMix64: the same on every machine).
+WallJetGusts make_wall_jet_gusts(double intensity, int blades, double omega, double time, uint64_t seed);
+
 struct WallJet {
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // ground point below the hub, m
   double strength = 0;        // fraction of the thrust's momentum the jet carries (0-1)
@@ -44,6 +73,14 @@ struct WallJet {
   double handoff_radius = 0;  // r_h, m
   double thickness = 0;       // z_1/2 at r_h, m
   double friction_exponent = 0;  // k: m(r) = m_h (z_1/2 / z_1/2(r_h))^-k
+  WallJetGusts gusts;            // none unless set
+
+  // Time (s) a gust takes from the hand-off to radius r (m), convected at
+  // the momentum-weighted speed (I2 / I1) U_m of the jet without wall
+  // friction (which changes it by < 3% inside 10 R); negative inside r_h.
+  double travel_time(double r) const;
+  // d travel_time / dr (s/m): 1 / the convection speed.
+  double travel_slowness(double r) const;
 
   // Half-velocity height z_1/2 (m) and peak speed U_m (m/s) at radius r (m).
   double half_height(double r) const;
@@ -57,6 +94,11 @@ struct WallJet {
 
  private:
   double peak_speed(double r, double h, double inv_rh) const;  // at r, h = half_height(r), inv_rh = 1 / (r h)
+  // The gusts' radial and vertical velocity at radius r, height z, azimuth
+  // (cos, sin) = er, with h = z_1/2, um = U_m there, dh = h', k = the
+  // friction exponent in force at r.
+  Eigen::Vector2d gust(const Eigen::Vector2d& er, double r, double z, double h, double um, double dh,
+                       double k) const;
 };
 
 // The jet of a rotor of thrust `thrust` (N) and disk area `disk_area` (m^2),

@@ -193,24 +193,53 @@ TEST(Outwash, FarDynamicPressureFollowsThrustNotDiskLoading) {
   EXPECT_GT(near_small / near_large, 1.15);
 }
 
-TEST(Outwash, NearOutwashIsGustyFarOutwashIsSteady) {
-  // Tip-vortex passage makes the outwash gusty where the free vortices run
-  // (1.5 R); past the hand-off the wall jet is a time mean (the gap is
-  // reported in docs/model.md).
+// Peak over two revolutions against the time mean of the radial outwash at
+// z = 1 m, azimuth-averaged, at r/R 1.5, 2, 3, 4, after the wake has settled.
+std::vector<double> gust_factors(const WakeOptions& o) {
   const AircraftSpec a = preset("UH-60M");
   const double R = a.rotors[0].radius;
-  // Two revolutions of samples after the wake has settled.
   const double rev = 60.0 / a.rotors[0].rpm;
-  const Survey s = survey(a, kMassUh60, 1.0, WakeOptions{}, {1.5, 2, 3, 4}, 4.0 + 2 * rev, 4.0);
+  const Survey s = survey(a, kMassUh60, 1.0, o, {1.5, 2, 3, 4}, 4.0 + 2 * rev, 4.0);
   size_t h1 = 0;
   for (size_t h = 0; h < s.heights.size(); ++h)
     if (std::abs(s.heights[h] - 1.0) < std::abs(s.heights[h1] - 1.0)) h1 = h;
-  for (size_t i = 0; i < s.radii.size(); ++i)
-    std::printf("z = %.2f m, r/R %.1f: peak/mean %.3f\n", s.heights[h1], s.radii[i] / R,
-                s.peak[i][h1] / s.mean[i][h1]);
-  // Asked of real outwash: >= 1.15 at 2 R. The free wake gives it only up
-  // to the hand-off; the jet past it is steady (docs/model.md).
-  EXPECT_GE(s.peak[0][h1] / s.mean[0][h1], 1.1);
+  std::vector<double> out;
+  for (size_t i = 0; i < s.radii.size(); ++i) {
+    out.push_back(s.peak[i][h1] / s.mean[i][h1]);
+    std::printf("gusts %.2f, octaves %.0f: z = %.2f m, r/R %.1f: peak/mean %.3f\n", o.gust_intensity,
+                o.gust_octaves, s.heights[h1], s.radii[i] / R, out.back());
+  }
+  return out;
+}
+
+TEST(Outwash, IsGustyOutToTheFarJet) {
+  // Tip-vortex passage makes the outwash gusty where the free vortices run
+  // (1.5 R); past the hand-off the wall jet's own gusts carry it on
+  // (docs/model.md, Far wake: gusts). Asked of real outwash: >= 1.15 at
+  // 2 R, at both ends of the intensity wall jets show (0.15-0.25).
+  for (double intensity : {0.15, kGustIntensity, 0.25}) {
+    WakeOptions o;
+    o.gust_intensity = intensity;
+    const std::vector<double> g = gust_factors(o);
+    EXPECT_GE(g[0], 1.1);
+    EXPECT_GE(g[1], 1.15) << intensity;
+    EXPECT_GE(g[2], 1.05) << intensity;
+  }
+  // Without them the jet is steady past the blend.
+  WakeOptions o;
+  o.gust_intensity = 0;
+  const std::vector<double> g = gust_factors(o);
+  EXPECT_LT(g[2], 1.01);
+}
+
+TEST(Outwash, GustsAreConvergedInTheirBandwidth) {
+  // An octave more of the spectrum each side (13% more of its variance):
+  // the peak over two revolutions at 2-4 R moves by less than 3% of the mean.
+  WakeOptions o;
+  const std::vector<double> base = gust_factors(o);
+  o.gust_octaves += 1.0;
+  const std::vector<double> wide = gust_factors(o);
+  for (size_t i = 1; i < base.size(); ++i) EXPECT_NEAR(wide[i], base[i], 0.03) << i;
 }
 
 // 1.5x refinements of every numerical knob change U_max at 2-5 R and the

@@ -131,6 +131,108 @@ TEST(WallJet, FarFieldDynamicPressureDependsOnThrustNotDiskLoading) {
   EXPECT_NEAR(std::pow(c.peak_speed(far), 2) / qa, 2.0, 0.1);
 }
 
+// The UH-60M's jet (22,000 lb, R = 8.18 m, 4 blades at 258 rpm) with its
+// gusts at time t.
+WallJet gusty_uh60m(double t, double intensity = kGustIntensity) {
+  const double thrust = 22000 * 0.45359237 * 9.80665, area = std::numbers::pi * 8.18 * 8.18;
+  WallJet jet = make_wall_jet(thrust, area, kRho, kNu, {0, 0}, 1.5 * 8.18, 1.0);
+  jet.gusts = make_wall_jet_gusts(intensity, 4, 258.0 * 2 * std::numbers::pi / 60.0, t, 7);
+  return jet;
+}
+
+TEST(WallJetGusts, TravelTimeIsTheIntegralOfTheSlowness) {
+  const WallJet jet = gusty_uh60m(0.0);
+  const double rh = jet.handoff_radius;
+  EXPECT_NEAR(jet.travel_time(rh), 0.0, 1e-12);
+  // Central differences of the closed form against the slowness, both
+  // sides of where z_1/2 stops being held (r_h - z_1/2(r_h) / (2 beta)).
+  for (double r = 0.3 * rh; r < 10 * rh; r *= 1.07) {
+    const double d = 1e-4 * r;
+    const double numeric = (jet.travel_time(r + d) - jet.travel_time(r - d)) / (2 * d);
+    EXPECT_NEAR(numeric / jet.travel_slowness(r), 1.0, 1e-6) << "r " << r;
+  }
+  // It is the time at the momentum-weighted speed (I2 / I1) U_m.
+  const double r = 3 * 8.18;
+  EXPECT_NEAR(jet.travel_slowness(r) * wall_jet_profile_i2() / wall_jet_profile_i1() * jet.peak_speed(r), 1.0,
+              0.03);
+}
+
+TEST(WallJetGusts, AreDivergenceFreeAndZeroAtTheGround) {
+  for (double t : {0.0, 0.37, 5.1}) {
+    const WallJet jet = gusty_uh60m(t);
+    const WallJet steady = gusty_uh60m(t, 0.0);
+    for (double r : {9.0, 14.0, 20.0, 35.0, 60.0})
+      for (double az : {0.3, 2.0, 4.4})
+        for (double z : {0.3, 1.0, 2.5, 6.0}) {
+          const Eigen::Vector2d e(std::cos(az), std::sin(az));
+          const double h = 1e-3;
+          auto at = [&](double rr, double zz) { return jet.velocity(Eigen::Vector3d(rr * e.x(), rr * e.y(), zz)); };
+          auto ur = [&](double rr, double zz) { return at(rr, zz).head<2>().dot(e); };
+          const double div = ((r + h) * ur(r + h, z) - (r - h) * ur(r - h, z)) / (2 * h * r) +
+                             (at(r, z + h).z() - at(r, z - h).z()) / (2 * h);
+          const double scale = steady.peak_speed(r) / r + std::abs(ur(r, z)) / r;
+          EXPECT_LT(std::abs(div), 0.01 * scale) << "t " << t << " r " << r << " az " << az << " z " << z;
+          // Radial with the jet: no swirl.
+          EXPECT_NEAR(at(r, z).head<2>().dot(Eigen::Vector2d(-e.y(), e.x())), 0.0, 1e-9);
+        }
+    EXPECT_NEAR(jet.velocity({20.0, 3.0, 0.0}).norm(), 0.0, 1e-12);
+  }
+}
+
+// Sampled at 30 Hz over 60 s, at 8 azimuths: the time mean is the steady
+// jet's; the RMS in the lower jet is the intensity times the local mean, at
+// every distance (the gusts are self-similar with the jet), from both ends
+// of the range wall jets show; they die out above it.
+TEST(WallJetGusts, KeepTheMeanAndCarryTheIntensityAtEveryDistance) {
+  // The rms share of F_u(k) ~ (1 + x^2)^(-5/6), x = 1.339 k L, that modes
+  // within kGustOctaves of k F_u's peak (x = sqrt(3/2)) carry, tapered by
+  // smoothstep to 0 an octave further: summed here in log x.
+  double all = 0, kept = 0;
+  for (double lx = -20; lx < 20; lx += 1e-4) {
+    const double x = std::exp(lx), w = x * std::pow(1 + x * x, -5.0 / 6.0);
+    const double t = std::clamp(std::abs(std::log2(x / std::sqrt(1.5))) - kGustOctaves, 0.0, 1.0);
+    const double taper = 1 - t * t * (3 - 2 * t);
+    all += w;
+    kept += w * taper * taper;
+  }
+  const double carried = std::sqrt(kept / all);
+  std::printf("modes carry %.3f of the spectrum's rms\n", carried);
+  for (double intensity : {0.15, 0.25}) {
+    for (double r_over_R : {2.0, 3.0, 5.0, 8.0}) {
+      const double r = r_over_R * 8.18;
+      const WallJet steady = gusty_uh60m(0, 0.0);
+      const double h = steady.half_height(r);
+      for (double eta : {0.17, 0.6, 3.0}) {
+        double sum = 0, sq = 0;
+        int n = 0;
+        const double mean = steady.velocity({r, 0, eta * h}).x();
+        for (int i = 0; i < 1800; ++i) {
+          const WallJet jet = gusty_uh60m(i / 30.0, intensity);
+          for (int a = 0; a < 8; ++a) {
+            const double az = 2 * std::numbers::pi * (a + 0.5) / 8;
+            const Eigen::Vector2d e(std::cos(az), std::sin(az));
+            const double u = jet.velocity(Eigen::Vector3d(r * e.x(), r * e.y(), eta * h)).head<2>().dot(e);
+            sum += u;
+            sq += u * u;
+            ++n;
+          }
+        }
+        const double m = sum / n, rms = std::sqrt(std::max(sq / n - m * m, 0.0));
+        std::printf("I %.2f r/R %.0f eta %.2f: mean/steady %.4f, u'_rms / U %.3f\n", intensity, r_over_R, eta,
+                    m / mean, rms / mean);
+        if (eta < 1) {
+          EXPECT_NEAR(m / mean, 1.0, 0.02);
+          // The share of the von Karman variance the modes carry, within
+          // the half-octave ladder's sampling of the spectrum.
+          EXPECT_NEAR(rms / mean / intensity, carried, 0.05);
+        } else {
+          EXPECT_LT(rms, 0.5 * intensity * steady.peak_speed(r));
+        }
+      }
+    }
+  }
+}
+
 TEST(WallJet, NoStrengthNoJet) {
   const WallJet jet = make_wall_jet(1e5, 210.0, kRho, kNu, {0, 0}, 12.0, 0.0);
   EXPECT_EQ(jet.velocity({20, 0, 1}).norm(), 0.0);

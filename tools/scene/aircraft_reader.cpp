@@ -159,6 +159,8 @@ void read_flow(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
     wk.require_range("handoff_width", flow.wake.handoff_width, 0.25, 2.0);
     if (flow.wake.handoff_radius - 0.5 * flow.wake.handoff_width < 0.75)
       wk.fail("handoff_width", "the blend must start at least 0.75 R from the hub (handoff_radius - handoff_width / 2)");
+    flow.wake.gust_intensity = wk.number("gusts", flow.wake.gust_intensity);
+    wk.require_range("gusts", flow.wake.gust_intensity, 0.0, 0.5);
     const long threads = wk.integer("threads", 0);
     if (threads < 0 || threads > 256) wk.fail("threads", "must be 0 (all cores) to 256");
     flow.wake.threads = unsigned(threads);

@@ -388,7 +388,7 @@ void Stepper::step(const AircraftState& next, double height_above_terrain, bool 
   const double t1 = wake_.time + model_.dt;
   wake_.ground_z = next.position.z() - height_above_terrain;
   build_segments(next, t1);
-  for (RotorWakeState& w : wake_.rotors) w.jet.gusts.time = t1;  // u(x*) at t_{n+1}
+  for (RotorWakeState& w : wake_.rotors) w.jet.gusts.set_time(t1);  // u(x*) at t_{n+1}
   Reader{model_, wake_, &s}.marker_velocities(u1);
   k = 0;
   for (size_t i = 0; i < wake_.rotors.size(); ++i)

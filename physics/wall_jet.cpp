@@ -189,6 +189,28 @@ const std::array<double, kGustModes>& ladder() {
   return l;
 }
 
+// sqrt(x (1 + x^2)^(-5/6)), x = sqrt(3/2) 2^l, the modes' amplitude shape,
+// tabulated in l (octaves from the spectrum's peak) 1/64 octave apart over
+// +-8 octaves: a mode is half an octave (32 steps) from the next, so every
+// mode at a point reads the same fraction of a step. Linear between
+// entries, its slope the derivative (so the stream function's r
+// derivative is exactly that of what is summed).
+struct GustShape {
+  static constexpr int kPerOctave = 64, kOctaves = 8;
+  std::array<double, 2 * kOctaves * kPerOctave + 1> value{};
+  GustShape() {
+    for (size_t i = 0; i < value.size(); ++i) {
+      const double l = double(int(i) - kOctaves * kPerOctave) / kPerOctave;
+      const double x = kVonKarmanPeak * dmath::exp(l * kLn2);
+      value[i] = std::sqrt(x * dmath::exp(-5.0 / 6.0 * dmath::log(1.0 + x * x)));
+    }
+  }
+};
+const GustShape& gust_shape() {
+  static const GustShape g;
+  return g;
+}
+
 double smoothstep01(double t) {
   t = std::clamp(t, 0.0, 1.0);
   return t * t * (3.0 - 2.0 * t);
@@ -252,14 +274,37 @@ Eigen::Vector2d WallJet::gust(const Eigen::Vector2d& er, double r, double z, dou
   const double slowness = travel_slowness(r), tau = travel_time(r);
   const double x0 = kVonKarman * gusts.top_frequency * slowness * h;  // 1.339 k_0 L
   const double l0 = dmath::log(x0 / kVonKarmanPeak) / kLn2;  // octaves of mode 0 above the spectrum's peak
-  // d ln x / dr: tau' ~ sqrt(r h), L = h.
-  const double dlnx = 0.5 * (inv_r + dh * inv_h) + dh * inv_h;
+  // d l / dr: tau' ~ sqrt(r h), L = h, l = log2 x.
+  const double dl = (0.5 * (inv_r + dh * inv_h) + dh * inv_h) / kLn2;
   const double reach = gusts.octaves + 1.0;
   const int lo = std::max(0, int(std::ceil(2.0 * (l0 - reach)))),
             hi = std::min(kGustModes - 1, int(std::floor(2.0 * (l0 + reach))));
-  const double amplitude2 = intensity * intensity * 2.0 * kLn2 / (kVonKarman * std::numbers::pi);
+  if (lo > hi) return Eigen::Vector2d::Zero();
+  // The table's step and fraction for mode 0; mode j is 32 j steps lower.
+  const GustShape& shape = gust_shape();
+  const double at0 = (l0 + GustShape::kOctaves) * GustShape::kPerOctave;
+  const int step0 = int(std::floor(at0));
+  const double frac = at0 - step0;
+  const double amplitude = intensity * std::sqrt(2.0 * kLn2 / (kVonKarman * std::numbers::pi));
+  // e^(i m_j theta): directly for the first four modes, then each the
+  // square of the one four before (m_{j+4} = 2 m_j).
+  std::array<Eigen::Vector2d, kGustModes> turn;
+  for (int j = lo; j <= hi; ++j)
+    turn[j] = j < lo + 4 ? complex_power(er, gusts.azimuthal[j])
+                         : Eigen::Vector2d(turn[j - 4].x() * turn[j - 4].x() - turn[j - 4].y() * turn[j - 4].y(),
+                                           2.0 * turn[j - 4].x() * turn[j - 4].y());
+  // e^(i omega_j tau): directly for the two slowest, then each the square
+  // of the one two after (omega_j = 2 omega_{j+2}).
+  std::array<Eigen::Vector2d, kGustModes> wave;
   double sum = 0, dsum = 0;  // S and dS/dr
-  for (int j = lo; j <= hi; ++j) {
+  for (int j = hi; j >= lo; --j) {
+    if (j > hi - 2) {
+      const double a = gusts.top_frequency * ladder()[j] * tau;
+      wave[j] = Eigen::Vector2d(dmath::cos(a), dmath::sin(a));
+    } else {
+      const Eigen::Vector2d& w = wave[j + 2];
+      wave[j] = Eigen::Vector2d(w.x() * w.x() - w.y() * w.y(), 2.0 * w.x() * w.y());
+    }
     // Modes within `octaves` of the peak in full, tapered to 0 an octave
     // further: at 3 octaves, 81% of the spectrum's variance (the rest mostly
     // in eddies shorter than 0.9 z_1/2, which the ground cells do not resolve).
@@ -267,16 +312,19 @@ Eigen::Vector2d WallJet::gust(const Eigen::Vector2d& er, double r, double z, dou
     const double taper = 1.0 - smoothstep01(t);
     if (taper <= 0) continue;
     const double dtaper = t > 0 && t < 1 ? -6.0 * t * (1.0 - t) * (l > 0 ? 1.0 : -1.0) : 0.0;  // d taper / d l
-    const double x = x0 * ladder()[j], x2 = x * x;
-    const double a = std::sqrt(amplitude2 * x * dmath::exp(-5.0 / 6.0 * dmath::log(1.0 + x2)));
-    const double dlna = (0.5 - 5.0 / 6.0 * x2 / (1.0 + x2)) * dlnx;  // d ln a / dr, untapered
+    const int i = step0 - GustShape::kPerOctave / 2 * j;
+    if (i < 0 || i + 1 >= int(shape.value.size())) continue;  // beyond +-8 octaves: the taper is 0 there
+    const double a = amplitude * (shape.value[i] + frac * (shape.value[i + 1] - shape.value[i]));
+    const double da = amplitude * (shape.value[i + 1] - shape.value[i]) * GustShape::kPerOctave;  // d a / d l
     const double omega = gusts.top_frequency * ladder()[j];
-    const double alpha = omega * (tau - gusts.time) + gusts.phase[j];
-    const Eigen::Vector2d turn = complex_power(er, gusts.azimuthal[j]);
-    const double ca = dmath::cos(alpha), sa = dmath::sin(alpha);
-    const double cphi = ca * turn.x() - sa * turn.y(), sphi = sa * turn.x() + ca * turn.y();
+    // cos and sin of omega_j tau + m_j theta + (phi_j - omega_j t).
+    const Eigen::Vector2d& w = wave[j];
+    const Eigen::Vector2d& m = turn[j];
+    const double c1 = w.x() * m.x() - w.y() * m.y(), s1 = w.y() * m.x() + w.x() * m.y();
+    const double cphi = c1 * gusts.cos_now[j] - s1 * gusts.sin_now[j];
+    const double sphi = s1 * gusts.cos_now[j] + c1 * gusts.sin_now[j];
     sum += a * taper * cphi;
-    dsum += a * (dlna * taper + dtaper * dlnx / kLn2) * cphi - a * taper * sphi * omega * slowness;
+    dsum += (da * taper + a * dtaper) * dl * cphi - a * taper * sphi * omega * slowness;
   }
   // Across the jet: psi' = r U_m z_1/2 G(eta) S, G = F(eta) T(eta), the jet's
   // own flux shape up to eta = 1 (the lower jet pulses as a whole, u'/u the
@@ -292,13 +340,22 @@ Eigen::Vector2d WallJet::gust(const Eigen::Vector2d& er, double r, double z, dou
   return Eigen::Vector2d(um * dg * sum, -um * h * ((p * g - dg * eta * dh * inv_h) * sum + g * dsum));
 }
 
+void WallJetGusts::set_time(double t) {
+  time = t;
+  for (int j = 0; j < kGustModes; ++j) {
+    const double b = phase[j] - top_frequency * ladder()[j] * t;
+    cos_now[j] = dmath::cos(b);
+    sin_now[j] = dmath::sin(b);
+  }
+}
+
 WallJetGusts make_wall_jet_gusts(double intensity, int blades, double omega, double time, uint64_t seed) {
   WallJetGusts g;
   g.intensity = intensity;
   g.top_frequency = blades * omega;
-  g.time = time;
-  // 2^(j/4): the azimuthal wavenumber doubles every two octaves down the
-  // ladder (docs/model.md).
+  // round(N_b 2^(q/4)) 2^p for j = 4p + q: the azimuthal wavenumber doubles
+  // every two octaves down the ladder (docs/model.md), exactly, so that
+  // each e^(i m theta) is the square of one four modes before.
   constexpr double kQuarter[4] = {1.0, 1.1892071150027210, 1.4142135623730951, 1.6817928305074290};
   uint64_t state = seed;
   for (int j = 0; j < kGustModes; ++j) {
@@ -308,8 +365,9 @@ WallJetGusts make_wall_jet_gusts(double intensity, int blades, double omega, dou
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     z ^= z >> 31;
     g.phase[j] = 2.0 * std::numbers::pi * double(z >> 11) * 0x1.0p-53;
-    g.azimuthal[j] = int(std::lround(std::ldexp(blades * kQuarter[j % 4], j / 4)));
+    g.azimuthal[j] = int(std::lround(blades * kQuarter[j % 4])) << (j / 4);
   }
+  g.set_time(time);
   return g;
 }
 

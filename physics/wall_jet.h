@@ -59,7 +59,12 @@ struct WallJetGusts {
   double time = 0;            // s
   double octaves = kGustOctaves;  // the band about the spectrum's peak
   std::array<double, kGustModes> phase{};  // rad, each mode's, from the seed
-  std::array<int, kGustModes> azimuthal{};  // each mode's azimuthal wavenumber
+  std::array<int, kGustModes> azimuthal{};  // each mode's azimuthal wavenumber; m_{j+4} = 2 m_j
+  // e^(i (phase_j - omega_j time)): what of each mode's phase is the same
+  // at every point (set_time).
+  std::array<double, kGustModes> cos_now{}, sin_now{};
+
+  void set_time(double t);
 };
 
 // The gusts of a rotor with `blades` blades at `omega` rad/s, at `time`,

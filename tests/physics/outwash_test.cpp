@@ -62,7 +62,10 @@ Survey survey(const AircraftSpec& a, double mass, double hub_over_R, const WakeO
   for (double r : radii_over_R) out.radii.push_back(r * R);
   // 5 cm to 1.2 R, 8 % apart: the jet's inner layer and its thickness.
   for (double h = 0.05; h <= 1.2 * R; h *= 1.08) out.heights.push_back(h);
-  const int azimuths = 8;
+  // Nine azimuths: their mean removes every mode of the wall jet's gusts
+  // exactly (no azimuthal number round(N_b 2^(q/4)) 2^p is a multiple of
+  // 9), so the time mean over a few seconds is the mean flow's.
+  const int azimuths = 9;
   std::vector<Eigen::Vector3d> points, u;
   std::vector<Eigen::Vector2d> directions;
   const Eigen::Vector3d c = wake.hub(0);

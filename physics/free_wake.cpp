@@ -24,6 +24,11 @@ WakeModel build_wake_model(AircraftSpec aircraft, double mass_kg, Atmosphere air
   double omega_max = 0;
   for (const RotorSpec& r : m.aircraft.rotors) omega_max = std::max(omega_max, r.omega());
   m.dt = m.options.dpsi_rad / omega_max;
+  for (size_t i = 0; i < m.aircraft.rotors.size(); ++i) {
+    const RotorSpec& r = m.aircraft.rotors[i];
+    m.gusts.push_back(make_wall_jet_gusts(m.options.gust_intensity, r.blades, r.omega(), 0x6A09E667F3BCC908ull + i,
+                                          m.options.gust_octaves));
+  }
   return m;
 }
 
@@ -457,10 +462,8 @@ void Stepper::update_wall_jets(const AircraftState& s) {
                                    model_.air.kinematic_viscosity(), h.head<2>(),
                                    model_.options.handoff_radius * r.radius,
                                    model_.options.wall_jet ? wake_.rotors[i].jet_strength : 0.0);
-    // Each rotor its own gusts (phases seeded by its index).
-    wake_.rotors[i].jet.gusts =
-        make_wall_jet_gusts(model_.options.gust_intensity, r.blades, r.omega(), wake_.time, 0x6A09E667F3BCC908ull + i);
-    wake_.rotors[i].jet.gusts.octaves = model_.options.gust_octaves;
+    wake_.rotors[i].jet.gusts = model_.gusts[i];
+    wake_.rotors[i].jet.gusts.set_time(wake_.time);
   }
 }
 

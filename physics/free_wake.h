@@ -71,6 +71,7 @@ struct WakeModel {
   Wind wind;
   const ExternalFlow* external = nullptr;  // not owned; may be null
   double dt = 0;  // delta-psi / Omega of the fastest rotor, s
+  std::vector<WallJetGusts> gusts;  // each rotor's wall-jet gusts at time 0 (phases seeded by its index)
 };
 
 // Builds the model: the one place its derived values are set.

@@ -151,7 +151,8 @@ Eigen::Vector3d WallJet::velocity(const Eigen::Vector2d& d, double rho, double h
   const double inv_h = 1.0 / h;
   const double um = peak_speed(r, h, inv_r * inv_h);
   const double eta = z * inv_h;
-  const double u = um * wall_jet_profile(eta);
+  const double f = wall_jet_profile(eta);
+  const double u = um * f;
   // Continuity in cylindrical coordinates: w(z) = -(1/r) d/dr [r U_m z_1/2 F(eta)],
   // F(eta) = int_0^eta f, eta = z / z_1/2, differentiated in closed form.
   // With h' = d z_1/2 / dr and, from U_m^2 = m / (r z_1/2 I2),
@@ -161,11 +162,11 @@ Eigen::Vector3d WallJet::velocity(const Eigen::Vector2d& d, double rho, double h
   // (h' = 0 where half_height holds z_1/2 at half its hand-off value.)
   const double dh = h > 0.5 * thickness ? kWallJetSpreadRate : 0.0;
   const double k = r > handoff_radius ? friction_exponent : 0.0;
-  const double dflux =
-      um * h * wall_jet_profile_integral(eta) * (0.5 + 0.5 * r * dh * inv_h * (1.0 - k)) - r * u * eta * dh;
+  const double big_f = wall_jet_profile_integral(eta);
+  const double dflux = um * h * big_f * (0.5 + 0.5 * r * dh * inv_h * (1.0 - k)) - r * u * eta * dh;
   Eigen::Vector3d out(u * er.x(), u * er.y(), -dflux * inv_r);
-  if (gusts.intensity > 0) {
-    const Eigen::Vector2d g = gust(er, r, z, h, um, dh, k);
+  if (gusts.intensity > 0 && um > 0) {
+    const Eigen::Vector2d g = gust(er, r, eta, h, um, dh, k, f, big_f);
     out += Eigen::Vector3d(g.x() * er.x(), g.x() * er.y(), g.y());
   }
   return out;
@@ -239,11 +240,14 @@ double travel_integral(double r, double c) {
 }  // namespace
 
 double WallJet::travel_slowness(double r) const {
-  if (momentum <= 0) return 0.0;
   r = std::max(r, 0.25 * handoff_radius);
+  return travel_slowness(r, half_height(r));
+}
+
+double WallJet::travel_slowness(double r, double h) const {
+  if (momentum <= 0) return 0.0;
   // 1 / ((I2 / I1) U_m) with U_m = sqrt(m_h / (r z_1/2 I2)).
-  return std::sqrt(r * half_height(r) * wall_jet_profile_i2() / momentum) * wall_jet_profile_i1() /
-         wall_jet_profile_i2();
+  return std::sqrt(r * h * wall_jet_profile_i2() / momentum) * wall_jet_profile_i1() / wall_jet_profile_i2();
 }
 
 double WallJet::travel_time(double r) const {
@@ -251,27 +255,24 @@ double WallJet::travel_time(double r) const {
   r = std::max(r, 0.25 * handoff_radius);
   // h = z_1/2 is linear in r down to r_c, where it is held at half its
   // hand-off value: int sqrt(r h) dr in two pieces, from r_h.
-  const double c = thickness - kWallJetSpreadRate * handoff_radius;
-  const double rc = std::max(handoff_radius - 0.5 * thickness / kWallJetSpreadRate, 0.25 * handoff_radius);
-  auto integral = [&](double x) {
-    if (x >= rc) return travel_integral(x, c);
-    const double h = half_height(x);  // constant below rc
-    return travel_integral(rc, c) - 2.0 / 3.0 * std::sqrt(h) * (rc * std::sqrt(rc) - x * std::sqrt(x));
-  };
-  return (integral(r) - integral(handoff_radius)) * std::sqrt(wall_jet_profile_i2() / momentum) *
-         wall_jet_profile_i1() / wall_jet_profile_i2();
+  const double integral =
+      r >= travel_rc ? travel_integral(r, thickness - kWallJetSpreadRate * handoff_radius)
+                     : travel_at_rc - 2.0 / 3.0 * std::sqrt(half_height(r)) *
+                                          (travel_rc * std::sqrt(travel_rc) - r * std::sqrt(r));
+  return (integral - travel_at_rh) * std::sqrt(wall_jet_profile_i2() / momentum) * wall_jet_profile_i1() /
+         wall_jet_profile_i2();
 }
 
-Eigen::Vector2d WallJet::gust(const Eigen::Vector2d& er, double r, double z, double h, double um, double dh,
-                              double k) const {
+Eigen::Vector2d WallJet::gust(const Eigen::Vector2d& er, double r, double eta, double h, double um, double dh,
+                              double k, double f, double big_f) const {
   const double intensity = gusts.intensity;
-  if (!(intensity > 0) || !(um > 0) || gusts.top_frequency <= 0) return Eigen::Vector2d::Zero();
+  if (gusts.top_frequency <= 0) return Eigen::Vector2d::Zero();
   const double inv_r = 1.0 / r, inv_h = 1.0 / h;
   // Each mode j travels out at the convection speed: phase
   // omega_j (tau(r) - t) + m_j theta + phi_j, its local wavenumber
   // k_j = omega_j tau'(r); its energy the von Karman spectrum's at k_j with
   // the integral scale L = z_1/2, over the half octave it stands for.
-  const double slowness = travel_slowness(r), tau = travel_time(r);
+  const double slowness = travel_slowness(r, h), tau = travel_time(r);
   const double x0 = kVonKarman * gusts.top_frequency * slowness * h;  // 1.339 k_0 L
   const double l0 = dmath::log(x0 / kVonKarmanPeak) / kLn2;  // octaves of mode 0 above the spectrum's peak
   // d l / dr: tau' ~ sqrt(r h), L = h, l = log2 x.
@@ -330,10 +331,8 @@ Eigen::Vector2d WallJet::gust(const Eigen::Vector2d& er, double r, double z, dou
   // own flux shape up to eta = 1 (the lower jet pulses as a whole, u'/u the
   // same at every height there), tapered to 0 by eta = 4 (the return flow
   // over it). u_r' = (1/r) d psi'/dz, u_z' = -(1/r) d psi'/dr: divergence-free.
-  const double eta = z * inv_h;
   const double s = (eta - 1.0) / 3.0;
   const double te = 1.0 - smoothstep01(s), dte = s > 0 && s < 1 ? -2.0 * s * (1.0 - s) : 0.0;  // d/d eta
-  const double f = wall_jet_profile(eta), big_f = wall_jet_profile_integral(eta);
   const double g = big_f * te, dg = f * te + big_f * dte;
   // d ln (r U_m h) / dr with U_m'/U_m = (m'/m - 1/r - h'/h) / 2, m'/m = -k h'/h.
   const double p = 0.5 * (inv_r + (1.0 - k) * dh * inv_h);
@@ -341,7 +340,6 @@ Eigen::Vector2d WallJet::gust(const Eigen::Vector2d& er, double r, double z, dou
 }
 
 void WallJetGusts::set_time(double t) {
-  time = t;
   for (int j = 0; j < kGustModes; ++j) {
     const double b = phase[j] - top_frequency * ladder()[j] * t;
     cos_now[j] = dmath::cos(b);
@@ -349,10 +347,11 @@ void WallJetGusts::set_time(double t) {
   }
 }
 
-WallJetGusts make_wall_jet_gusts(double intensity, int blades, double omega, double time, uint64_t seed) {
+WallJetGusts make_wall_jet_gusts(double intensity, int blades, double omega, uint64_t seed, double octaves) {
   WallJetGusts g;
   g.intensity = intensity;
   g.top_frequency = blades * omega;
+  g.octaves = octaves;
   // round(N_b 2^(q/4)) 2^p for j = 4p + q: the azimuthal wavenumber doubles
   // every two octaves down the ladder (docs/model.md), exactly, so that
   // each e^(i m theta) is the square of one four modes before.
@@ -367,7 +366,7 @@ WallJetGusts make_wall_jet_gusts(double intensity, int blades, double omega, dou
     g.phase[j] = 2.0 * std::numbers::pi * double(z >> 11) * 0x1.0p-53;
     g.azimuthal[j] = int(std::lround(blades * kQuarter[j % 4])) << (j / 4);
   }
-  g.set_time(time);
+  g.set_time(0.0);
   return g;
 }
 
@@ -393,6 +392,10 @@ WallJet make_wall_jet(double thrust, double disk_area, double rho, double nu,
   // Re = U_m z_1/2 / nu, taken at the hand-off (it varies as r^0.2 at most).
   const double cf = 0.0315 * dmath::pow(um * jet.thickness / nu, -0.182);
   jet.friction_exponent = cf / (2.0 * kWallJetSpreadRate * i2);
+  const double c = jet.thickness - kWallJetSpreadRate * handoff_radius;
+  jet.travel_rc = std::max(handoff_radius - 0.5 * jet.thickness / kWallJetSpreadRate, 0.25 * handoff_radius);
+  jet.travel_at_rc = travel_integral(jet.travel_rc, c);
+  jet.travel_at_rh = travel_integral(handoff_radius, c);
   return jet;
 }
 

@@ -56,20 +56,20 @@ inline constexpr double kGustOctaves = 3.0;
 struct WallJetGusts {
   double intensity = 0;       // u'_rms / U below z_1/2; 0: a steady jet
   double top_frequency = 0;   // rad/s: the ladder's first mode, N_b Omega
-  double time = 0;            // s
   double octaves = kGustOctaves;  // the band about the spectrum's peak
   std::array<double, kGustModes> phase{};  // rad, each mode's, from the seed
   std::array<int, kGustModes> azimuthal{};  // each mode's azimuthal wavenumber; m_{j+4} = 2 m_j
-  // e^(i (phase_j - omega_j time)): what of each mode's phase is the same
-  // at every point (set_time).
+  // e^(i (phase_j - omega_j t)) at the time t last set: what of each
+  // mode's phase is the same at every point.
   std::array<double, kGustModes> cos_now{}, sin_now{};
 
   void set_time(double t);
 };
 
-// The gusts of a rotor with `blades` blades at `omega` rad/s, at `time`,
-// phases from `seed` (SplitMix64: the same on every machine).
-WallJetGusts make_wall_jet_gusts(double intensity, int blades, double omega, double time, uint64_t seed);
+// The gusts of a rotor with `blades` blades at `omega` rad/s, phases from
+// `seed` (SplitMix64: the same on every machine), at time 0.
+WallJetGusts make_wall_jet_gusts(double intensity, int blades, double omega, uint64_t seed,
+                                 double octaves = kGustOctaves);
 
 struct WallJet {
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // ground point below the hub, m
@@ -79,6 +79,9 @@ struct WallJet {
   double thickness = 0;       // z_1/2 at r_h, m
   double friction_exponent = 0;  // k: m(r) = m_h (z_1/2 / z_1/2(r_h))^-k
   WallJetGusts gusts;            // none unless set
+  // int sqrt(r z_1/2) dr's pieces, set with the jet: where z_1/2 stops
+  // being held (m), the integral's closed form there and at r_h.
+  double travel_rc = 0, travel_at_rc = 0, travel_at_rh = 0;
 
   // Time (s) a gust takes from the hand-off to radius r (m), convected at
   // the momentum-weighted speed (I2 / I1) U_m of the jet without wall
@@ -99,11 +102,13 @@ struct WallJet {
 
  private:
   double peak_speed(double r, double h, double inv_rh) const;  // at r, h = half_height(r), inv_rh = 1 / (r h)
-  // The gusts' radial and vertical velocity at radius r, height z, azimuth
-  // (cos, sin) = er, with h = z_1/2, um = U_m there, dh = h', k = the
-  // friction exponent in force at r.
-  Eigen::Vector2d gust(const Eigen::Vector2d& er, double r, double z, double h, double um, double dh,
-                       double k) const;
+  double travel_slowness(double r, double h) const;  // at r, h = half_height(r)
+  // The gusts' radial and vertical velocity at radius r, eta = z / z_1/2,
+  // azimuth (cos, sin) = er, with h = z_1/2, um = U_m there, dh = h', k =
+  // the friction exponent in force at r, f and F the profile and its
+  // integral at eta.
+  Eigen::Vector2d gust(const Eigen::Vector2d& er, double r, double eta, double h, double um, double dh, double k,
+                       double f, double big_f) const;
 };
 
 // The jet of a rotor of thrust `thrust` (N) and disk area `disk_area` (m^2),

@@ -136,7 +136,8 @@ TEST(WallJet, FarFieldDynamicPressureDependsOnThrustNotDiskLoading) {
 WallJet gusty_uh60m(double t, double intensity = kGustIntensity) {
   const double thrust = 22000 * 0.45359237 * 9.80665, area = std::numbers::pi * 8.18 * 8.18;
   WallJet jet = make_wall_jet(thrust, area, kRho, kNu, {0, 0}, 1.5 * 8.18, 1.0);
-  jet.gusts = make_wall_jet_gusts(intensity, 4, 258.0 * 2 * std::numbers::pi / 60.0, t, 7);
+  jet.gusts = make_wall_jet_gusts(intensity, 4, 258.0 * 2 * std::numbers::pi / 60.0, 7);
+  jet.gusts.set_time(t);
   return jet;
 }
 

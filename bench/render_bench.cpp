@@ -14,6 +14,7 @@
 #include <memory>
 #include <numbers>
 
+#include "common/splitmix64.h"
 #include "physics/obscuration.h"
 #include "render/dust_pass.h"
 #include "render/frame_renderer.h"
@@ -29,11 +30,8 @@ using namespace brownout;
 constexpr int kWidth = 1280, kHeight = 720, kClusters = 20000;
 const char* kShaders = BROWNOUT_BENCH_SOURCE_DIR "/shaders";
 
-double uniform(std::uint64_t i) {  // splitmix64 to [0, 1)
-  std::uint64_t z = i * 0x9e3779b97f4a7c15ull + 12345;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return double((z ^ (z >> 31)) >> 11) / 9007199254740992.0;
+double uniform(std::uint64_t i) {  // SplitMix64's output function to [0, 1)
+  return unit_interval(splitmix64_mix(i * kSplitMix64Step + 12345));
 }
 
 // A cloud in a slab in front of the camera: 20k clusters of sigma 0.3-0.9 m,

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <vector>
 
+#include "common/splitmix64.h"
 #include "physics/deterministic_math.h"
 
 namespace brownout::physics {
@@ -356,14 +357,9 @@ WallJetGusts make_wall_jet_gusts(double intensity, int blades, double omega, uin
   // every two octaves down the ladder (docs/model.md), exactly, so that
   // each e^(i m theta) is the square of one four modes before.
   constexpr double kQuarter[4] = {1.0, 1.1892071150027210, 1.4142135623730951, 1.6817928305074290};
-  uint64_t state = seed;
+  SplitMix64 random{seed};
   for (int j = 0; j < kGustModes; ++j) {
-    state += 0x9E3779B97F4A7C15ull;  // SplitMix64
-    uint64_t z = state;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    g.phase[j] = 2.0 * std::numbers::pi * double(z >> 11) * 0x1.0p-53;
+    g.phase[j] = 2.0 * std::numbers::pi * random.uniform();
     g.azimuthal[j] = int(std::lround(blades * kQuarter[j % 4])) << (j / 4);
   }
   g.set_time(0.0);

@@ -3,21 +3,16 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/splitmix64.h"
+
 namespace brownout::render {
 namespace {
 
-// SplitMix64 (Steele, Lea & Flood 2014): fixed arithmetic, so the same seed
-// places the same objects on every platform (std::uniform_real_distribution
-// is implementation-defined).
+// The scene's seed through SplitMix64: the same objects on every platform.
 struct Random {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return double(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+  SplitMix64 generator;
+  std::uint64_t next() { return generator.next(); }
+  double uniform() { return generator.uniform(); }  // [0, 1)
   double between(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 };
 
@@ -72,7 +67,7 @@ TriangleMesh scatter_ground_objects(const GroundObjectOptions& o, const Eigen::V
                                     const std::function<std::optional<double>(double, double)>& height_at) {
   TriangleMesh m;
   if (!o.enabled || !(o.radius_m > o.clear_radius_m)) return m;
-  Random r{o.seed};
+  Random r{SplitMix64{o.seed}};
   const double area = std::numbers::pi * (o.radius_m * o.radius_m - o.clear_radius_m * o.clear_radius_m);
   const long count = std::lround(o.per_hectare * area / 1e4);
   for (long i = 0; i < count; ++i) {

@@ -75,6 +75,7 @@ target_link_libraries(make_terrain PRIVATE Eigen3::Eigen)
 
 # Generator of the stand-in cloud the demo and test scenes draw.
 add_executable(make_demo_cloud programs/make_demo_cloud.cpp)
+target_include_directories(make_demo_cloud PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Example host program for the host-simulation API (physics/simulation.h).
 add_executable(host_example programs/host_example.cpp)

@@ -12,15 +12,13 @@
 #include <cstring>
 #include <string>
 
+#include "common/splitmix64.h"
+
 namespace {
 
-// Deterministic uniform [0, 1) from an index (splitmix64).
+// Deterministic uniform [0, 1) from an index (SplitMix64's output function).
 double uniform(std::uint64_t i, std::uint64_t seed) {
-  std::uint64_t z = i * 0x9e3779b97f4a7c15ull + seed;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  z ^= z >> 31;
-  return double(z >> 11) / 9007199254740992.0;
+  return brownout::unit_interval(brownout::splitmix64_mix(i * brownout::kSplitMix64Step + seed));
 }
 
 }  // namespace

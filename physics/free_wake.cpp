@@ -7,6 +7,7 @@
 
 #include "physics/parallel.h"
 #include "physics/deterministic_math.h"
+#include "physics/smoothstep.h"
 
 namespace brownout::physics {
 
@@ -92,12 +93,6 @@ double handoff_height_weight(double height, double radius, const WakeOptions& o)
   return std::clamp((1.5 * h0 - height) / (0.5 * h0), 0.0, 1.0);
 }
 
-// Smoothstep 0 -> 1 over [0, 1].
-double smoothstep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
-}
-
 // Below this share of its circulation a vortex at the end of a filament is
 // removed.
 constexpr double kRetainedCut = 0.01;
@@ -172,7 +167,11 @@ void Stepper::reset(const AircraftState& state, double height_above_terrain, dou
       wake_.rotors[i].ages[b] = {0.0};
       wake_.rotors[i].retained[b] = {1.0};
     }
-  for (RotorWakeState& w : wake_.rotors) w.jet_strength = 0.0;
+  for (size_t i = 0; i < wake_.rotors.size(); ++i) {
+    wake_.rotors[i].jet_strength = 0.0;
+    wake_.rotors[i].jet.gusts = model_.gusts[i];
+    wake_.rotors[i].jet.gusts.set_time(t);
+  }
   update_wall_jets(wake_.pose);
   build_segments(wake_.pose, wake_.time);
   wake_.tree.build(wake_.segments, model_.options.tree);  // for queries between steps (the markers sum directly)
@@ -458,12 +457,13 @@ void Stepper::update_wall_jets(const AircraftState& s) {
   for (size_t i = 0; i < wake_.rotors.size(); ++i) {
     const RotorSpec& r = model_.aircraft.rotors[i];
     const Eigen::Vector3d h = s.position + s.world_from_body() * r.hub_body;
+    // The gusts go on as they were, already at this time (reset and step set it).
+    WallJetGusts gusts = std::move(wake_.rotors[i].jet.gusts);
     wake_.rotors[i].jet = make_wall_jet(wake_.rotors[i].thrust, r.disk_area(), model_.air.density,
                                    model_.air.kinematic_viscosity(), h.head<2>(),
                                    model_.options.handoff_radius * r.radius,
                                    model_.options.wall_jet ? wake_.rotors[i].jet_strength : 0.0);
-    wake_.rotors[i].jet.gusts = model_.gusts[i];
-    wake_.rotors[i].jet.gusts.set_time(wake_.time);
+    wake_.rotors[i].jet.gusts = std::move(gusts);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "physics/deterministic_math.h"
+#include "physics/smoothstep.h"
 
 namespace brownout::physics {
 namespace {
@@ -14,10 +15,7 @@ constexpr double kGravity = 9.81;  // m/s^2 (docs/sources.md, standard condition
 // An angle brought into [-pi, pi].
 double wrap(double a) { return std::remainder(a, 2 * std::numbers::pi); }
 
-double smoothstep(double e0, double e1, double x) {
-  const double u = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
-  return u * u * (3 - 2 * u);
-}
+double smoothstep(double e0, double e1, double x) { return physics::smoothstep((x - e0) / (e1 - e0)); }
 
 // Gaussian smoothing of a sampled series (sigma in samples), ends held.
 template <class T>

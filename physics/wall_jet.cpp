@@ -4,10 +4,12 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <vector>
 
 #include "common/splitmix64.h"
 #include "physics/deterministic_math.h"
+#include "physics/smoothstep.h"
 
 namespace brownout::physics {
 
@@ -167,7 +169,7 @@ Eigen::Vector3d WallJet::velocity(const Eigen::Vector2d& d, double rho, double h
   const double dflux = um * h * big_f * (0.5 + 0.5 * r * dh * inv_h * (1.0 - k)) - r * u * eta * dh;
   Eigen::Vector3d out(u * er.x(), u * er.y(), -dflux * inv_r);
   if (gusts.intensity > 0 && um > 0) {
-    const Eigen::Vector2d g = gust(er, r, eta, h, um, dh, k, f, big_f);
+    const Eigen::Vector2d g = gust(er, Local{r, inv_r, eta, h, inv_h, um, dh, k, f, big_f});
     out += Eigen::Vector3d(g.x() * er.x(), g.x() * er.y(), g.y());
   }
   return out;
@@ -213,67 +215,69 @@ const GustShape& gust_shape() {
   return g;
 }
 
-double smoothstep01(double t) {
-  t = std::clamp(t, 0.0, 1.0);
-  return t * t * (3.0 - 2.0 * t);
+// Complex numbers as (re, im) pairs: std::complex's product calls
+// __muldc3 for its NaN rules unless built with -fcx-limited-range.
+Eigen::Vector2d complex_product(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return Eigen::Vector2d(a.x() * b.x() - a.y() * b.y(), a.x() * b.y() + a.y() * b.x());
+}
+Eigen::Vector2d complex_square(const Eigen::Vector2d& a) {
+  return Eigen::Vector2d(a.x() * a.x() - a.y() * a.y(), 2.0 * a.x() * a.y());
 }
 
-// (c + i s)^m for m >= 0 by squaring.
+// z^m for m >= 0 by squaring.
 Eigen::Vector2d complex_power(Eigen::Vector2d z, int m) {
   Eigen::Vector2d out(1.0, 0.0);
   while (m > 0) {
-    if (m & 1) out = Eigen::Vector2d(out.x() * z.x() - out.y() * z.y(), out.x() * z.y() + out.y() * z.x());
-    z = Eigen::Vector2d(z.x() * z.x() - z.y() * z.y(), 2.0 * z.x() * z.y());
+    if (m & 1) out = complex_product(out, z);
+    z = complex_square(z);
     m >>= 1;
   }
   return out;
 }
 
 // The friction-free jet's int sqrt(r h(r)) dr where h = beta r + c
-// (a table integral: int sqrt(a x^2 + b x) dx).
-double travel_integral(double r, double c) {
+// (a table integral: int sqrt(a x^2 + b x) dx), given root = sqrt(r h).
+double travel_integral(double r, double c, double root) {
   const double b = kWallJetSpreadRate;
-  const double q = r * (b * r + c);
-  return (2.0 * b * r + c) * std::sqrt(q) / (4.0 * b) -
-         c * c / (8.0 * b * std::sqrt(b)) * dmath::log(2.0 * b * r + c + 2.0 * std::sqrt(b * q));
+  return (2.0 * b * r + c) * root / (4.0 * b) -
+         c * c / (8.0 * b * std::sqrt(b)) * dmath::log(2.0 * b * r + c + 2.0 * std::sqrt(b) * root);
 }
+double travel_integral(double r, double c) { return travel_integral(r, c, std::sqrt(r * (kWallJetSpreadRate * r + c))); }
 
 }  // namespace
 
 double WallJet::travel_slowness(double r) const {
+  // 1 / ((I2 / I1) U_m) with U_m = sqrt(m_h / (r z_1/2 I2)): 0 with no jet.
   r = std::max(r, 0.25 * handoff_radius);
-  return travel_slowness(r, half_height(r));
-}
-
-double WallJet::travel_slowness(double r, double h) const {
-  if (momentum <= 0) return 0.0;
-  // 1 / ((I2 / I1) U_m) with U_m = sqrt(m_h / (r z_1/2 I2)).
-  return std::sqrt(r * h * wall_jet_profile_i2() / momentum) * wall_jet_profile_i1() / wall_jet_profile_i2();
+  return std::sqrt(r * half_height(r)) * travel_scale;
 }
 
 double WallJet::travel_time(double r) const {
-  if (momentum <= 0) return 0.0;
   r = std::max(r, 0.25 * handoff_radius);
+  return travel_time(r, std::sqrt(r * half_height(r)));
+}
+
+double WallJet::travel_time(double r, double root_rh) const {
+  if (momentum <= 0) return 0.0;
   // h = z_1/2 is linear in r down to r_c, where it is held at half its
   // hand-off value: int sqrt(r h) dr in two pieces, from r_h.
   const double integral =
-      r >= travel_rc ? travel_integral(r, thickness - kWallJetSpreadRate * handoff_radius)
+      r >= travel_rc ? travel_integral(r, thickness - kWallJetSpreadRate * handoff_radius, root_rh)
                      : travel_at_rc - 2.0 / 3.0 * std::sqrt(half_height(r)) *
                                           (travel_rc * std::sqrt(travel_rc) - r * std::sqrt(r));
-  return (integral - travel_at_rh) * std::sqrt(wall_jet_profile_i2() / momentum) * wall_jet_profile_i1() /
-         wall_jet_profile_i2();
+  return (integral - travel_at_rh) * travel_scale;
 }
 
-Eigen::Vector2d WallJet::gust(const Eigen::Vector2d& er, double r, double eta, double h, double um, double dh,
-                              double k, double f, double big_f) const {
+Eigen::Vector2d WallJet::gust(const Eigen::Vector2d& er, const Local& at) const {
   const double intensity = gusts.intensity;
   if (gusts.top_frequency <= 0) return Eigen::Vector2d::Zero();
-  const double inv_r = 1.0 / r, inv_h = 1.0 / h;
+  const auto [r, inv_r, eta, h, inv_h, um, dh, k, f, big_f] = at;
   // Each mode j travels out at the convection speed: phase
   // omega_j (tau(r) - t) + m_j theta + phi_j, its local wavenumber
   // k_j = omega_j tau'(r); its energy the von Karman spectrum's at k_j with
   // the integral scale L = z_1/2, over the half octave it stands for.
-  const double slowness = travel_slowness(r, h), tau = travel_time(r);
+  const double root_rh = std::sqrt(r * h);
+  const double slowness = root_rh * travel_scale, tau = travel_time(r, root_rh);
   const double x0 = kVonKarman * gusts.top_frequency * slowness * h;  // 1.339 k_0 L
   const double l0 = dmath::log(x0 / kVonKarmanPeak) / kLn2;  // octaves of mode 0 above the spectrum's peak
   // d l / dr: tau' ~ sqrt(r h), L = h, l = log2 x.
@@ -292,39 +296,29 @@ Eigen::Vector2d WallJet::gust(const Eigen::Vector2d& er, double r, double eta, d
   // square of the one four before (m_{j+4} = 2 m_j).
   std::array<Eigen::Vector2d, kGustModes> turn;
   for (int j = lo; j <= hi; ++j)
-    turn[j] = j < lo + 4 ? complex_power(er, gusts.azimuthal[j])
-                         : Eigen::Vector2d(turn[j - 4].x() * turn[j - 4].x() - turn[j - 4].y() * turn[j - 4].y(),
-                                           2.0 * turn[j - 4].x() * turn[j - 4].y());
+    turn[j] = j < lo + 4 ? complex_power(er, gusts.azimuthal[j]) : complex_square(turn[j - 4]);
   // e^(i omega_j tau): directly for the two slowest, then each the square
   // of the one two after (omega_j = 2 omega_{j+2}).
   std::array<Eigen::Vector2d, kGustModes> wave;
   double sum = 0, dsum = 0;  // S and dS/dr
   for (int j = hi; j >= lo; --j) {
-    if (j > hi - 2) {
-      const double a = gusts.top_frequency * ladder()[j] * tau;
-      wave[j] = Eigen::Vector2d(dmath::cos(a), dmath::sin(a));
-    } else {
-      const Eigen::Vector2d& w = wave[j + 2];
-      wave[j] = Eigen::Vector2d(w.x() * w.x() - w.y() * w.y(), 2.0 * w.x() * w.y());
-    }
+    const double omega = gusts.frequency[j];
+    wave[j] = j > hi - 2 ? Eigen::Vector2d(dmath::cos(omega * tau), dmath::sin(omega * tau)) : complex_square(wave[j + 2]);
     // Modes within `octaves` of the peak in full, tapered to 0 an octave
     // further: at 3 octaves, 81% of the spectrum's variance (the rest mostly
     // in eddies shorter than 0.9 z_1/2, which the ground cells do not resolve).
     const double l = l0 - 0.5 * j, t = std::abs(l) - gusts.octaves;
-    const double taper = 1.0 - smoothstep01(t);
+    const double taper = 1.0 - smoothstep(t);
     if (taper <= 0) continue;
-    const double dtaper = t > 0 && t < 1 ? -6.0 * t * (1.0 - t) * (l > 0 ? 1.0 : -1.0) : 0.0;  // d taper / d l
+    const double dtaper = -smoothstep_slope(t) * (l > 0 ? 1.0 : -1.0);  // d taper / d l
     const int i = step0 - GustShape::kPerOctave / 2 * j;
     if (i < 0 || i + 1 >= int(shape.value.size())) continue;  // beyond +-8 octaves: the taper is 0 there
     const double a = amplitude * (shape.value[i] + frac * (shape.value[i + 1] - shape.value[i]));
     const double da = amplitude * (shape.value[i + 1] - shape.value[i]) * GustShape::kPerOctave;  // d a / d l
-    const double omega = gusts.top_frequency * ladder()[j];
     // cos and sin of omega_j tau + m_j theta + (phi_j - omega_j t).
-    const Eigen::Vector2d& w = wave[j];
-    const Eigen::Vector2d& m = turn[j];
-    const double c1 = w.x() * m.x() - w.y() * m.y(), s1 = w.y() * m.x() + w.x() * m.y();
-    const double cphi = c1 * gusts.cos_now[j] - s1 * gusts.sin_now[j];
-    const double sphi = s1 * gusts.cos_now[j] + c1 * gusts.sin_now[j];
+    const Eigen::Vector2d phase =
+        complex_product(complex_product(wave[j], turn[j]), Eigen::Vector2d(gusts.cos_now[j], gusts.sin_now[j]));
+    const double cphi = phase.x(), sphi = phase.y();
     sum += a * taper * cphi;
     dsum += (da * taper + a * dtaper) * dl * cphi - a * taper * sphi * omega * slowness;
   }
@@ -333,7 +327,7 @@ Eigen::Vector2d WallJet::gust(const Eigen::Vector2d& er, double r, double eta, d
   // same at every height there), tapered to 0 by eta = 4 (the return flow
   // over it). u_r' = (1/r) d psi'/dz, u_z' = -(1/r) d psi'/dr: divergence-free.
   const double s = (eta - 1.0) / 3.0;
-  const double te = 1.0 - smoothstep01(s), dte = s > 0 && s < 1 ? -2.0 * s * (1.0 - s) : 0.0;  // d/d eta
+  const double te = 1.0 - smoothstep(s), dte = -smoothstep_slope(s) / 3.0;  // d/d eta
   const double g = big_f * te, dg = f * te + big_f * dte;
   // d ln (r U_m h) / dr with U_m'/U_m = (m'/m - 1/r - h'/h) / 2, m'/m = -k h'/h.
   const double p = 0.5 * (inv_r + (1.0 - k) * dh * inv_h);
@@ -342,7 +336,7 @@ Eigen::Vector2d WallJet::gust(const Eigen::Vector2d& er, double r, double eta, d
 
 void WallJetGusts::set_time(double t) {
   for (int j = 0; j < kGustModes; ++j) {
-    const double b = phase[j] - top_frequency * ladder()[j] * t;
+    const double b = phase[j] - frequency[j] * t;
     cos_now[j] = dmath::cos(b);
     sin_now[j] = dmath::sin(b);
   }
@@ -353,6 +347,9 @@ WallJetGusts make_wall_jet_gusts(double intensity, int blades, double omega, uin
   g.intensity = intensity;
   g.top_frequency = blades * omega;
   g.octaves = octaves;
+  if (!(octaves >= 0 && octaves + 1.0 <= GustShape::kOctaves))
+    throw std::invalid_argument("wall-jet gusts: the band must lie within the spectrum's table (0-7 octaves)");
+  for (int j = 0; j < kGustModes; ++j) g.frequency[j] = g.top_frequency * ladder()[j];
   // round(N_b 2^(q/4)) 2^p for j = 4p + q: the azimuthal wavenumber doubles
   // every two octaves down the ladder (docs/model.md), exactly, so that
   // each e^(i m theta) is the square of one four modes before.
@@ -392,6 +389,7 @@ WallJet make_wall_jet(double thrust, double disk_area, double rho, double nu,
   jet.travel_rc = std::max(handoff_radius - 0.5 * jet.thickness / kWallJetSpreadRate, 0.25 * handoff_radius);
   jet.travel_at_rc = travel_integral(jet.travel_rc, c);
   jet.travel_at_rh = travel_integral(handoff_radius, c);
+  jet.travel_scale = std::sqrt(i2 / jet.momentum) * i1 / i2;
   return jet;
 }
 

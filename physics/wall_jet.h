@@ -57,6 +57,7 @@ struct WallJetGusts {
   double intensity = 0;       // u'_rms / U below z_1/2; 0: a steady jet
   double top_frequency = 0;   // rad/s: the ladder's first mode, N_b Omega
   double octaves = kGustOctaves;  // the band about the spectrum's peak
+  std::array<double, kGustModes> frequency{};  // rad/s, each mode's: top_frequency 2^(-j/2)
   std::array<double, kGustModes> phase{};  // rad, each mode's, from the seed
   std::array<int, kGustModes> azimuthal{};  // each mode's azimuthal wavenumber; m_{j+4} = 2 m_j
   // e^(i (phase_j - omega_j t)) at the time t last set: what of each
@@ -82,6 +83,7 @@ struct WallJet {
   // int sqrt(r z_1/2) dr's pieces, set with the jet: where z_1/2 stops
   // being held (m), the integral's closed form there and at r_h.
   double travel_rc = 0, travel_at_rc = 0, travel_at_rh = 0;
+  double travel_scale = 0;  // sqrt(I2 / m_h) I1 / I2: the slowness is sqrt(r z_1/2) times it
 
   // Time (s) a gust takes from the hand-off to radius r (m), convected at
   // the momentum-weighted speed (I2 / I1) U_m of the jet without wall
@@ -102,13 +104,16 @@ struct WallJet {
 
  private:
   double peak_speed(double r, double h, double inv_rh) const;  // at r, h = half_height(r), inv_rh = 1 / (r h)
-  double travel_slowness(double r, double h) const;  // at r, h = half_height(r)
-  // The gusts' radial and vertical velocity at radius r, eta = z / z_1/2,
-  // azimuth (cos, sin) = er, with h = z_1/2, um = U_m there, dh = h', k =
-  // the friction exponent in force at r, f and F the profile and its
-  // integral at eta.
-  Eigen::Vector2d gust(const Eigen::Vector2d& er, double r, double eta, double h, double um, double dh, double k,
-                       double f, double big_f) const;
+  // The travel time at r given sqrt(r half_height(r)).
+  double travel_time(double r, double root_rh) const;
+  // The jet at a point as velocity() finds it: radius and its inverse,
+  // eta = z / z_1/2, h = z_1/2 and its inverse, U_m, h' and the friction
+  // exponent in force there, the profile f(eta) and its integral F(eta).
+  struct Local {
+    double r, inv_r, eta, h, inv_h, um, dh, k, f, big_f;
+  };
+  // The gusts' radial and vertical velocity there, at azimuth (cos, sin) = er.
+  Eigen::Vector2d gust(const Eigen::Vector2d& er, const Local& at) const;
 };
 
 // The jet of a rotor of thrust `thrust` (N) and disk area `disk_area` (m^2),

@@ -45,7 +45,7 @@ inline constexpr double kWallJetSpreadRate = 0.08;
 // momentum-weighted speed. A fixed ladder of frequencies, half an octave
 // apart from the blade-passage frequency down, so that no phase jumps when
 // the jet's strength or thrust changes.
-inline constexpr int kGustModes = 24;  // 12 octaves below the blade passage
+inline constexpr int kGustModes = 32;  // 16 octaves below the blade passage: the band is whole out to ~40 R
 inline constexpr double kGustIntensity = 0.2;  // u'_rms / U in the lower jet (wall jets: 0.15-0.25)
 // The band of the spectrum the modes span: within this many octaves of
 // its peak in full, tapered to nothing one octave further. A numerical

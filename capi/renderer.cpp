@@ -10,6 +10,7 @@
 #include "render/camera.h"
 #include "render/render_settings.h"
 #include "tools/job/render_job.h"
+#include "tools/scene/drawn_terrain.h"
 #include "tools/scene/value_limits.h"
 #include "tools/scene/yaml_reader.h"
 
@@ -85,7 +86,7 @@ brownout_status brownout_renderer_create(const brownout_model* model, int width,
     }
     r->frames = std::make_unique<render::FrameRenderer>(
         *r->context, shaders, width, height,
-        scene && scene->terrain ? scene->terrain->loaded.get() : nullptr);
+        scene ? tools::drawn_terrain(*scene).get() : nullptr);  // with its ground objects, as `render` draws it
     r->aircraft_id = r->frames->add_aircraft(
         r->model->aircraft, r->model->airframe, scene && scene->flow ? scene->flow->model.get() : nullptr);
     *renderer = r.release();

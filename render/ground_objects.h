@@ -14,6 +14,11 @@
 
 namespace brownout::render {
 
+// The most objects a scene may scatter (per_hectare x the ring's area):
+// 100,000 is about 770,000 triangles (8 a rock, 7 a shrub), some 90 MB of
+// vertices.
+inline constexpr double kMaxGroundObjects = 100000;
+
 struct GroundObjectOptions {
   bool enabled = true;
   std::uint64_t seed = 1;

@@ -14,6 +14,7 @@
 #include "render/frame_renderer.h"
 #include "render/gl_context.h"
 #include "tools/job/flight_job.h"
+#include "tools/scene/drawn_terrain.h"
 #include "tools/scene/scene.h"
 
 namespace {
@@ -360,6 +361,36 @@ TEST(CApi, RenderedFrameIsTheRenderersAndRenderersDoNotInterfere) {
   const brownout::render::Image expected =
       frames.render(view, f->scene.settings, f->reference->render_clusters(), poses);
   EXPECT_EQ(a, expected.rgba);
+}
+
+// A host draws a scene's terrain as `brownout render` does: with the
+// ground objects about its landing point (terrain.objects, on by default).
+TEST(CApi, TheRendererDrawsTheScenesGroundObjects) {
+  const std::string path = BROWNOUT_TEST_SOURCE_DIR "/tests/data/capi_ground_objects.yaml";
+  const int width = 96, height = 54;
+  brownout_model* model = nullptr;
+  ASSERT_EQ(brownout_model_from_scene(path.c_str(), &model), BROWNOUT_OK) << brownout_last_error();
+  brownout_renderer* renderer = nullptr;
+  ASSERT_EQ(brownout_renderer_create(model, width, height, "osmesa", &renderer), BROWNOUT_OK)
+      << brownout_last_error();
+  const brownout_camera camera{{0, -30, 6}, {0, 0, 2}, 50 * M_PI / 180};
+  std::vector<unsigned char> host(width * height * 4);
+  ASSERT_EQ(brownout_render(renderer, nullptr, nullptr, &camera, host.data(), host.size()), BROWNOUT_OK)
+      << brownout_last_error();
+  EXPECT_EQ(brownout_renderer_destroy(renderer), BROWNOUT_OK);
+  EXPECT_EQ(brownout_model_destroy(model), BROWNOUT_OK);
+  const brownout::tools::Scene scene = brownout::tools::load_scene(path);
+  auto draw = [&](const brownout::render::TriangleMesh* terrain) {
+    auto context = brownout::render::create_gl_context(brownout::render::GlBackend::kOsmesa);
+    brownout::render::FrameRenderer frames(*context, BROWNOUT_TEST_SOURCE_DIR "/shaders", width, height, terrain);
+    brownout::render::Camera view = brownout::render::look_at({0, -30, 6}, {0, 0, 2});
+    view.vertical_fov_rad = camera.vertical_fov_rad;
+    view.width = width;
+    view.height = height;
+    return frames.render(view, scene.settings, {}, {}).rgba;
+  };
+  EXPECT_EQ(host, draw(brownout::tools::drawn_terrain(scene).get()));
+  EXPECT_NE(host, draw(scene.terrain->loaded.get())) << "no ground object in view";
 }
 
 // The EGL backend (the one Mesa >= 25.1 leaves) draws through the same

@@ -1,5 +1,9 @@
 // The scene's terrain, and the mesh files it and the aircraft name (docs/scene-format.md).
 
+#include <cmath>
+#include <numbers>
+
+#include "render/ground_objects.h"
 #include "render/input_file.h"
 #include "tools/scene/section_readers.h"
 
@@ -54,6 +58,13 @@ void read_terrain(YamlMap& root, Scene& scene, const std::filesystem::path& dir)
       m.require_range("radius", o.radius_m, 0.0, 2000.0);
       o.clear_radius_m = m.length_m("clear_radius", o.clear_radius_m);
       m.require_range("clear_radius", o.clear_radius_m, 0.0, o.radius_m);
+      // Each range alone allows millions of objects together (GBs of
+      // triangles and as many ray casts): the ring's count is capped.
+      const double count = o.per_hectare * std::numbers::pi *
+                           (o.radius_m * o.radius_m - o.clear_radius_m * o.clear_radius_m) / 1e4;
+      if (count > render::kMaxGroundObjects)
+        m.fail("per_hectare", "with this radius and clear_radius places " + format_number(std::round(count)) +
+                                  " objects; at most " + format_number(render::kMaxGroundObjects));
       m.finish();
     }
   }

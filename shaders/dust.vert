@@ -128,10 +128,10 @@ void main() {
   // its bounding box is finite. (Drawing the whole screen for it instead
   // cost the demo's in-cloud frame two thirds of its time: hundreds of
   // clusters beside the cockpit.)
-  vec2 k = max(abs(u_target_bounds.xy), abs(u_target_bounds.zw));
+  vec2 extent = max(abs(u_target_bounds.xy), abs(u_target_bounds.zw));  // k above
   float min_depth = 0.5 * L * length(u_forward) /
-                    sqrt(dot(u_forward, u_forward) + k.x * k.x * dot(u_ray_right, u_ray_right) +
-                         k.y * k.y * dot(u_ray_up, u_ray_up));
+                    sqrt(dot(u_forward, u_forward) + extent.x * extent.x * dot(u_ray_right, u_ray_right) +
+                         extent.y * extent.y * dot(u_ray_up, u_ray_up));
   vec2 lo = vec2(1e30), hi = vec2(-1e30);
   for (int k = 0; k < 8; ++k) {
     vec4 a = q[k], b = q[(k + 1) % 8];

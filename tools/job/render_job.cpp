@@ -175,7 +175,7 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
       render::RenderSettings settings = scene_.settings;
       if (sides_[i].scene->dust)
         settings.pad_centre = sides_[i].scene->dust->landing_point.head<2>().cast<float>();
-      const bool frame = view.kind == ViewKind::kCockpit && view.cockpit_frame && own.id >= 0;
+      const bool frame = view.cockpit_frame && own.id >= 0;  // only a cockpit view has one (views_reader)
       panels.push_back(renderer_->render(camera, settings, clusters[i], poses, frame ? &own : nullptr));
       if (scene_.overlay) {
         OverlayValues values = overlay[i];

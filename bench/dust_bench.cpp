@@ -3,7 +3,7 @@
 // overlay's visibility metrics (the ratio of simulated to wall time and the
 // split by stage: wake, air at the clusters and ground cells by the tree
 // code, entrainment, transport), then with them after every step (their
-// cost per step).
+// cost per step), and once more without the wall jet's gusts (their cost).
 // Run: ./build/bench_dust
 #include <chrono>
 #include <cstdio>
@@ -23,11 +23,13 @@ struct Run {
 };
 
 // The approach, with the overlay's visibility metrics computed after every
-// step or not at all.
-Run fly(const physics::AircraftSpec& a, bool with_metrics) {
+// step or not at all, with the wall jet's gusts or without.
+Run fly(const physics::AircraftSpec& a, bool with_metrics, bool gusts = true) {
   physics::GroundCover cover;
   physics::ground_cover_preset("fine_dust", &cover);
-  physics::Simulation sim(a, 22000 * 0.45359237, cover, physics::SimulationOptions{});
+  physics::SimulationOptions options;
+  if (!gusts) options.wake.gust_intensity = 0;
+  physics::Simulation sim(a, 22000 * 0.45359237, cover, options);
   const physics::Trajectory path({{0, {0, -150, 40}}, {12, {0, -40, 15}}, {24, {0, 0, 0}}, {30, {0, 0, 0}}});
   using clock = std::chrono::steady_clock;
   Run r;
@@ -55,7 +57,7 @@ int main() {
   const int steps = 30 * 60;
   // The physics alone (what a host simulator pays), then again with the
   // metrics after every step (what the overlay pays on top).
-  const Run bare = fly(a, false), metered = fly(a, true);
+  const Run bare = fly(a, false), metered = fly(a, true), steady = fly(a, false, false);
   const physics::StageTimes& t = bare.stages;
   std::printf("30 s approach without the per-frame metrics: %.2f s wall, %.2fx real time, peak %zu clusters\n",
               bare.wall, 30.0 / bare.wall, bare.peak);
@@ -63,5 +65,7 @@ int main() {
               1e3 * t.wake / steps, 1e3 * t.flow / steps, 1e3 * t.entrainment / steps, 1e3 * t.transport / steps);
   std::printf("with the metrics after every step: %.2f s wall, %.2fx real time, metrics %.2f ms per step\n",
               metered.wall, 30.0 / metered.wall, 1e3 * metered.metrics / steps);
+  std::printf("without the wall jet's gusts: %.2f s wall, %.2fx real time, peak %zu clusters, air at the dust %.2f ms per step\n",
+              steady.wall, 30.0 / steady.wall, steady.peak, 1e3 * steady.stages.flow / steps);
   return 0;
 }

@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 # The one place the version is set: the program's --version, the C API's
 # brownout_version(), the package's version file and brownout.pc read it.
-project(brownout LANGUAGES C CXX VERSION 0.1.0)
+project(brownout LANGUAGES C CXX VERSION 0.2.0)
 
 # Release by default: the renderer and the wake are hot loops.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

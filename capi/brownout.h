@@ -100,6 +100,9 @@ typedef struct brownout_cluster {
   double particle_radius_m; /* a = D / 2, m */
   double count;             /* particles */
   double opacity;           /* 1 - exp(-tau(0)): alpha through the centre */
+  unsigned long long id;    /* the cluster's name for life, from 1 in the order of release, never
+                               reused in the state: seed per-cluster detail with it, track it */
+  double age_s;             /* s since lift-off */
 } brownout_cluster;
 
 BROWNOUT_API brownout_status brownout_state_create(const brownout_model* model, brownout_state** state);

@@ -128,6 +128,8 @@ brownout_status brownout_read_clusters(const brownout_state* state, brownout_clu
       out.particle_radius_m = c.particle_radius;
       out.count = c.count;
       out.opacity = c.opacity;
+      out.id = c.id;
+      out.age_s = c.age;
     }
     *count = i;
   });

@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(brownout_host_example LANGUAGES C)
 
-find_package(brownout 0.1 REQUIRED COMPONENTS c)
+find_package(brownout 0.2 REQUIRED COMPONENTS c)
 
 add_executable(host host.c)
 set_target_properties(host PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)

@@ -1,6 +1,8 @@
 #pragma once
 // A Gaussian particle cluster as the renderer and the metrics see it.
 
+#include <cstdint>
+
 #include <Eigen/Dense>
 
 namespace brownout::physics {
@@ -13,6 +15,13 @@ struct Cluster {
   double count = 0.0;                                  // particles in the cluster, 1
   double diameter = 10e-6;                             // particle diameter D, m
   Eigen::Vector3f color = Eigen::Vector3f(0.8f, 0.7f, 0.55f);  // albedo, linear 0..1
+  std::uint64_t id = 0;  // the cluster's name for life (DustCluster::id)
+  // For the renderer's sub-cluster detail (docs/model.md, Rendering:
+  // detail), which lit frames draw and nothing else reads.
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // where it was released (DustCluster::origin), m
+  double age = 0.0;               // s since lift-off: the finer lumps churn with it
+  float detail_amplitude = 0.8f;  // its cover's (GroundCover): 0 draws the smooth Gaussian
+  float detail_scale = 1.5f;      // its cover's: the largest lumps' size, m
 };
 
 }  // namespace brownout::physics

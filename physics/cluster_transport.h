@@ -3,6 +3,8 @@
 // Transport): drag and gravity on the centroid, spread growing by turbulent
 // diffusion, deposition on the ground.
 
+#include <cstdint>
+
 #include <Eigen/Dense>
 
 #include "physics/atmosphere.h"
@@ -19,6 +21,14 @@ struct DustCluster {
   double density = 2650.0;                             // particle density, kg/m^3
   double age = 0.0;                                    // s since lift-off
   int bin = 0;                                         // size bin of its ground cover
+  // Its name for life: given at birth from DustState::next_id (1, 2, ...
+  // in the order of release), never reused in the flight (the C API hands
+  // it to hosts that track clusters).
+  std::uint64_t id = 0;
+  // Where its centroid was released, world, m. The renderer's detail
+  // noise (render/dust_detail.h) is a field carried with the dust: a
+  // cluster reads it at x - position + origin.
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
 
   double particle_mass() const { return density * 3.14159265358979 / 6.0 * diameter * diameter * diameter; }
   double count() const { return mass / particle_mass(); }

@@ -30,6 +30,7 @@ struct DustState {
   // removed = the cells' initial mass, per cover, kg.
   std::vector<double> deposited;  // settled back on the ground
   std::vector<double> removed;    // recycled far from the aircraft, or evicted at the budget
+  std::uint64_t next_id = 1;      // the id the next cluster released gets (DustCluster::id)
 };
 
 // Takes cluster i out (the last takes its place: order is not kept), its

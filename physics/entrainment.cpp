@@ -151,6 +151,8 @@ void entrain(const DustModel& model, DustState& state, const AirAtDust& air, con
   std::vector<DustCluster>& clusters = state.clusters;
   for (size_t i = 0; i < released.size(); ++i) {
     released[i].velocity = air_velocity[i];
+    released[i].id = state.next_id++;
+    released[i].origin = released[i].position;
     clusters.push_back(released[i]);
   }
   // Over the budget the clusters farthest from the aircraft make room, the

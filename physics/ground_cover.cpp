@@ -34,6 +34,11 @@ bool ground_cover_preset(const std::string& name, GroundCover* c) {
     g.vertical_flux_ratio = 1e-2;
     g.threshold = ThresholdModel::kEquation1;
     g.albedo = {0.55f, 0.45f, 0.33f};
+    // Silt follows the air: its clouds billow with the eddies that carry
+    // them, lumps the size of the wall jet's eddies (its half-width,
+    // ~1-2 m at two radii for the presets' rotors).
+    g.detail_amplitude = 0.8;
+    g.detail_scale = 1.5;
   } else if (name == "desert_sand") {
     // Fine sand, 200 um: saltates, little stays up. Shao-Lu.
     g.diameter = 200e-6;
@@ -43,6 +48,10 @@ bool ground_cover_preset(const std::string& name, GroundCover* c) {
     g.vertical_flux_ratio = 1e-4;
     g.threshold = ThresholdModel::kShaoLu;
     g.albedo = {0.58f, 0.46f, 0.28f};
+    // Sand grains fall out of the eddies within a second: what stays up
+    // is patchy and streaky, in the smaller eddies near the ground.
+    g.detail_amplitude = 1.0;
+    g.detail_scale = 0.8;
   } else if (name == "disturbed_soil") {
     // Churned soil, 50 um, cohesion broken: Shao-Lu with a loose layer.
     g.diameter = 50e-6;
@@ -52,6 +61,8 @@ bool ground_cover_preset(const std::string& name, GroundCover* c) {
     g.vertical_flux_ratio = 3e-3;
     g.threshold = ThresholdModel::kShaoLu;
     g.albedo = {0.42f, 0.34f, 0.25f};
+    g.detail_amplitude = 0.9;  // between silt and sand
+    g.detail_scale = 1.2;
   } else if (name == "desert_pavement") {
     // Gravel armour over fines: little loose material, rough. Shao-Lu.
     g.diameter = 100e-6;
@@ -61,6 +72,9 @@ bool ground_cover_preset(const std::string& name, GroundCover* c) {
     g.vertical_flux_ratio = 1e-5;
     g.threshold = ThresholdModel::kShaoLu;
     g.albedo = {0.35f, 0.28f, 0.22f};
+    // Sparse fines between the gravel: thin, patchy plumes.
+    g.detail_amplitude = 1.0;
+    g.detail_scale = 1.0;
   } else if (name == "snow") {
     // Fresh snow, 200 um grains of ice (917 kg/m^3): whiteout. Eq. 1.
     g.diameter = 200e-6;
@@ -71,6 +85,9 @@ bool ground_cover_preset(const std::string& name, GroundCover* c) {
     g.vertical_flux_ratio = 1e-3;
     g.threshold = ThresholdModel::kEquation1;
     g.albedo = {0.90f, 0.92f, 0.95f};
+    // Whiteout is known for having no features: bright, even, shadowless.
+    g.detail_amplitude = 0.5;
+    g.detail_scale = 2.0;
   } else {
     return false;
   }

@@ -34,6 +34,13 @@ struct GroundCover {
   double vertical_flux_ratio = 1e-2; // F / Q of the lifted size, 1/m (see ground_cover.cpp)
   ThresholdModel threshold = ThresholdModel::kEquation1;
   Eigen::Vector3f albedo = Eigen::Vector3f(0.55f, 0.45f, 0.33f);  // linear
+  // How lumpy its clusters look (the renderer's detail, docs/model.md,
+  // Rendering: detail): the relative amplitude of the density's
+  // fluctuation, in [0, 1], and the size of the largest lumps, m. Looks,
+  // not measurements: chosen by eye per cover, with the reasons in
+  // ground_cover.cpp.
+  double detail_amplitude = 0.8;
+  double detail_scale = 1.5;
   // Several sizes (fractions summing to 1); empty: one size, `diameter`.
   std::vector<SizeBin> size_bins;
 

@@ -48,7 +48,8 @@ std::vector<ClusterView> Simulation::clusters() const {
     c.diameter = d.diameter;
     // (Past tau 40, e^-tau is below half an ulp of 1: the opacity is 1.)
     const double tau0 = central_optical_depth(c);
-    out[i] = {d.position, d.sigma, 0.5 * d.diameter, c.count, tau0 > 40.0 ? 1.0 : 1.0 - dmath::exp(-tau0)};
+    out[i] = {d.position, d.sigma, 0.5 * d.diameter, c.count, tau0 > 40.0 ? 1.0 : 1.0 - dmath::exp(-tau0),
+              d.id,       d.age};
   }
   return out;
 }

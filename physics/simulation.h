@@ -16,6 +16,7 @@
 // Inside, a thin wrapper: one const PhysicsModel, one PhysicsState and
 // step (physics_step.h); what it hands out is a Snapshot's (snapshot.h).
 
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -45,6 +46,8 @@ struct ClusterView {
   double particle_radius;    // a = D / 2, m
   double count;              // particles
   double opacity;            // 1 - exp(-tau(0)): alpha through the centre
+  std::uint64_t id;          // its name for life (DustCluster::id)
+  double age;                // s since lift-off
 };
 
 class Simulation {

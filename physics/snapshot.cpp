@@ -12,7 +12,13 @@ std::vector<Cluster> snapshot_clusters(const PhysicsModel& model, const PhysicsS
     c.sigma = d.sigma;
     c.count = d.count();
     c.diameter = d.diameter;
-    c.color = dust.covers.covers()[size_t(dust.source_cover(d))].albedo;
+    const GroundCover& cover = dust.covers.covers()[size_t(dust.source_cover(d))];
+    c.color = cover.albedo;
+    c.id = d.id;
+    c.origin = d.origin;
+    c.age = d.age;
+    c.detail_amplitude = float(cover.detail_amplitude);
+    c.detail_scale = float(cover.detail_scale);
     out.push_back(c);
   }
   return out;

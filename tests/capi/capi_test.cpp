@@ -3,6 +3,8 @@
 // hands out is what the C++ core computes, bit for bit.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -277,7 +279,25 @@ TEST(CApi, ClustersAreTheCoresBitForBitAndShortArraysAreRefused) {
     EXPECT_EQ(clusters[i].particle_radius_m, expected[i].particle_radius);
     EXPECT_EQ(clusters[i].count, expected[i].count);
     EXPECT_EQ(clusters[i].opacity, expected[i].opacity);
+    EXPECT_EQ(clusters[i].id, expected[i].id);
+    EXPECT_EQ(clusters[i].age_s, expected[i].age);
   }
+  // The ids name clusters for life: all different, and a step later the
+  // clusters still there carry theirs, one step older.
+  std::map<unsigned long long, double> age;
+  for (const brownout_cluster& c : clusters) EXPECT_TRUE(age.emplace(c.id, c.age_s).second) << c.id;
+  const brownout_pose pose = pose_of(f->scene.flow->state);
+  ASSERT_EQ(brownout_update(f->state, &pose, 6, 1.0 / 60), BROWNOUT_OK);
+  ASSERT_EQ(brownout_cluster_count(f->state, &count), BROWNOUT_OK);
+  clusters.resize(count);
+  ASSERT_EQ(brownout_read_clusters(f->state, clusters.data(), count, &got), BROWNOUT_OK);
+  size_t still = 0;
+  for (const brownout_cluster& c : clusters)
+    if (auto it = age.find(c.id); it != age.end()) {
+      EXPECT_EQ(c.age_s, it->second + 1.0 / 60);
+      ++still;
+    }
+  EXPECT_GT(still, 0u);
 }
 
 TEST(CApi, RendererRefusesBadSizesBuffersAndCameras) {

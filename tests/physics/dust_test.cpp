@@ -2,6 +2,8 @@
 // the air at the dust against the direct sum, and the brownout itself.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -158,6 +160,56 @@ TEST(Dust, MassIsConservedOverALandingAndNothingGoesBelowGround) {
   EXPECT_GE(lowest_marker, 0.0);
 }
 
+TEST(Dust, EveryClusterKeepsItsIdAndOriginForLife) {
+  // The ids the renderer's hosts track clusters by (DustCluster::id): one
+  // per cluster, never reused while clusters are evicted at the budget and
+  // recycled by distance, each cluster keeping its id, its origin and its
+  // age's count of steps.
+  const AircraftSpec a = testing::preset("UH-60M");
+  GroundCover cover;
+  ASSERT_TRUE(ground_cover_preset("fine_dust", &cover));
+  SimulationOptions o;
+  o.cluster_budget = 1500;
+  o.recycle_radius = 4.0;
+  Simulation sim(a, 22000 * testing::kLbToKg, cover, o);
+  struct Seen {
+    Eigen::Vector3d origin;
+    double age;
+  };
+  std::map<std::uint64_t, Seen> alive;
+  std::uint64_t highest = 0;
+  size_t born = 0, kept = 0;
+  const double dt = 1.0 / 60;
+  for (int k = 1; k <= 20 * 60; ++k) {
+    const AircraftState s = approach_state(k * dt);
+    sim.update(s, s.position.z(), dt);
+    std::map<std::uint64_t, Seen> now;
+    std::uint64_t newest = highest;
+    for (const DustCluster& d : sim.dust()) {
+      ASSERT_GT(d.id, 0u);
+      ASSERT_LT(d.id, sim.state().dust.next_id);
+      ASSERT_TRUE(now.emplace(d.id, Seen{d.origin, d.age}).second) << "id " << d.id << " twice";
+      if (auto it = alive.find(d.id); it != alive.end()) {
+        EXPECT_EQ(d.origin, it->second.origin);
+        EXPECT_EQ(d.age, it->second.age + dt);
+        ++kept;
+      } else {
+        // New this step: past every id seen before, released this step
+        // from where its origin says (carried one step since).
+        EXPECT_GT(d.id, highest);
+        EXPECT_EQ(d.age, dt);
+        EXPECT_LT((d.position - d.origin).norm(), d.velocity.norm() * dt + 1.0);
+        newest = std::max(newest, d.id);
+        ++born;
+      }
+    }
+    highest = newest;
+    alive = std::move(now);
+  }
+  std::printf("ids: %zu clusters born, %zu cluster-steps kept their id\n", born, kept);
+  EXPECT_GT(born, size_t(o.cluster_budget));  // the budget evicted some: ids were not reused
+}
+
 TEST(Dust, AirAtTheDustMatchesTheDirectSum) {
   const AircraftSpec a = testing::preset("UH-60M");
   GroundCover cover;
@@ -253,7 +305,7 @@ TEST(DustSteps, TwoStatesOfOneModelSteppedFromTwoThreadsEndAsEachSteppedAlone) {
     for (size_t i = 0; i < x.clusters.size(); ++i) {
       const DustCluster &p = x.clusters[i], &q = y.clusters[i];
       if (p.position != q.position || p.velocity != q.velocity || p.sigma != q.sigma || p.mass != q.mass ||
-          p.bin != q.bin)
+          p.bin != q.bin || p.id != q.id)
         return false;
     }
     return x.cells.ground_mass_by_cover() == y.cells.ground_mass_by_cover();

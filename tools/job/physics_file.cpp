@@ -25,7 +25,8 @@ constexpr std::uint32_t kFrameMagic = 0x4d415246;  // "FRAM"
 constexpr size_t kHeaderBytes = 48;                 // magic, version, sides, frames, 0, fps, fingerprint, checksum
 constexpr size_t kRecordHeaderBytes = 24;           // magic, index, payload size, checksum
 constexpr size_t kSideFixedBytes = 19 * 8;          // pose (12 doubles), metrics (6 doubles, a count)
-constexpr size_t kClusterBytes = 6 * 8 + 3 * 4;     // position, sigma, count, diameter; colour
+// Position, sigma, count, diameter; colour; id, origin, age; detail amplitude, scale.
+constexpr size_t kClusterBytes = 6 * 8 + 3 * 4 + 5 * 8 + 2 * 4;
 constexpr int kMaxFrames = 10'000'000;              // the scene format's own limit
 
 // FNV-1a, 64 bits: catches torn and flipped bytes, not tampering.
@@ -168,6 +169,11 @@ void PhysicsFileWriter::write(const PhysicsFrame& frame) {
       append(payload, c.count);
       append(payload, c.diameter);
       for (int i = 0; i < 3; ++i) append(payload, c.color[i]);
+      append(payload, c.id);
+      for (int i = 0; i < 3; ++i) append(payload, c.origin[i]);
+      append(payload, c.age);
+      append(payload, c.detail_amplitude);
+      append(payload, c.detail_scale);
     }
   }
   std::string record;
@@ -300,6 +306,11 @@ PhysicsFrame PhysicsFileReader::frame(int k) {
       cl.count = c.take<double>();
       cl.diameter = c.take<double>();
       for (int i = 0; i < 3; ++i) cl.color[i] = c.take<float>();
+      cl.id = c.take<std::uint64_t>();
+      for (int i = 0; i < 3; ++i) cl.origin[i] = c.take<double>();
+      cl.age = c.take<double>();
+      cl.detail_amplitude = c.take<float>();
+      cl.detail_scale = c.take<float>();
     }
   }
   if (c.left() != 0) throw InputError(where + ": the record is corrupt (bytes left over)");

@@ -26,7 +26,7 @@ class ScopedTemporary;
 
 namespace brownout::tools {
 
-inline constexpr std::uint32_t kPhysicsFileVersion = 1;
+inline constexpr std::uint32_t kPhysicsFileVersion = 2;  // 2: clusters carry id, origin, age and detail
 
 // One aircraft's physics at one frame.
 struct PhysicsSide {

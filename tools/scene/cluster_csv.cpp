@@ -20,7 +20,9 @@ std::vector<physics::Cluster> clusters_from(const CsvTable& t, const Eigen::Vect
   std::vector<physics::Cluster> clusters(t.rows());
   for (size_t i = 0; i < t.rows(); ++i) {
     physics::Cluster& c = clusters[i];
+    c.id = i + 1;  // the row
     c.position = {t.at(i, "x"), t.at(i, "y"), t.at(i, "z")};
+    c.origin = c.position;  // still clusters: their detail lumps lie fixed in the world
     c.sigma = t.at(i, "sigma");
     c.count = t.at(i, "count");
     c.diameter = t.at(i, "diameter");

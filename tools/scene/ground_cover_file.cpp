@@ -22,7 +22,7 @@ using physics::GroundCoverMap;
 const char* const kCoverKeys[] = {
     "preset",    "diameter",        "particle_density",    "friction",  "displacement_height",
     "roughness", "surface_loading", "vertical_flux_ratio", "threshold", "albedo",
-    "size_bins", "region"};
+    "detail_amplitude", "detail_scale", "size_bins", "region"};
 
 // "'a', 'b', 'c'" for messages.
 std::string quoted_list(const std::vector<std::string>& names) {
@@ -245,6 +245,10 @@ GroundCover read_cover(YamlMap& g) {
         t == "shao_lu" ? physics::ThresholdModel::kShaoLu : physics::ThresholdModel::kEquation1;
   }
   c.albedo = g.color("albedo", c.albedo);
+  c.detail_amplitude = g.number("detail_amplitude", c.detail_amplitude);
+  g.require_range("detail_amplitude", c.detail_amplitude, 0.0, 1.0);  // above 1 the density goes negative
+  c.detail_scale = g.length_m("detail_scale", c.detail_scale);
+  g.require_range("detail_scale", c.detail_scale, 0.1, 20.0);
   if (g.has("size_bins")) {
     std::vector<YamlMap> bins = g.list_of_maps("size_bins");
     if (bins.empty() || bins.size() > size_t(physics::kMaxSizeBins))

@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(brownout_cxx_host LANGUAGES CXX)
 
-find_package(brownout 0.1 REQUIRED COMPONENTS render)
+find_package(brownout 0.2 REQUIRED COMPONENTS render)
 
 add_executable(cxx_host cxx_host.cpp)
 target_compile_features(cxx_host PRIVATE cxx_std_20)

@@ -6,6 +6,8 @@ add_library(brownout_render
   atomic_file.cpp
   camera.cpp
   cluster_lighting.cpp
+  dust_detail.cpp
+  dust_detail_texture.cpp
   dust_pass.cpp
   frame_renderer.cpp
   ground_objects.cpp

@@ -273,6 +273,7 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
       ClusterLight& l = out[i];
       l.sun = {};
       l.sky = 0;
+      l.extinction = float(grid.extinction(seen));
       for (int o = 0; o < kScatteringOrders; ++o) {
         // Order o needs o more scatterings: (b P)^o.
         const double a = std::pow(kOctaveAttenuation, o), w = std::pow(kOctaveContribution * p_again, o);

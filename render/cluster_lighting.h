@@ -54,6 +54,10 @@ struct ClusterLight {
   std::array<float, kPhaseSlots> sun{1, 0, 0, 0};
   // Sky weight: sum_i w_i b^i exp(-a^i tau_up).
   float sky = 1;
+  // The cloud's extinction coefficient where the cluster is seen, 1/m
+  // (all clusters, from the grid): how deep the lumps of its detail are
+  // (dust_detail.h), so how dark their far sides.
+  float extinction = 0;
 };
 
 // The clouds' shadow: the optical depth towards the sun from any point, on

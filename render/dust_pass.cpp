@@ -8,6 +8,7 @@
 #include "physics/obscuration.h"
 #include "render/camera_uniforms.h"
 #include "render/cluster_lighting.h"
+#include "render/dust_detail.h"
 
 namespace brownout::render {
 namespace {
@@ -103,6 +104,10 @@ bool in_front_of_terrain(const TerrainNearest* nearest, const Eigen::Matrix4d& v
 
 }  // namespace
 
+bool detail_enabled(const RenderSettings& s) {
+  return s.detail == DustDetail::kAll || (s.detail == DustDetail::kLit && s.lit);
+}
+
 double dust_samples_per_sigma(double tau0) {
   // Bilinear interpolation at spacing h = sigma / S errs in tau by at most
   // h^2 / 8 |tau''|, and an 8-bit level moves by 255 e^-tau per unit tau:
@@ -114,14 +119,21 @@ double dust_samples_per_sigma(double tau0) {
   return kSamplesPerSigma * std::sqrt(1.0 + 2.0 * std::log(std::max(tau0, 1.0)));
 }
 
-int dust_level(double sigma, double tau0, double distance, double pixels_per_radian) {
+int dust_level(double sigma, double tau0, double distance, double pixels_per_radian, double lump,
+               double cells_per_lump) {
   // The optical depth of a cluster varies across directions on an angular
   // scale sigma / L (the impact parameter L sin theta in the Gaussian, and
   // the eye-side tail Phi(-L cos theta / sigma)), about a radian once the
   // eye is inside (L < sigma). Pixels subtend the most angle at the screen's
   // centre, so this is the fewest pixels per sigma anywhere on screen.
   const double sigma_px = sigma / std::max(distance, sigma) * pixels_per_radian;
-  const double cells = sigma_px / dust_samples_per_sigma(tau0);
+  double cells = sigma_px / dust_samples_per_sigma(tau0);
+  // The lumps: cells_per_lump cells across the largest (finer lumps than
+  // a cell are filtered by the texture's mip levels, not aliased). The
+  // nearest point of the cluster is within a sigma of its centroid: lumps
+  // there look bigger.
+  if (lump > 0.0)
+    cells = std::min(cells, lump / std::max(distance - sigma, sigma) * pixels_per_radian / cells_per_lump);
   if (!(cells >= 2.0)) return 0;
   return std::min(int(std::floor(std::log2(cells))), kDustLevels - 1);
 }
@@ -135,13 +147,14 @@ DustPass::DustPass(const Gl& gl, const std::filesystem::path& shader_dir,
       coarse_eye_outside_(gl, shader_dir, vertex_file, "dust.frag", {"EYE_OUTSIDE", "COARSE"}),
       coarse_eye_near_(gl, shader_dir, vertex_file, "dust.frag", {"COARSE"}),
       depth_range_(gl, shader_dir, "fullscreen.vert", "dust_depth_range.frag"),
-      upsample_(gl, shader_dir, "fullscreen.vert", "dust_upsample.frag") {
+      upsample_(gl, shader_dir, "fullscreen.vert", "dust_upsample.frag"),
+      detail_(gl) {
   gl_.GenVertexArrays(1, &vao_);
   gl_.GenVertexArrays(1, &empty_vao_);
   gl_.BindVertexArray(vao_);
   gl_.GenBuffers(1, &instance_buffer_);
   gl_.BindBuffer(GL_ARRAY_BUFFER, instance_buffer_);
-  for (GLuint a = 0; a < 4; ++a) {
+  for (GLuint a = 0; a < 6; ++a) {
     gl_.EnableVertexAttribArray(a);
     gl_.VertexAttribDivisor(a, 1);
   }
@@ -160,9 +173,11 @@ DustPass::~DustPass() {
 
 void DustPass::point_attributes(size_t first) const {
   // Per instance: centre and sigma, colour and tau(0), the sun's weights
-  // per scattering order, the sky's weight (cluster_lighting.h).
-  const int sizes[4] = {4, 4, 4, 1}, offsets[4] = {0, 4, 8, 12};
-  for (GLuint a = 0; a < 4; ++a)
+  // per scattering order, the sky's weight and the extinction where the
+  // cluster is seen (cluster_lighting.h), the detail's two samples
+  // (dust_detail.h).
+  const int sizes[6] = {4, 4, 4, 2, 4, 4}, offsets[6] = {0, 4, 8, 12, 14, 18};
+  for (GLuint a = 0; a < 6; ++a)
     gl_.VertexAttribPointer(a, sizes[a], GL_FLOAT, GL_FALSE, kInstanceFloats * sizeof(float),
                             reinterpret_cast<const void*>((first * kInstanceFloats + size_t(offsets[a])) * sizeof(float)));
 }
@@ -184,6 +199,7 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
     given_light = computed;
   }
   const std::span<const ClusterLight> light = given_light;
+  const bool detail = detail_enabled(s);
   size_t index = 0;
   const double pixels_per_radian = 0.5 * camera.height / std::tan(0.5 * camera.vertical_fov_rad);
   const Eigen::Matrix4d view_projection = camera.view_projection().cast<double>();
@@ -214,7 +230,10 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
       eye_outside = depth - extent > camera.near_m && depth + extent < camera.far_m &&
                     cone2 > std::pow(kTailSigmas * c.sigma, 2);
     }
-    const int level = levels ? dust_level(c.sigma, tau0, std::sqrt(L2), pixels_per_radian) : 0;
+    const DetailInstance d = detail ? detail_instance(c) : DetailInstance{};
+    const double lump = d.first[3] > 0.0f ? double(c.detail_scale) : 0.0;
+    const int level =
+        levels ? dust_level(c.sigma, tau0, std::sqrt(L2), pixels_per_radian, lump, s.detail_cells_per_lump) : 0;
     // 0: unclipped, 1: eye outside, 2: eye near.
     const int kind = !eye_outside ? 2
                      : level == 0 && in_front_of_terrain(nearest, view_projection, camera, c.position, to_centre, c.sigma, b_max)
@@ -224,7 +243,9 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
                                       float(c.sigma),        c.color.x(),           c.color.y(),
                                       c.color.z(),           float(tau0),           l.sun[0],
                                       l.sun[1],              l.sun[2],              l.sun[3],
-                                      l.sky};
+                                      l.sky,                 l.extinction,          d.first[0],            d.first[1],
+                                      d.first[2],            d.first[3],            d.second[0],
+                                      d.second[1],           d.second[2],           d.second[3]};
     auto& target = scratch_[size_t(3 * level + kind)];
     target.insert(target.end(), v, v + kInstanceFloats);
     ++stats.drawn;
@@ -486,6 +507,8 @@ unsigned long long DustPass::draw_instances(const ShaderProgram& program, const 
   program.set("u_near", float(camera.near_m));
   program.set("u_far", float(camera.far_m));
   program.set("u_lit", s.lit ? 1 : 0);
+  program.set("u_detail", detail_enabled(s) ? 1 : 0);
+  detail_.use(program);
   program.set("u_sun_direction", s.sun_direction);
   program.set("u_sun_color", s.sun_color);
   program.set("u_ambient", s.ambient);

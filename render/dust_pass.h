@@ -16,6 +16,7 @@
 #include "physics/cluster.h"
 #include "render/camera.h"
 #include "render/cluster_lighting.h"
+#include "render/dust_detail_texture.h"
 #include "render/framebuffer.h"
 #include "render/render_settings.h"
 #include "render/shader_program.h"
@@ -31,12 +32,18 @@ namespace brownout::render {
 inline constexpr int kDustLevels = 6;  // 0 (full) to 5 (1/32)
 inline constexpr double kSamplesPerSigma = 4.0;
 
+// Whether the settings draw the dust's sub-cluster detail.
+bool detail_enabled(const RenderSettings& settings);
+
 // Samples per sigma for a cluster of central optical depth tau0.
 double dust_samples_per_sigma(double tau0);
 // The level a cluster of spread `sigma` (m) and central optical depth
 // `tau0`, its centroid `distance` (m) from the eye, is shaded at, for
-// `pixels_per_radian` at the screen's centre.
-int dust_level(double sigma, double tau0, double distance, double pixels_per_radian);
+// `pixels_per_radian` at the screen's centre. `lump` (m, > 0 with detail
+// on: the cluster's largest lumps, dust_detail.h) also needs
+// `cells_per_lump` cells across each lump (RenderSettings).
+int dust_level(double sigma, double tau0, double distance, double pixels_per_radian, double lump = 0.0,
+               double cells_per_lump = 4.0);
 
 // The nearest terrain distance (m along the ray; -1: no surface) over
 // cells of 16 x 16 pixels of a frame, a border cell on every side,
@@ -117,7 +124,7 @@ class DustPass {
                                 bool count_fragments);
   // Points the instance attributes at instance `first` of the bound buffer.
   void point_attributes(size_t first) const;
-  static constexpr size_t kInstanceFloats = 13;
+  static constexpr size_t kInstanceFloats = 22;
   // Coarse targets for a frame size (made on first use, remade on a change).
   void ensure_levels(int width, int height, int top);
 
@@ -139,6 +146,7 @@ class DustPass {
   ShaderProgram coarse_eye_near_;
   ShaderProgram depth_range_;
   ShaderProgram upsample_;
+  DustDetailTexture detail_;
   GLuint vao_ = 0;
   GLuint empty_vao_ = 0;  // for full-screen triangles
   GLuint instance_buffer_ = 0;

@@ -7,6 +7,13 @@
 
 namespace brownout::render {
 
+// Sub-cluster detail (render/dust_detail.h): where the dust is drawn lumpy.
+enum class DustDetail {
+  kOff,  // smooth Gaussians everywhere
+  kLit,  // lit frames only: unlit frames measure the exact transmittance (the default)
+  kAll,  // unlit frames too: what tests use to measure the detail's effect on the transmittance
+};
+
 struct RenderSettings {
   // false: unlit mode for tests: no lighting anywhere, flat background, and
   // pixel = background T + dust colour (1 - T) in linear 8-bit.
@@ -30,6 +37,15 @@ struct RenderSettings {
   Eigen::Vector2f pad_forward = Eigen::Vector2f(0.0f, 1.0f);  // unit, the approach direction
   bool dither = true;  // lit frames: ordered dithering before the 8-bit write (resolve.frag); unlit never
   // Dust.
+  DustDetail detail = DustDetail::kLit;
+  // The fast pass's cells across a cluster's largest lump: the lumps a
+  // coarse cell cannot hold are filtered away. The look converges on the
+  // exact pass's as it grows (tests/render/dust_detail_test.cpp: the
+  // in-cloud block deviation 2.1, 2.6, 3.4, 3.9 at 2, 4, 8, 16 against 4.0
+  // exact) at a cost: the demo's engulfed 1280 x 720 frame takes 1.2x,
+  // 2.1x and 5x the smooth one's at 2, 4 and 8. 4 keeps the lumps' two
+  // coarsest octaves; dust.exact draws them all.
+  double detail_cells_per_lump = 4.0;
   bool exact_dust = false;  // true: every cluster shaded at full resolution (the reference); false:
                             // each at the resolution its footprint needs (dust_pass.h)
   float epsilon = 1e-3f;  // optical depth below which a ray is not drawn; 1e-3 changes T by 0.1%,

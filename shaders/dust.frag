@@ -4,6 +4,7 @@
 // COARSE: a coarse level's cell, two targets, to the cell's nearest and
 // farthest terrain (dust_pass.cpp).
 #include "optical_depth.glsl"
+#include "dust_detail.glsl"
 
 #ifdef COARSE
 layout(location = 0) out vec4 o_accumulation_near;
@@ -11,14 +12,26 @@ layout(location = 1) out vec4 o_accumulation_far;
 
 void main() {
   vec2 tau = visible_optical_depth_range();
-  o_accumulation_near = vec4(v_radiance_tau.rgb * tau.x, tau.x);
-  o_accumulation_far = vec4(v_radiance_tau.rgb * tau.y, tau.y);
+  vec3 radiance = v_radiance_tau.rgb;
+  if (v_detail0.w > 0.0) {
+    vec2 f = detail_factors(detail_point(ray_geometry()));
+    tau *= f.x;
+    radiance *= f.y;
+  }
+  o_accumulation_near = vec4(radiance * tau.x, tau.x);
+  o_accumulation_far = vec4(radiance * tau.y, tau.y);
 }
 #else
 out vec4 o_accumulation;
 
 void main() {
   float tau = visible_optical_depth();
-  o_accumulation = vec4(v_radiance_tau.rgb * tau, tau);
+  vec3 radiance = v_radiance_tau.rgb;
+  if (v_detail0.w > 0.0) {
+    vec2 f = detail_factors(detail_point(ray_geometry()));
+    tau *= f.x;
+    radiance *= f.y;
+  }
+  o_accumulation = vec4(radiance * tau, tau);
 }
 #endif

@@ -9,7 +9,10 @@
 layout(location = 0) in vec4 a_center_sigma;  // centroid (m, world), sigma (m)
 layout(location = 1) in vec4 a_color_tau;     // albedo or dust colour, tau(0)
 layout(location = 2) in vec4 a_sun;           // the sun's weight per scattering order 0-3
-layout(location = 3) in float a_sky;          // the sky's weight (render/cluster_lighting.h)
+layout(location = 3) in vec2 a_sky;           // the sky's weight, the cloud's extinction there, 1/m
+                                              // (render/cluster_lighting.h)
+layout(location = 4) in vec4 a_detail0;       // detail: first tile offset, amplitude (render/dust_detail.h)
+layout(location = 5) in vec4 a_detail1;       // detail: second tile offset, tile units per metre
 
 uniform mat4 u_view_projection;
 uniform vec3 u_eye;
@@ -22,6 +25,7 @@ uniform float u_epsilon;              // smallest optical depth drawn
 uniform float u_near;  // near plane distance, m
 uniform float u_far;   // far plane distance, m
 uniform int u_lit;
+uniform int u_detail;  // 0: the smooth Gaussians (render_settings.h, DustDetail)
 uniform vec3 u_sun_direction;
 uniform vec3 u_sun_color;
 uniform vec3 u_ambient;
@@ -39,6 +43,10 @@ noperspective out vec3 v_ray;     // D
 noperspective out float v_along;  // (c - eye) . D
 flat out vec4 v_radiance_tau;    // radiance L, tau(0)
 flat out vec2 v_sigma_terms;     // -log2(e) / (2 sigma^2), 1 / sigma
+flat out vec3 v_to_centre;       // c - eye (dust_detail.glsl)
+flat out vec4 v_detail0;         // a_detail0, its amplitude 0 without detail
+flat out vec4 v_detail1;         // a_detail1
+flat out float v_shade;          // the lumps' self-shadowing weight
 
 const float PI = 3.14159265358979;
 // cos(pi/8): an octagon of apothem h has its corners at h / cos(pi/8).
@@ -82,9 +90,22 @@ void main() {
       sun += phase4pi * a_sun[i];
       g *= u_octave_eccentricity;
     }
-    radiance = albedo * (u_ambient * a_sky + u_sun_color * sun);
+    radiance = albedo * (u_ambient * a_sky.x + u_sun_color * sun);
   }
   v_radiance_tau = vec4(radiance, tau0);
+
+  v_to_centre = to_centre;
+  v_detail0 = vec4(a_detail0.xyz, u_detail != 0 ? a_detail0.w : 0.0);
+  v_detail1 = a_detail1;
+  // A lump's excess optical depth toward the sun per unit of the noise's
+  // gradient along it (in lumps): a n times the cloud's optical depth
+  // across one lump, its extinction there times the lump's size
+  // l = 1 / (4 a_detail1.w) (render/dust_detail.cpp), at most 1, past which
+  // a lump's far side is dark whatever its depth. The lumps are the cloud's
+  // (every cluster carried with it reads the same ones), so its extinction,
+  // not the cluster's own. Unlit: no light to shade.
+  float lump_tau = a_detail1.w > 0.0 ? a_sky.y / (4.0 * a_detail1.w) : 0.0;
+  v_shade = u_lit != 0 ? v_detail0.w * min(lump_tau, 1.0) : 0.0;
 
   float b_max = sigma * sqrt(2.0 * log(tau0 / u_epsilon));
   int corner = strip_corner(gl_VertexID);

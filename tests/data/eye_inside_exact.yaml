@@ -1,4 +1,4 @@
-# tests/golden/eye_inside.yaml with the scene key for the exact dust pass
+# tests/golden/eye_inside_smooth.yaml with the scene key for the exact dust pass
 # (tools/cli_test.cpp: the same frame as `render --exact`).
 image: {width: 320, height: 180}
 camera:
@@ -13,3 +13,4 @@ dust:
   clusters: ../../scenes/data/demo_cloud.csv
   color: [0.55, 0.45, 0.33]
   exact: true
+  detail: off

@@ -130,6 +130,7 @@ TEST(FastDustPass, ComparisonFrameMatchesTheExactPass) {
   tools::Scene scene = tools::load_scene(kGoldenDir / "compare_small.yaml");
   tools::RenderJob job(scene, render::GlBackend::kOsmesa, BROWNOUT_TEST_SOURCE_DIR "/shaders");
   const int k = 60;
+  scene.settings.detail = render::DustDetail::kOff;  // the smooth Gaussians: exactness
   scene.settings.exact_dust = true;
   const render::Image exact = job.render_frame(k);
   scene.settings.exact_dust = false;

@@ -109,7 +109,8 @@ TEST(CockpitFrame, TheFastDustPassMatchesTheExactOneBesideItsBars) {
                                                0.4, Eigen::Vector3f(0.8f, 0.7f, 0.55f)));
   const AircraftPose own{id, pose};
   RenderSettings fast;
-  RenderSettings exact;
+  fast.detail = DustDetail::kOff;  // the smooth Gaussians: exactness
+  RenderSettings exact = fast;
   exact.exact_dust = true;
   const Image a = renderer.render(camera, exact, dust, {}, &own);
   const Image b = renderer.render(camera, fast, dust, {}, &own);

@@ -48,6 +48,9 @@ constexpr int kSilhouetteMaxDifference = 2;
 size_t expect_fast_matches_exact(FrameRenderer& renderer, const Camera& cam, RenderSettings s,
                                  const std::vector<Cluster>& clusters,
                                  std::span<const AircraftPose> aircraft = {}, int max_difference = 8) {
+  // The smooth Gaussians: the lumps of the detail (dust_detail.h) are
+  // filtered at coarse levels, by design (tests/render/dust_detail_test.cpp).
+  s.detail = DustDetail::kOff;
   s.exact_dust = true;
   const Image exact = renderer.render(cam, s, clusters, aircraft);
   s.exact_dust = false;

@@ -94,8 +94,8 @@ TEST(Cli, ExactFlagRendersTheReferencePass) {
   // default (multi-resolution) frame differs from it, within the golden
   // tolerance, and the scene key dust.exact is the same switch.
   const fs::path fast = fresh_dir("fast"), exact = fresh_dir("exact");
-  ASSERT_EQ(run_brownout("render tests/golden/eye_inside.yaml --quiet --out " + fast.string()).exit_code, 0);
-  ASSERT_EQ(run_brownout("render tests/golden/eye_inside.yaml --quiet --exact --out " + exact.string()).exit_code, 0);
+  ASSERT_EQ(run_brownout("render tests/golden/eye_inside_smooth.yaml --quiet --out " + fast.string()).exit_code, 0);
+  ASSERT_EQ(run_brownout("render tests/golden/eye_inside_smooth.yaml --quiet --exact --out " + exact.string()).exit_code, 0);
   EXPECT_NE(bytes(fast / "frame_000000.png"), bytes(exact / "frame_000000.png"));
   const auto d = run_brownout("diff " + (exact / "frame_000000.png").string() + " " +
                               (fast / "frame_000000.png").string());

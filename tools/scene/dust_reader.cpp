@@ -17,6 +17,9 @@ void read_dust(YamlMap& root, Scene& scene, const std::filesystem::path& dir) {
   if (!(s.phase_g > -1.0f && s.phase_g < 1.0f))
     d.fail("phase_g", "must be in (-1, 1) (got " + format_number(s.phase_g) + ")");
   s.exact_dust = d.boolean("exact", s.exact_dust);
+  // Lumps inside the clusters, lit frames only (docs/model.md, Rendering: detail).
+  if (d.has("detail"))
+    s.detail = d.boolean("detail", true) ? render::DustDetail::kLit : render::DustDetail::kOff;
   const Eigen::Vector3f color = d.color("color", Eigen::Vector3f(0.62f, 0.52f, 0.40f));
   if (d.has("clusters")) {
     const std::filesystem::path csv = dir / d.string("clusters");

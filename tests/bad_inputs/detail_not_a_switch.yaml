@@ -1,0 +1,6 @@
+image: {width: 64, height: 36}
+camera:
+  position: [0, -50, 10]
+  look_at: [0, 0, 3]
+dust:
+  detail: lumpy

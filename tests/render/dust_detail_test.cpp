@@ -1,0 +1,244 @@
+// Sub-cluster detail (render/dust_detail.h): the tile the noise comes from,
+// the per-cluster constants, and what it does to frames: structure inside
+// the cloud, the mean transmittance kept, smooth from frame to frame.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "render/dust_detail.h"
+#include "render/dust_pass.h"
+#include "render/image_compare.h"
+#include "render_test_support.h"
+
+namespace brownout::render {
+namespace {
+
+using physics::Cluster;
+using testing::shader_dir;
+using testing::shared_context;
+
+TEST(DustDetail, TheTileAveragesToZeroAtEveryMipLevelAndStaysWithinOne) {
+  const DetailTile tile = bake_detail_tile();
+  ASSERT_EQ(tile.size, kDetailTexels);
+  ASSERT_EQ(tile.levels.size(), 7u);  // 64^3 down to 1
+  double rms = 0;
+  for (size_t l = 0; l < tile.levels.size(); ++l) {
+    const std::vector<float>& v = tile.levels[l];
+    double mean = 0, peak = 0, square = 0;
+    for (size_t i = 0; i < v.size() / 4; ++i) {
+      mean += v[4 * i];
+      square += v[4 * i] * v[4 * i];
+      peak = std::max(peak, double(std::abs(v[4 * i])));
+    }
+    mean /= double(v.size() / 4);
+    EXPECT_LT(std::abs(mean), 1e-6) << "level " << l;
+    EXPECT_LE(peak, 1.0) << "level " << l;
+    if (l == 0) {
+      EXPECT_EQ(peak, 1.0);
+      rms = std::sqrt(square / double(v.size() / 4));
+    }
+  }
+  // The contrast curve makes lumps, not a near-Gaussian haze: the rms is
+  // half the peak (0.24 without it).
+  EXPECT_GT(rms, 0.45);
+  std::cout << "tile rms " << rms << "\n";
+}
+
+TEST(DustDetail, TheTilesGradientIsTheDerivativeOfItsValues) {
+  // Central differences along each axis, in lumps (16 texels), against
+  // the stored gradient: the shading reads the same field it modulates.
+  const DetailTile tile = bake_detail_tile();
+  const std::vector<float>& v = tile.levels[0];
+  const int n = tile.size;
+  auto at = [&](int x, int y, int z, int ch) {
+    x = (x + n) % n;
+    y = (y + n) % n;
+    z = (z + n) % n;
+    return double(v[4 * ((size_t(z) * size_t(n) + size_t(y)) * size_t(n) + size_t(x)) + size_t(ch)]);
+  };
+  double error2 = 0, gradient2 = 0;
+  for (int z = 0; z < n; z += 3)
+    for (int y = 0; y < n; y += 3)
+      for (int x = 0; x < n; x += 3) {
+        const int d[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        for (int a = 0; a < 3; ++a) {
+          const double fd = 0.5 * kDetailLatticeTexels *
+                            (at(x + d[a][0], y + d[a][1], z + d[a][2], 0) - at(x - d[a][0], y - d[a][1], z - d[a][2], 0));
+          const double g = at(x, y, z, 1 + a);
+          error2 += (fd - g) * (fd - g);
+          gradient2 += g * g;
+        }
+      }
+  // Texel differences of the finest octave, 4 texels a cell, err by 10%
+  // on a wave of two cells (1 - sin(kh) / kh, kh = pi / 4) and more on the
+  // quintic's sharper parts; a wrong scale (2x) or a wrong axis errs by
+  // 50% or more.
+  EXPECT_LT(std::sqrt(error2 / gradient2), 0.2);
+}
+
+TEST(DustDetail, ClustersCarriedTogetherShareTheirLumpsAndChurnWithAge) {
+  Cluster a;
+  a.position = {10, 20, 3};
+  a.origin = {2, 3, 1};
+  a.age = 4.0;
+  Cluster b = a;
+  b.id = 77;
+  b.position = {12, 19, 4};  // elsewhere now, but released at the same place
+  const DetailInstance da = detail_instance(a), db = detail_instance(b);
+  EXPECT_EQ(da.first, db.first);
+  EXPECT_EQ(da.second, db.second);
+  EXPECT_FLOAT_EQ(da.first[3], a.detail_amplitude);
+  const double lump = a.detail_scale;
+  EXPECT_NEAR(da.second[3], double(kDetailLatticeTexels) / (kDetailTexels * lump), 1e-7);
+  // A thirtieth of a second older: the coarse lumps drift by
+  // (epsilon l)^(1/3) / 30 s, a small part of a lump, in tile units.
+  Cluster older = a;
+  older.age += 1.0 / 30.0;
+  const DetailInstance d2 = detail_instance(older);
+  const double moved = (d2.first.head<3>() - da.first.head<3>()).norm() / da.second[3];  // m
+  EXPECT_NEAR(moved, std::cbrt(kDetailDissipation * lump) / 30.0, 1e-4);
+  EXPECT_LT(moved, 0.05 * lump);
+  // Released elsewhere: other lumps.
+  Cluster c = a;
+  c.origin += Eigen::Vector3d(0.7, -1.1, 0.3);
+  EXPECT_NE(detail_instance(c).first, da.first);
+  // No amplitude: nothing to draw.
+  c.detail_amplitude = 0.0f;
+  EXPECT_EQ(detail_instance(c).first[3], 0.0f);
+}
+
+// A dense cloud (visual range ~5 m: the clusters' extinction ~0.6 / m)
+// over flat ground: 240 clusters of sigma 3 m in a box 30 x 30 x 8 m,
+// carried by a shear so that their origins differ from their positions.
+std::vector<Cluster> dense_cloud(double age, const Eigen::Vector3d& drift = Eigen::Vector3d::Zero()) {
+  std::vector<Cluster> out;
+  for (int i = 0; i < 240; ++i) {
+    const Eigen::Vector3d p(-15.0 + 30.0 * std::fmod(0.618034 * i, 1.0), 10.0 + 30.0 * std::fmod(0.414214 * i, 1.0),
+                            1.0 + 8.0 * std::fmod(0.732051 * i, 1.0));
+    Cluster c = testing::cluster_with_depth(p + drift, 3.0, 0.5, Eigen::Vector3f(0.55f, 0.45f, 0.33f));
+    c.id = uint64_t(i + 1);
+    c.origin = p - Eigen::Vector3d(0.2 * p.z(), 0.1 * p.x(), 0.0);
+    c.age = age;
+    out.push_back(c);
+  }
+  return out;
+}
+
+// Median over the frame of the grey levels' standard deviation in 16 x 16
+// blocks (the measure of structure).
+double median_block_deviation(const Image& im) {
+  std::vector<double> deviations;
+  for (int by = 0; by + 16 <= im.height; by += 16)
+    for (int bx = 0; bx + 16 <= im.width; bx += 16) {
+      double sum = 0, square = 0;
+      for (int y = by; y < by + 16; ++y)
+        for (int x = bx; x < bx + 16; ++x) {
+          const std::uint8_t* p = im.pixel(x, y);
+          const double grey = (double(p[0]) + p[1] + p[2]) / 3.0;
+          sum += grey;
+          square += grey * grey;
+        }
+      const double mean = sum / 256.0;
+      deviations.push_back(std::sqrt(std::max(0.0, square / 256.0 - mean * mean)));
+    }
+  std::nth_element(deviations.begin(), deviations.begin() + long(deviations.size() / 2), deviations.end());
+  return deviations[deviations.size() / 2];
+}
+
+struct DenseCloudView {
+  TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.45f, 0.38f, 0.3f));
+  FrameRenderer renderer{shared_context(), shader_dir(), 320, 180, &ground};
+  // Inside the cloud, 3 m up, looking along it and a little down.
+  Camera camera = testing::framed_camera({0, 14, 3}, {4, 40, 1}, 320, 180, 50.0);
+};
+
+TEST(DustDetail, InsideTheCloudBlocksGainStructureConvergingOnTheExactPass) {
+  DenseCloudView v;
+  const std::vector<Cluster> cloud = dense_cloud(5.0);
+  RenderSettings s;
+  s.detail = DustDetail::kOff;
+  s.exact_dust = true;
+  const double smooth = median_block_deviation(v.renderer.render(v.camera, s, cloud));
+  s.detail = DustDetail::kLit;
+  const double exact = median_block_deviation(v.renderer.render(v.camera, s, cloud));
+  std::cout << "median 16-pixel block deviation: smooth " << smooth << ", exact pass " << exact << "\n";
+  // The look: the lumps in the reference (every cluster at every pixel).
+  EXPECT_GE(exact, 4.0);
+  EXPECT_LT(smooth, 1.0);
+  // The fast pass's cells per lump, a numerical parameter: the structure
+  // grows toward the exact pass's as the cells shrink, never past it
+  // (within 2%), each doubling adding less once the lumps' octaves are
+  // held (from 8 on), and at 16 within 5% of the reference. The default, 4,
+  // keeps 64% of it (docs/model.md says what it costs).
+  s.exact_dust = false;
+  std::vector<double> fast;
+  for (const double cells : {2.0, 4.0, 8.0, 16.0}) {
+    s.detail_cells_per_lump = cells;
+    fast.push_back(median_block_deviation(v.renderer.render(v.camera, s, cloud)));
+    std::cout << "  fast pass at " << cells << " cells a lump: " << fast.back() << "\n";
+    EXPECT_GT(fast.back(), fast.size() > 1 ? fast[fast.size() - 2] : smooth) << cells;
+    EXPECT_LE(fast.back(), 1.02 * exact) << cells;
+  }
+  EXPECT_LT(fast[3] - fast[2], fast[2] - fast[1]);
+  EXPECT_GE(fast[3], 0.95 * exact);
+}
+
+TEST(DustDetail, KeepsTheFramesMeanTransmittance) {
+  // Unlit with the detail forced on (kAll), black dust over a white
+  // background and no terrain: a pixel is 255 T. From outside the cloud,
+  // 25 m off its near side: through its edges and its thin parts T spans
+  // 0 to 1.
+  DenseCloudView v;
+  v.camera = testing::framed_camera({0, -15, 4}, {0, 25, 4}, 320, 180, 60.0);
+  FrameRenderer sky(shared_context(), shader_dir(), 320, 180, nullptr);
+  std::vector<Cluster> cloud = dense_cloud(5.0);
+  for (Cluster& c : cloud) c.color = Eigen::Vector3f::Zero();
+  RenderSettings s = testing::unlit_settings();
+  s.background = Eigen::Vector3f::Ones();
+  for (const bool exact : {true, false}) {
+    s.exact_dust = exact;
+    double mean[2] = {0, 0};
+    for (int on = 0; on < 2; ++on) {
+      s.detail = on ? DustDetail::kAll : DustDetail::kOff;
+      const Image im = sky.render(v.camera, s, cloud);
+      for (size_t i = 0; i < im.rgba.size(); i += 4) mean[on] += im.rgba[i] / 255.0;
+      mean[on] /= double(im.rgba.size() / 4);
+    }
+    std::cout << (exact ? "exact" : "fast") << ": mean T " << mean[0] << " smooth, " << mean[1] << " with detail\n";
+    EXPECT_GT(mean[0], 0.05);  // the frame sees through the cloud somewhere
+    EXPECT_LE(std::abs(mean[1] - mean[0]), 0.02 * mean[0]);
+  }
+  // Lit frames are what the detail is drawn in; unlit ones by default never.
+  s.detail = DustDetail::kLit;
+  s.exact_dust = true;
+  const Image by_default = sky.render(v.camera, s, cloud);
+  s.detail = DustDetail::kOff;
+  EXPECT_TRUE(by_default.rgba == sky.render(v.camera, s, cloud).rgba);
+}
+
+TEST(DustDetail, ConsecutiveFramesChangeSmoothly) {
+  // 30 fps: the dust carried 0.2 m (6 m/s) and a thirtieth of a second
+  // older. The camera holds still, so the frame has no moving edges.
+  DenseCloudView v;
+  RenderSettings s;
+  int worst[2] = {0, 0};
+  for (int on = 0; on < 2; ++on) {
+    s.detail = on ? DustDetail::kLit : DustDetail::kOff;
+    Image previous;
+    for (int k = 0; k < 4; ++k) {
+      const double t = 5.0 + k / 30.0;
+      const Image im = v.renderer.render(v.camera, s, dense_cloud(t, Eigen::Vector3d(6.0, 1.0, 0.5) * (t - 5.0)));
+      if (k > 0) worst[on] = std::max(worst[on], compare_images(previous, im, CompareTolerance{}).max_difference);
+      previous = im;
+    }
+  }
+  std::cout << "largest change of a pixel from frame to frame: " << worst[0] << " smooth, " << worst[1]
+            << " with detail\n";
+  EXPECT_LE(worst[1], 24);
+  EXPECT_GT(worst[1], worst[0]);  // the lumps move: the detail is drawn
+}
+
+}  // namespace
+}  // namespace brownout::render

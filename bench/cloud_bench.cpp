@@ -2,8 +2,9 @@
 // demo (scenes/demo.yaml, 1280x720, cockpit view) simulated to t = 3 s
 // (clear air) and to t = 20 s (the eye inside the cloud), each frame drawn
 // repeatedly (sky, terrain, aircraft, dust, resolve, read-back, overlay;
-// no physics, no PNG). Prints the medians, their ratio, the exact pass at
-// t = 20 s, and the fast frame against the exact one (golden metric).
+// no physics, no PNG), with the dust's detail and smooth. Prints the
+// medians, their ratios, the exact pass at t = 20 s, and the fast frame
+// against the exact one (golden metric).
 // Run: LP_NUM_THREADS=2 ./build/bench_cloud [repetitions]
 #include <algorithm>
 #include <chrono>
@@ -38,24 +39,40 @@ int main(int argc, char** argv) {
   tools::RenderJob job(scene, render::GlBackend::kOsmesa, BROWNOUT_BENCH_SOURCE_DIR "/shaders");
   const int clear = int(3.0 * scene.fps), inside = int(20.0 * scene.fps);
   render::Image image, fast, exact;
-  job.render_frame(clear);  // simulates to 3 s
-  const double clear_ms = median_ms(job, clear, repetitions, &image);
-  const size_t clear_clusters = job.renderer().last_dust_stats().drawn;
-  job.render_frame(inside);  // simulates to 20 s
-  const double fast_ms = median_ms(job, inside, repetitions, &fast);
-  const render::DustDrawStats stats = job.renderer().last_dust_stats();
-  scene.settings.exact_dust = true;
-  const double exact_ms = median_ms(job, inside, std::min(repetitions, 2), &exact);
   const render::CompareTolerance tolerance;
-  const render::CompareResult r = render::compare_images(exact, fast, tolerance);
   std::printf("demo, %dx%d, cockpit, median of %d (physics and PNG excluded)\n", scene.camera.width,
               scene.camera.height, repetitions);
-  std::printf("clear air, t = 3 s:     %8.1f ms a frame (%zu clusters drawn)\n", clear_ms, clear_clusters);
-  std::printf("inside cloud, t = 20 s: %8.1f ms fast, %8.1f ms exact (%zu clusters drawn)\n", fast_ms,
-              exact_ms, stats.drawn);
-  std::printf("clusters per level at t = 20 s:");
-  for (size_t l = 0; l < stats.per_level.size(); ++l) std::printf(" %zu", stats.per_level[l]);
-  std::printf("\nratio inside / clear: %.2f fast, %.1f exact\n", fast_ms / clear_ms, exact_ms / clear_ms);
-  std::printf("fast vs exact at t = 20 s: %s\n", r.summary(tolerance).c_str());
+  // Each frame with the dust's detail (the default) and smooth (dust.detail
+  // off), in turn, so the two see the same machine.
+  const render::DustDetail modes[2] = {render::DustDetail::kLit, render::DustDetail::kOff};
+  const char* names[2] = {"detail", "smooth"};
+  double clear_ms[2], fast_ms[2], exact_ms[2];
+  job.render_frame(clear);  // simulates to 3 s
+  for (int m = 0; m < 2; ++m) {
+    scene.settings.detail = modes[m];
+    clear_ms[m] = median_ms(job, clear, repetitions, &image);
+  }
+  const size_t clear_clusters = job.renderer().last_dust_stats().drawn;
+  job.render_frame(inside);  // simulates to 20 s
+  for (int m = 0; m < 2; ++m) {
+    scene.settings.detail = modes[m];
+    scene.settings.exact_dust = false;
+    fast_ms[m] = median_ms(job, inside, repetitions, &fast);
+    const render::DustDrawStats stats = job.renderer().last_dust_stats();
+    scene.settings.exact_dust = true;
+    exact_ms[m] = median_ms(job, inside, std::min(repetitions, 2), &exact);
+    const render::CompareResult r = render::compare_images(exact, fast, tolerance);
+    std::printf("%s:\n", names[m]);
+    std::printf("  clear air, t = 3 s:     %8.1f ms a frame (%zu clusters drawn)\n", clear_ms[m], clear_clusters);
+    std::printf("  inside cloud, t = 20 s: %8.1f ms fast, %8.1f ms exact (%zu clusters drawn)\n", fast_ms[m],
+                exact_ms[m], stats.drawn);
+    std::printf("  clusters per level at t = 20 s:");
+    for (size_t l = 0; l < stats.per_level.size(); ++l) std::printf(" %zu", stats.per_level[l]);
+    std::printf("\n  ratio inside / clear: %.2f fast, %.1f exact\n", fast_ms[m] / clear_ms[m],
+                exact_ms[m] / clear_ms[m]);
+    std::printf("  fast vs exact at t = 20 s: %s\n", r.summary(tolerance).c_str());
+  }
+  std::printf("detail / smooth: clear air %.2f, inside %.2f fast, %.2f exact\n", clear_ms[0] / clear_ms[1],
+              fast_ms[0] / fast_ms[1], exact_ms[0] / exact_ms[1]);
   return 0;
 }

@@ -37,9 +37,10 @@ inline constexpr double kDetailSecondScale = 2.63;
 // inertial range (Corrsin 1951), so 2^(-1/3) an octave.
 inline constexpr double kDetailOctaveGain = 0.7937005259840998;
 // The dissipation rate that sets how fast the lumps churn: eddies of size l
-// turn over at speed (epsilon l)^(1/3) (Kolmogorov 1941). 1 m^2/s^3 is the
-// turbulence of a strong convective boundary layer; a rotor's wall jet near
-// the ground reaches ~10, a cloud drifting away ~0.1 (docs/sources.md).
+// turn over at speed (epsilon l)^(1/3) (Kolmogorov 1941). By epsilon ~
+// u'^3 / L (Taylor 1935): the wall jet, u' ~ 0.2 x 15 m/s over L ~ 1 m,
+// ~30 m^2/s^3; a cloud drifting off, u' ~ 0.5 m/s over 5 m, ~0.03. 1 (1 m/s
+// over 1 m) sits between: dust a few seconds out of the jet.
 inline constexpr double kDetailDissipation = 1.0;
 
 struct DetailTile {

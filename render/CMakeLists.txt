@@ -10,6 +10,7 @@ add_library(brownout_render
   dust_detail_texture.cpp
   dust_pass.cpp
   frame_renderer.cpp
+  frame_stage_times.cpp
   ground_objects.cpp
   framebuffer.cpp
   gl_context.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 
 #include "common/error.h"
 #include "physics/obscuration.h"
@@ -43,7 +44,18 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   if (camera.width != width_ || camera.height != height_)
     throw SystemError("camera size does not match the renderer's");
 
+  // Each stage timed to its end: glFinish (llvmpipe draws at a flush, so
+  // without it the time would land in whichever stage flushes).
+  using Clock = std::chrono::steady_clock;
+  auto mark = Clock::now();
+  auto lap = [&](double& into, bool gl) {
+    if (gl) gl_.Finish();
+    const auto now = Clock::now();
+    into += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
   draw_aircraft_shadow_map(settings, aircraft);
+  lap(times_.aircraft_shadow, true);
 
   // Scene: sky first (it writes infinite distance), then terrain with depth.
   scene_.bind();
@@ -54,15 +66,19 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   // before the surfaces that lie in the shadow are drawn.
   std::vector<ClusterLight> light;
   SunShadow shadow;
+  lap(times_.surfaces, true);
   if (settings.lit)
     light = light_clusters(clusters, settings.sun_direction.cast<double>(), camera.position,
                            LightingGrid{settings.lighting_cells, settings.epsilon}, &shadow);
   sun_shadow_.upload(shadow);
+  lap(times_.lighting, true);
   if (terrain_) terrain_->draw(camera, settings, &sun_shadow_, aircraft_shadow_.get());
   for (const AircraftPose& a : aircraft) aircraft_.at(size_t(a.id))->draw(camera, settings, a.state, &sun_shadow_);
   // The cockpit's frame in front of everything, in lit frames only (the
   // unlit ones measure the dust's transmittance).
   if (cockpit && settings.lit) aircraft_.at(size_t(cockpit->id))->draw_cockpit(camera, settings, cockpit->state, &sun_shadow_);
+
+  lap(times_.surfaces, true);
 
   // Rotor discs: a layer of their own against the scene's depth, and the
   // screen rectangle they can cover.
@@ -85,6 +101,8 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
     farthest_disc = std::max(farthest_disc, e.farthest_m);
   }
 
+  lap(times_.discs, true);
+
   // Dust: optical depth and radiance, summed. The exact pass first reads
   // where the terrain lies (before the target is bound and cleared, see
   // DustPass::read_terrain_nearest).
@@ -92,6 +110,7 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
       settings.exact_dust ? dust_.read_terrain_nearest(camera, scene_.color_texture(1)) : TerrainNearest{};
   dust_stats_ =
       draw_dust(camera, settings, clusters, light, scene_.color_texture(1), accumulation_, nullptr, &nearest);
+  lap(times_.dust, true);
   // The dust in front of the discs, where they can be: only clusters with
   // a part nearer the eye than the farthest disc point (the rest add
   // nothing to it, as the dust pass's own cutoff says).
@@ -117,11 +136,15 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
     gl_.ClearBufferfv(GL_COLOR, 0, zero);
   }
 
+  lap(times_.dust_over_discs, true);
+
   // Resolve to 8 bits and read back, flipping GL's bottom-up rows.
   output_.bind();
   resolve_.draw(scene_.color_texture(0), accumulation_.color_texture(0), discs_.color_texture(0),
                 disc_accumulation_.color_texture(0), settings.lit, settings.lit && settings.dither);
-  return image_from_gl_rows(width_, height_, output_.read_rgba8(0));
+  Image image = image_from_gl_rows(width_, height_, output_.read_rgba8(0));
+  lap(times_.resolve, false);  // the read-back waited for it
+  return image;
 }
 
 void FrameRenderer::draw_aircraft_shadow_map(const RenderSettings& settings, std::span<const AircraftPose> aircraft) {

@@ -13,6 +13,7 @@
 #include "render/aircraft_pass.h"
 #include "render/aircraft_shadow_map.h"
 #include "render/camera.h"
+#include "render/frame_stage_times.h"
 #include "render/dust_pass.h"
 #include "render/framebuffer.h"
 #include "render/image.h"
@@ -55,6 +56,9 @@ class FrameRenderer {
                const AircraftPose* cockpit = nullptr);
   // The frame's main dust pass (not the second one over the rotor discs).
   const DustDrawStats& last_dust_stats() const { return dust_stats_; }
+  // Each stage's time, summed over the frames rendered (overlay: 0, it is
+  // the caller's).
+  const FrameStageTimes& stage_times() const { return times_; }
 
  private:
   // The airframes' depth from the sun (lit frames with aircraft), or none.
@@ -84,6 +88,7 @@ class FrameRenderer {
   std::unique_ptr<AircraftShadowMap> aircraft_shadow_;
   ResolvePass resolve_;
   DustDrawStats dust_stats_;
+  FrameStageTimes times_;
   // The clusters in front of the discs and their light, kept between
   // frames for their storage.
   std::vector<physics::Cluster> front_clusters_;

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -155,6 +157,21 @@ TEST(Cli, SeveralViewsGoToTheirOwnFoldersAndVideos) {
   // Not a terminal: one plain progress line per 10%, then the split timing.
   EXPECT_NE(r.output.find("100%: 4/4 frames"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("per frame: physics"), std::string::npos) << r.output;
+  // The render time split by stage: every stage named, and the stages
+  // (timed inside the render's window) summing to no more than it.
+  const size_t render_at = r.output.find("render "), split_at = r.output.find("render per frame, ms: ");
+  ASSERT_NE(render_at, std::string::npos);
+  ASSERT_NE(split_at, std::string::npos) << r.output;
+  const double render_ms = std::stod(r.output.substr(render_at + 7));
+  double stages = 0;
+  for (const char* stage : {"aircraft shadow ", "lighting ", "sky/terrain/aircraft ", "discs ", "dust ",
+                            "dust over discs ", "resolve ", "overlay "}) {
+    const size_t at = r.output.find(stage, split_at);
+    ASSERT_NE(at, std::string::npos) << stage << " missing: " << r.output;
+    stages += std::stod(r.output.substr(at + std::strlen(stage)));
+  }
+  EXPECT_LE(stages, render_ms + 0.4) << r.output;  // each printed to 0.05 ms
+  EXPECT_GT(stages, 0.0);
   const auto quiet = run_brownout("render tests/data/views_small.yaml --quiet --frames 0:1 --out " +
                                   fresh_dir("views_quiet").string());
   EXPECT_EQ(quiet.exit_code, 0);

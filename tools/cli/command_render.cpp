@@ -239,7 +239,7 @@ int command_render(int argc, char** argv) {
                   1e3 * job.physics_seconds() / n, 1e3 * job.render_seconds() / n,
                   1e3 * png_queue.encode_seconds() / std::max(rendered, 1), 1e3 * png_queue.wait_seconds() / n,
                   1e3 * encode_seconds / std::max(mine, 1));
-    std::cout << line;
+    std::cout << line << "render per frame, ms: " << job.stage_times().per_frame_ms(n) << "\n";
   }
   return 0;
 }

@@ -178,9 +178,11 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
       const bool frame = view.cockpit_frame && own.id >= 0;  // only a cockpit view has one (views_reader)
       panels.push_back(renderer_->render(camera, settings, clusters[i], poses, frame ? &own : nullptr));
       if (scene_.overlay) {
+        const auto t = Clock::now();
         OverlayValues values = overlay[i];
         if (sides_[i].scene->dust) values.landing_in_view = camera.sees(sides_[i].scene->dust->landing_point);
         draw_overlay(panels.back(), *text_, *scene_.overlay, values);
+        overlay_seconds_ += std::chrono::duration<double>(Clock::now() - t).count();
       }
     }
     if (sides_.size() == 1) {
@@ -191,9 +193,11 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
       auto upto_k = [k](const std::vector<double>& t) {
         return std::vector<double>(t.begin(), t.begin() + k + 1);
       };
+      const auto t = Clock::now();
       const ComparisonSeries a{scene_.compare[0].label, upto_k(sides_[0].transmittance)};
       const ComparisonSeries b{scene_.compare[1].label, upto_k(sides_[1].transmittance)};
       images[v] = compose_comparison(panels[0], panels[1], a, b, scene_.fps, scene_.frame_count, *text_);
+      overlay_seconds_ += std::chrono::duration<double>(Clock::now() - t).count();
     }
   }
   physics_seconds_ += std::chrono::duration<double>(t1 - t0).count();

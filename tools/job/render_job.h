@@ -59,6 +59,13 @@ class RenderJob {
   // overlay, composition).
   double physics_seconds() const { return physics_seconds_; }
   double render_seconds() const { return render_seconds_; }
+  // The render time split by stage (render/frame_stage_times.h), the
+  // overlay and a comparison's panels included.
+  render::FrameStageTimes stage_times() const {
+    render::FrameStageTimes t = renderer_->stage_times();
+    t.overlay = overlay_seconds_;
+    return t;
+  }
   const render::GlContext& context() const { return *context_; }
   const render::FrameRenderer& renderer() const { return *renderer_; }
   render::FrameRenderer& renderer() { return *renderer_; }
@@ -83,7 +90,7 @@ class RenderJob {
   PhysicsFrame stored_frame_;  // frame stored_k_ of the file
   int stored_k_ = -1;
   std::unique_ptr<render::TextRenderer> text_;
-  double physics_seconds_ = 0, render_seconds_ = 0;
+  double physics_seconds_ = 0, render_seconds_ = 0, overlay_seconds_ = 0;
 };
 
 }  // namespace brownout::tools

@@ -42,6 +42,38 @@ struct Builder {
         triangle(p0, p2, p3, n[0], n[2], n[3]);
       }
   }
+  // A hull about `centre` with semi-axes `r`: at s = -1..1 along x the
+  // section |y/a|^p + |z/b|^p = 1 (p = squareness) scaled by the outline
+  // (1 - |s|^q)^(1/q) (q = bluntness). Vertex normals from the grid's
+  // central differences (the surface is smooth: no creases to keep).
+  void hull(const Eigen::Vector3d& centre, const Eigen::Vector3d& r, double p, double q, int slices, int stations) {
+    auto superellipse = [](double angle, double exponent) {
+      const double c = std::cos(angle), s = std::sin(angle);
+      return Eigen::Vector2d(std::copysign(std::pow(std::abs(c), 2.0 / exponent), c),
+                             std::copysign(std::pow(std::abs(s), 2.0 / exponent), s));
+    };
+    auto point = [&](int i, int j) {
+      // Stations bunched toward the ends, where the outline turns.
+      const double s = -std::cos(kPi * j / stations);
+      const double scale = std::pow(std::max(0.0, 1.0 - std::pow(std::abs(s), q)), 1.0 / q);
+      const Eigen::Vector2d e = superellipse(2 * kPi * i / slices, p);
+      return Eigen::Vector3d(centre + Eigen::Vector3d(s * r.x(), scale * e.x() * r.y(), scale * e.y() * r.z()));
+    };
+    auto normal = [&](int i, int j) {
+      const Eigen::Vector3d around = point(i + 1, j) - point(i - 1, j);
+      Eigen::Vector3d along = point(i, std::min(j + 1, stations)) - point(i, std::max(j - 1, 0));
+      if (j == 0 || j == stations) return Eigen::Vector3d((j == 0 ? -1.0 : 1.0), 0, 0);  // the tips
+      return Eigen::Vector3d(around.cross(along));
+    };
+    for (int j = 0; j < stations; ++j)
+      for (int i = 0; i < slices; ++i) {
+        const Eigen::Vector3d p0 = point(i, j), p1 = point(i + 1, j), p2 = point(i + 1, j + 1), p3 = point(i, j + 1);
+        const Eigen::Vector3d n0 = normal(i, j), n1 = normal(i + 1, j), n2 = normal(i + 1, j + 1),
+                              n3 = normal(i, j + 1);
+        triangle(p0, p1, p2, n0, n1, n2);  // counter-clockwise seen from outside
+        triangle(p0, p2, p3, n0, n2, n3);
+      }
+  }
   // A tube along `axis` (unit) from `a` (radius ra) to `b` (radius rb).
   void tube(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double ra, double rb, int sides) {
     const Eigen::Vector3d axis = (b - a).normalized();
@@ -97,7 +129,10 @@ AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft, const Ai
   // Body z is down: the cabin's centre is above the wheels.
   const Eigen::Vector3d cabin(f.cabin_x, 0, -(f.cabin_floor + 0.5 * f.cabin_height));
   const Eigen::Vector3d half(0.5 * f.cabin_length, 0.5 * f.cabin_width, 0.5 * f.cabin_height);
-  b.ellipsoid(cabin, half, 32, 16);
+  if (f.cabin_squareness == 2.0 && f.cabin_bluntness == 2.0)
+    b.ellipsoid(cabin, half, 32, 16);
+  else
+    b.hull(cabin, half, f.cabin_squareness, f.cabin_bluntness, 32, 32);
   if (f.tail_length > 0) {
     // The boom leaves the cabin's upper rear and tapers to the fin.
     const Eigen::Vector3d root = cabin + Eigen::Vector3d(-0.35 * f.cabin_length, 0, -0.2 * f.cabin_height);
@@ -118,7 +153,19 @@ AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft, const Ai
     // Mast from the cabin roof to the hub, then the disc, normal along the
     // shaft (tilted forward by its tilt).
     const Eigen::Vector3d roof(r.hub_body.x(), 0, -(f.cabin_floor + f.cabin_height) + 0.3);
-    if (r.hub_body.z() < roof.z()) b.tube(roof, r.hub_body, 0.18, 0.15, 8);
+    const double clear = roof.z() - r.hub_body.z();  // hub above the roof, m
+    if (f.pylons && clear > 0.8) {
+      // A fairing from the roof to just under the hub: a rounded box a
+      // fifth of the cabin long and not half as wide (the CH-47's aft
+      // pylon, estimated: unverified).
+      const Eigen::Vector3d foot = roof + Eigen::Vector3d(0, 0, 0.3), head = r.hub_body + Eigen::Vector3d(0, 0, 0.35);
+      const Eigen::Vector3d middle = 0.5 * (foot + head);
+      const double height = foot.z() - head.z();
+      b.hull(middle, Eigen::Vector3d(0.1 * f.cabin_length, 0.22 * f.cabin_width, 0.5 * height), 4.0, 8.0, 16, 16);
+      b.tube(head, r.hub_body, 0.25, 0.2, 8);
+    } else if (r.hub_body.z() < roof.z()) {
+      b.tube(roof, r.hub_body, 0.18, 0.15, 8);
+    }
     const Eigen::Vector3d shaft(-std::sin(r.shaft_tilt_forward), 0, std::cos(r.shaft_tilt_forward));
     disc(&mesh.disc_positions, r.hub_body, shaft, r.radius);
   }

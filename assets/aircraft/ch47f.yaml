@@ -11,13 +11,17 @@ pilot_eye: [ "22 ft", "2 ft", "-8 ft" ]   # body frame from the wheels' contact 
 airframe:
   # Fuselage 51 ft long, 12 ft 5 in wide over the side pods (public CH-47
   # fact sheets; unverified); no tail boom (tandem rotors). Height and
-  # floor are estimates.
+  # floor are estimates. A box-like hull with rounded corners and ends, and
+  # the aft pylon under the raised aft hub (shape estimated: unverified).
   cabin_length: "51 ft"
   cabin_width: "12.4 ft"
   cabin_height: "9 ft"
   cabin_x: "0 ft"
   cabin_floor: "1.5 ft"
   tail_length: 0
+  cabin_squareness: 5
+  cabin_bluntness: 6
+  pylons: true
   color: [0.13, 0.15, 0.10]
 cockpit:
   # The frame the right-seat pilot sees: the windshield's centre post (on

@@ -92,6 +92,11 @@ AircraftDefinition read_aircraft(YamlMap& m) {
     f.require_range("cabin_floor", s.cabin_floor, 0.0, 10.0);
     s.tail_length = f.length_m("tail_length", s.tail_length);
     f.require_range("tail_length", s.tail_length, 0.0, 100.0);
+    s.cabin_squareness = f.number("cabin_squareness", s.cabin_squareness);
+    f.require_range("cabin_squareness", s.cabin_squareness, 2.0, 20.0);
+    s.cabin_bluntness = f.number("cabin_bluntness", s.cabin_bluntness);
+    f.require_range("cabin_bluntness", s.cabin_bluntness, 1.5, 20.0);
+    s.pylons = f.boolean("pylons", s.pylons);
     s.color = f.color("color", s.color);
     f.finish();
   }

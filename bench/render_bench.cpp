@@ -43,6 +43,7 @@ std::vector<physics::Cluster> make_cloud() {
     physics::Cluster& c = clusters[i];
     const double along = 60.0 + 100.0 * uniform(5 * i);
     c.position = {(uniform(5 * i + 1) - 0.5) * 1.1 * along, along, 0.5 + 0.35 * along * uniform(5 * i + 2)};
+    c.origin = c.position;  // still clusters: their detail lumps fixed in the world
     c.sigma = 0.3 + 0.6 * uniform(5 * i + 3);
     const double tau0 = 0.05 + 0.95 * uniform(5 * i + 4);
     const double a = 5e-6;

@@ -101,8 +101,10 @@ typedef struct brownout_cluster {
   double count;             /* particles */
   double opacity;           /* 1 - exp(-tau(0)): alpha through the centre */
   unsigned long long id;    /* the cluster's name for life, from 1 in the order of release, never
-                               reused in the state: seed per-cluster detail with it, track it */
+                               reused in the state: track clusters by it */
   double age_s;             /* s since lift-off */
+  double origin[3];         /* where it was released, world frame, m: brownout's renderer reads its
+                               detail noise at x - position + origin, so lumps move with the dust */
 } brownout_cluster;
 
 BROWNOUT_API brownout_status brownout_state_create(const brownout_model* model, brownout_state** state);

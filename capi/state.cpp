@@ -130,6 +130,7 @@ brownout_status brownout_read_clusters(const brownout_state* state, brownout_clu
       out.opacity = c.opacity;
       out.id = c.id;
       out.age_s = c.age;
+      for (int k = 0; k < 3; ++k) out.origin[k] = c.origin[k];
     }
     *count = i;
   });

@@ -7,6 +7,11 @@
 
 namespace brownout::physics {
 
+// The detail look of the default cover, fine_dust (physics/ground_cover.cpp
+// says why): what clusters carry when no cover gives them theirs.
+inline constexpr double kDefaultDetailAmplitude = 0.8;
+inline constexpr double kDefaultDetailScale = 1.5;  // m
+
 // One cluster of similar particles (docs/model.md, Transport). The particle
 // number density is Gaussian about the centroid with spread sigma.
 struct Cluster {
@@ -20,8 +25,8 @@ struct Cluster {
   // detail), which lit frames draw and nothing else reads.
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // where it was released (DustCluster::origin), m
   double age = 0.0;               // s since lift-off: the finer lumps churn with it
-  float detail_amplitude = 0.8f;  // its cover's (GroundCover): 0 draws the smooth Gaussian
-  float detail_scale = 1.5f;      // its cover's: the largest lumps' size, m
+  float detail_amplitude = float(kDefaultDetailAmplitude);  // its cover's (GroundCover): 0 draws the smooth Gaussian
+  float detail_scale = float(kDefaultDetailScale);      // its cover's: the largest lumps' size, m
 };
 
 }  // namespace brownout::physics

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "physics/atmosphere.h"
+#include "physics/cluster.h"
 
 namespace brownout::physics {
 
@@ -39,8 +40,8 @@ struct GroundCover {
   // fluctuation, in [0, 1], and the size of the largest lumps, m. Looks,
   // not measurements: chosen by eye per cover, with the reasons in
   // ground_cover.cpp.
-  double detail_amplitude = 0.8;
-  double detail_scale = 1.5;
+  double detail_amplitude = kDefaultDetailAmplitude;
+  double detail_scale = kDefaultDetailScale;
   // Several sizes (fractions summing to 1); empty: one size, `diameter`.
   std::vector<SizeBin> size_bins;
 

@@ -49,7 +49,7 @@ std::vector<ClusterView> Simulation::clusters() const {
     // (Past tau 40, e^-tau is below half an ulp of 1: the opacity is 1.)
     const double tau0 = central_optical_depth(c);
     out[i] = {d.position, d.sigma, 0.5 * d.diameter, c.count, tau0 > 40.0 ? 1.0 : 1.0 - dmath::exp(-tau0),
-              d.id,       d.age};
+              d.id,       d.age,           d.origin};
   }
   return out;
 }

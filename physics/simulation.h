@@ -48,6 +48,7 @@ struct ClusterView {
   double opacity;            // 1 - exp(-tau(0)): alpha through the centre
   std::uint64_t id;          // its name for life (DustCluster::id)
   double age;                // s since lift-off
+  Eigen::Vector3d origin;    // where it was released, world, m
 };
 
 class Simulation {

@@ -32,6 +32,9 @@ inline constexpr int kDetailLatticeTexels = 16;  // the coarsest octave's cell
 // The second sample's frequency over the first's: not a power of two, so
 // the two samples' lattices never line up (2.63 ~ 2^1.4).
 inline constexpr double kDetailSecondScale = 2.63;
+// Its amplitude: kDetailOctaveGain per octave over log2(2.63) octaves,
+// 2.63^(-1/3).
+inline constexpr double kDetailSecondWeight = 0.7244606;
 // Each octave's amplitude over the next coarser one's: Kolmogorov-Obukhov-
 // Corrsin, a passive scalar's fluctuation at scale l goes as l^(1/3) in the
 // inertial range (Corrsin 1951), so 2^(-1/3) an octave.

@@ -43,7 +43,7 @@ double dust_samples_per_sigma(double tau0);
 // on: the cluster's largest lumps, dust_detail.h) also needs
 // `cells_per_lump` cells across each lump (RenderSettings).
 int dust_level(double sigma, double tau0, double distance, double pixels_per_radian, double lump = 0.0,
-               double cells_per_lump = 4.0);
+               double cells_per_lump = 2.0);
 
 // The nearest terrain distance (m along the ray; -1: no surface) over
 // cells of 16 x 16 pixels of a frame, a border cell on every side,

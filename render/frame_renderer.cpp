@@ -44,11 +44,13 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   if (camera.width != width_ || camera.height != height_)
     throw SystemError("camera size does not match the renderer's");
 
-  // Each stage timed to its end: glFinish (llvmpipe draws at a flush, so
-  // without it the time would land in whichever stage flushes).
+  // With stage timing, each stage timed to its end: glFinish (llvmpipe
+  // draws at a flush, so without it the time would land in whichever stage
+  // flushes). Off, nothing waits.
   using Clock = std::chrono::steady_clock;
   auto mark = Clock::now();
   auto lap = [&](double& into, bool gl) {
+    if (!stage_timing_) return;
     if (gl) gl_.Finish();
     const auto now = Clock::now();
     into += std::chrono::duration<double>(now - mark).count();

@@ -56,8 +56,11 @@ class FrameRenderer {
                const AircraftPose* cockpit = nullptr);
   // The frame's main dust pass (not the second one over the rotor discs).
   const DustDrawStats& last_dust_stats() const { return dust_stats_; }
-  // Each stage's time, summed over the frames rendered (overlay: 0, it is
-  // the caller's).
+  // Each stage's time, summed over the frames rendered with stage timing
+  // on (overlay: 0, it is the caller's). On, every stage waits for the GL
+  // to finish (the demo's frames measured no slower: 536 against 552 ms
+  // in cloud); off (the default, as for a host's renderer) nothing waits.
+  void set_stage_timing(bool on) { stage_timing_ = on; }
   const FrameStageTimes& stage_times() const { return times_; }
 
  private:
@@ -89,6 +92,7 @@ class FrameRenderer {
   ResolvePass resolve_;
   DustDrawStats dust_stats_;
   FrameStageTimes times_;
+  bool stage_timing_ = false;
   // The clusters in front of the discs and their light, kept between
   // frames for their storage.
   std::vector<physics::Cluster> front_clusters_;

@@ -29,7 +29,7 @@ struct FrameStageTimes {
     overlay += o.overlay;
     return *this;
   }
-  // "shadow map 1.2, lighting 20.3, ..." in ms per frame over `frames`.
+  // "aircraft shadow 1.2, lighting 20.3, ..." in ms per frame over `frames`.
   std::string per_frame_ms(int frames) const;
 };
 

@@ -42,10 +42,12 @@ struct RenderSettings {
   // coarse cell cannot hold are filtered away. The look converges on the
   // exact pass's as it grows (tests/render/dust_detail_test.cpp: the
   // in-cloud block deviation 2.1, 2.6, 3.4, 3.9 at 2, 4, 8, 16 against 4.0
-  // exact) at a cost: the demo's engulfed 1280 x 720 frame takes 1.2x,
-  // 2.1x and 5x the smooth one's at 2, 4 and 8. 4 keeps the lumps' two
-  // coarsest octaves; dust.exact draws them all.
-  double detail_cells_per_lump = 4.0;
+  // exact) at a cost: the demo's engulfed 1280 x 720 frame (t = 14 s)
+  // takes 1.2x, 2.1x and 5x the smooth one's at 2, 4 and 8 (docs/model.md,
+  // Rendering: detail, for the whole demo). 2 keeps the coarsest lumps at a
+  // quarter more time in the cloud; dust.exact draws them all.
+  // Not a scene key: a render setting for tests and hosts.
+  double detail_cells_per_lump = 2.0;
   bool exact_dust = false;  // true: every cluster shaded at full resolution (the reference); false:
                             // each at the resolution its footprint needs (dust_pass.h)
   float epsilon = 1e-3f;  // optical depth below which a ray is not drawn; 1e-3 changes T by 0.1%,

@@ -12,12 +12,9 @@ layout(location = 1) out vec4 o_accumulation_far;
 
 void main() {
   vec2 tau = visible_optical_depth_range();
-  vec3 radiance = v_radiance_tau.rgb;
-  if (v_detail0.w > 0.0) {
-    vec2 f = detail_factors(detail_point(ray_geometry()));
-    tau *= f.x;
-    radiance *= f.y;
-  }
+  vec2 f = detail_here();
+  tau *= f.x;
+  vec3 radiance = v_radiance_tau.rgb * f.y;
   o_accumulation_near = vec4(radiance * tau.x, tau.x);
   o_accumulation_far = vec4(radiance * tau.y, tau.y);
 }
@@ -26,12 +23,9 @@ out vec4 o_accumulation;
 
 void main() {
   float tau = visible_optical_depth();
-  vec3 radiance = v_radiance_tau.rgb;
-  if (v_detail0.w > 0.0) {
-    vec2 f = detail_factors(detail_point(ray_geometry()));
-    tau *= f.x;
-    radiance *= f.y;
-  }
+  vec2 f = detail_here();
+  tau *= f.x;
+  vec3 radiance = v_radiance_tau.rgb * f.y;
   o_accumulation = vec4(radiance * tau, tau);
 }
 #endif

@@ -11,11 +11,10 @@ flat in float v_shade;     // the lumps' self-shadowing weight (dust.vert)
 
 uniform sampler3D u_detail_noise;
 uniform vec3 u_sun_direction;
+// The second sample's frequency over the first's and its weight
+// (render/dust_detail.h: kDetailSecondScale, kDetailSecondWeight).
+uniform vec2 u_detail_second;
 
-// render/dust_detail.h: kDetailSecondScale, and its amplitude
-// kDetailSecondScale^(-1/3) (Corrsin's l^(1/3)).
-const float DETAIL_SECOND_SCALE = 2.63;
-const float DETAIL_SECOND_WEIGHT = 0.72478;
 const float INV_SQRT_2PI = 0.39894228040;
 
 // The mean ray parameter of the cluster's particles on the ray ahead of
@@ -44,15 +43,22 @@ vec2 detail_factors(float s) {
   vec4 first = texture(u_detail_noise, q + v_detail0.xyz);
   // The second sample on axes turned (x, y, z -> y, z, x) and at another
   // scale, so the two lattices never share a plane.
-  float second = texture(u_detail_noise, q.yzx * DETAIL_SECOND_SCALE + v_detail1.xyz).r;
-  float n = (first.r + DETAIL_SECOND_WEIGHT * second) / (1.0 + DETAIL_SECOND_WEIGHT);  // |n| <= 1
+  float second = texture(u_detail_noise, q.yzx * u_detail_second.x + v_detail1.xyz).r;
+  float n = (first.r + u_detail_second.y * second) / (1.0 + u_detail_second.y);  // |n| <= 1
   float density = 1.0 + v_detail0.w * n;
   // Where the density rises toward the sun the point lies in its lump's
   // shadow: to first order its optical depth toward the sun exceeds the
   // lump's mean by the density's rise over the half lump between it and
   // the lump's sunward edge, half the gradient per lump times the lump's
-  // own depth (dust.vert's v_shade). Zero mean like the gradient; bounded
-  // where the first order fails.
+  // own depth (dust.vert's v_shade). The coarse sample's gradient stands
+  // for n's: n's own, with the finer sample's steeper lumps, is 1.25 times
+  // as large in rms, but those are the lumps the fast pass filters. Zero
+  // mean like the gradient; bounded where the first order fails.
   float light = clamp(1.0 - 0.5 * v_shade * dot(first.gba, u_sun_direction), 0.25, 1.75);
   return vec2(density, light);
+}
+
+// The factors for this fragment's cluster: none without detail.
+vec2 detail_here() {
+  return v_detail0.w > 0.0 ? detail_factors(detail_point(ray_geometry())) : vec2(1.0);
 }

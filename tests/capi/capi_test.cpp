@@ -281,6 +281,7 @@ TEST(CApi, ClustersAreTheCoresBitForBitAndShortArraysAreRefused) {
     EXPECT_EQ(clusters[i].opacity, expected[i].opacity);
     EXPECT_EQ(clusters[i].id, expected[i].id);
     EXPECT_EQ(clusters[i].age_s, expected[i].age);
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(clusters[i].origin[k], expected[i].origin[k]);
   }
   // The ids name clusters for life: all different, and a step later the
   // clusters still there carry theirs, one step older.

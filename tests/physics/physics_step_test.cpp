@@ -58,7 +58,8 @@ bool same_state(const PhysicsState& x, const PhysicsState& y) {
   for (size_t i = 0; i < a.clusters.size(); ++i) {
     const DustCluster &p = a.clusters[i], &q = b.clusters[i];
     if (p.position != q.position || p.velocity != q.velocity || p.sigma != q.sigma || p.mass != q.mass ||
-        p.bin != q.bin || p.age != q.age || p.id != q.id)
+        p.bin != q.bin || p.age != q.age || p.id != q.id ||
+        p.origin != q.origin)
       return false;
   }
   if (a.next_id != b.next_id) return false;

@@ -142,18 +142,28 @@ TEST(ClusterLighting, AThickCloudSeenFromTheSunSideIsBrighterThanTheGroundBeside
   Camera camera =
       testing::framed_camera(target + 40.0 * Eigen::Vector3d(from.x(), from.y(), 0.6).normalized(),
                              target, 320, 180, 50.0);
-  const Image im = renderer.render(camera, s, cloud);
-  auto grey = [&](const Eigen::Vector3d& world) {
+  // The mean over 11 x 11 pixels about a point: with the dust's detail
+  // (its lumps, each lit on its sunward side) one pixel is one lump's face.
+  auto grey = [&](const Image& im, const Eigen::Vector3d& world) {
     const Eigen::Vector2i p = testing::pixel_of(camera, world);
-    const size_t k = (size_t(p.y()) * 320 + size_t(p.x())) * 4;
-    return (im.rgba[k] + im.rgba[k + 1] + im.rgba[k + 2]) / 3.0;
+    double sum = 0;
+    for (int y = p.y() - 5; y <= p.y() + 5; ++y)
+      for (int x = p.x() - 5; x <= p.x() + 5; ++x) {
+        const size_t k = (size_t(y) * 320 + size_t(x)) * 4;
+        sum += (im.rgba[k] + im.rgba[k + 1] + im.rgba[k + 2]) / 3.0;
+      }
+    return sum / 121.0;
   };
   // The ground beside the cloud, off its shadow (which falls away from the sun).
   const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(Eigen::Vector3d(from.x(), from.y(), 0).normalized());
-  const double cloud_grey = grey(target), ground_grey = grey(20.0 * across);
-  std::printf("sunlit cloud of the ground's colour, tau(0) = 4: grey %.1f; the ground beside it %.1f\n", cloud_grey,
-              ground_grey);
-  EXPECT_GT(cloud_grey, ground_grey);
+  for (const DustDetail detail : {DustDetail::kLit, DustDetail::kOff}) {
+    s.detail = detail;
+    const Image im = renderer.render(camera, s, cloud);
+    const double cloud_grey = grey(im, target), ground_grey = grey(im, 20.0 * across);
+    std::printf("sunlit cloud of the ground's colour, tau(0) = 4%s: grey %.1f; the ground beside it %.1f\n",
+                detail == DustDetail::kOff ? ", smooth" : ", detail", cloud_grey, ground_grey);
+    EXPECT_GT(cloud_grey, ground_grey);
+  }
 }
 
 // The clouds' shadow (SunShadow): its optical depth at ground points under

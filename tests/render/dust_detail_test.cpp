@@ -170,8 +170,8 @@ TEST(DustDetail, InsideTheCloudBlocksGainStructureConvergingOnTheExactPass) {
   // The fast pass's cells per lump, a numerical parameter: the structure
   // grows toward the exact pass's as the cells shrink, never past it
   // (within 2%), each doubling adding less once the lumps' octaves are
-  // held (from 8 on), and at 16 within 5% of the reference. The default, 4,
-  // keeps 64% of it (docs/model.md says what it costs).
+  // held (from 8 on), and at 16 within 5% of the reference. The default, 2,
+  // keeps 53% of it (docs/model.md says what more would cost).
   s.exact_dust = false;
   std::vector<double> fast;
   for (const double cells : {2.0, 4.0, 8.0, 16.0}) {

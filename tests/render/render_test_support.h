@@ -21,6 +21,7 @@ inline physics::Cluster cluster_with_depth(Eigen::Vector3d position, double sigm
                                            Eigen::Vector3f color) {
   physics::Cluster c;
   c.position = position;
+  c.origin = position;  // released where it is: its detail lumps lie fixed in the world
   c.sigma = sigma;
   c.diameter = 10e-6;
   const double a = 0.5 * c.diameter;

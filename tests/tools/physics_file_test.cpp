@@ -59,6 +59,11 @@ TEST(PhysicsFile, ValuesRoundTripExactly) {
   c.sigma = 2.0 / 3.0;
   c.count = 1e12;
   c.color = {0.1f, 0.2f, 0.3f};
+  c.id = 0xFEDCBA9876543210ull;
+  c.origin = {-7.5, 1.0 / 3.0, 0.25};
+  c.age = 12.0 / 7.0;
+  c.detail_amplitude = 0.35f;
+  c.detail_scale = 0.7f;
   side.clusters = {c, c};
   side.clusters[1].diameter = 5e-5;
   frame.sides = {side};
@@ -87,6 +92,11 @@ TEST(PhysicsFile, ValuesRoundTripExactly) {
   EXPECT_EQ(s.clusters[0].sigma, c.sigma);
   EXPECT_EQ(s.clusters[0].count, c.count);
   EXPECT_EQ(s.clusters[0].color, c.color);
+  EXPECT_EQ(s.clusters[0].id, c.id);
+  EXPECT_EQ(s.clusters[0].origin, c.origin);
+  EXPECT_EQ(s.clusters[0].age, c.age);
+  EXPECT_EQ(s.clusters[0].detail_amplitude, c.detail_amplitude);
+  EXPECT_EQ(s.clusters[0].detail_scale, c.detail_scale);
   EXPECT_EQ(s.clusters[1].diameter, 5e-5);
   EXPECT_EQ(r.landing_transmittance(0), (std::vector<double>{0.123456789012345, 0.123456789012345}));
 }

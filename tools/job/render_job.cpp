@@ -45,6 +45,7 @@ RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
   renderer_ = std::make_unique<render::FrameRenderer>(
       *context_, shader_dir, scene.camera.width, scene.camera.height,
       drawn_terrain(scene).get());
+  renderer_->set_stage_timing(true);  // the render command's timing line splits by stage
   sides_.resize(scene.compare.empty() ? 1 : 2);
   sides_[0].scene = &scene;
   if (!scene.compare.empty()) {

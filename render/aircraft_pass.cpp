@@ -60,10 +60,8 @@ struct Builder {
       return Eigen::Vector3d(centre + Eigen::Vector3d(s * r.x(), scale * e.x() * r.y(), scale * e.y() * r.z()));
     };
     auto normal = [&](int i, int j) {
-      const Eigen::Vector3d around = point(i + 1, j) - point(i - 1, j);
-      Eigen::Vector3d along = point(i, std::min(j + 1, stations)) - point(i, std::max(j - 1, 0));
-      if (j == 0 || j == stations) return Eigen::Vector3d((j == 0 ? -1.0 : 1.0), 0, 0);  // the tips
-      return Eigen::Vector3d(around.cross(along));
+      if (j == 0 || j == stations) return Eigen::Vector3d(j == 0 ? -1.0 : 1.0, 0, 0);  // the tips
+      return Eigen::Vector3d((point(i + 1, j) - point(i - 1, j)).cross(point(i, j + 1) - point(i, j - 1)));
     };
     for (int j = 0; j < stations; ++j)
       for (int i = 0; i < slices; ++i) {

@@ -5,7 +5,8 @@
 namespace brownout::render {
 
 DustDetailTexture::DustDetailTexture(const Gl& gl) : gl_(gl) {
-  const DetailTile tile = bake_detail_tile();
+  // Baked once a process (about 50 ms): every renderer uploads the same tile.
+  static const DetailTile tile = bake_detail_tile();
   gl_.GenTextures(1, &texture_);
   gl_.BindTexture(GL_TEXTURE_3D, texture_);
   // Trilinear within and between mip levels: a cluster drawn small, or at

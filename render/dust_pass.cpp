@@ -507,7 +507,6 @@ unsigned long long DustPass::draw_instances(const ShaderProgram& program, const 
   program.set("u_near", float(camera.near_m));
   program.set("u_far", float(camera.far_m));
   program.set("u_lit", s.lit ? 1 : 0);
-  program.set("u_detail", detail_enabled(s) ? 1 : 0);
   program.set("u_detail_second", Eigen::Vector2f(float(kDetailSecondScale), float(kDetailSecondWeight)));
   detail_.use(program);
   program.set("u_sun_direction", s.sun_direction);

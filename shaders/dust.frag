@@ -11,8 +11,9 @@ layout(location = 0) out vec4 o_accumulation_near;
 layout(location = 1) out vec4 o_accumulation_far;
 
 void main() {
-  vec2 tau = visible_optical_depth_range();
-  vec2 f = detail_here();
+  RayGeometry g = ray_geometry();
+  vec2 tau = visible_optical_depth_range(g);
+  vec2 f = detail_here(g);
   tau *= f.x;
   vec3 radiance = v_radiance_tau.rgb * f.y;
   o_accumulation_near = vec4(radiance * tau.x, tau.x);
@@ -22,8 +23,9 @@ void main() {
 out vec4 o_accumulation;
 
 void main() {
-  float tau = visible_optical_depth();
-  vec2 f = detail_here();
+  RayGeometry g = ray_geometry();
+  float tau = visible_optical_depth(g);
+  vec2 f = detail_here(g);
   tau *= f.x;
   vec3 radiance = v_radiance_tau.rgb * f.y;
   o_accumulation = vec4(radiance * tau, tau);

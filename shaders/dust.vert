@@ -25,7 +25,6 @@ uniform float u_epsilon;              // smallest optical depth drawn
 uniform float u_near;  // near plane distance, m
 uniform float u_far;   // far plane distance, m
 uniform int u_lit;
-uniform int u_detail;  // 0: the smooth Gaussians (render_settings.h, DustDetail)
 uniform vec3 u_sun_direction;
 uniform vec3 u_sun_color;
 uniform vec3 u_ambient;
@@ -44,7 +43,7 @@ noperspective out float v_along;  // (c - eye) . D
 flat out vec4 v_radiance_tau;    // radiance L, tau(0)
 flat out vec2 v_sigma_terms;     // -log2(e) / (2 sigma^2), 1 / sigma
 flat out vec3 v_to_centre;       // c - eye (dust_detail.glsl)
-flat out vec4 v_detail0;         // a_detail0, its amplitude 0 without detail
+flat out vec4 v_detail0;         // a_detail0 (amplitude 0: no detail, as upload gives without it)
 flat out vec4 v_detail1;         // a_detail1
 flat out float v_shade;          // the lumps' self-shadowing weight
 
@@ -95,7 +94,7 @@ void main() {
   v_radiance_tau = vec4(radiance, tau0);
 
   v_to_centre = to_centre;
-  v_detail0 = vec4(a_detail0.xyz, u_detail != 0 ? a_detail0.w : 0.0);
+  v_detail0 = a_detail0;
   v_detail1 = a_detail1;
   // A lump's excess optical depth toward the sun per unit of the noise's
   // gradient along it (in lumps): a n times the cloud's optical depth

@@ -1,8 +1,8 @@
 // Sub-cluster detail (render/dust_detail.h; docs/model.md, Rendering:
 // detail), included by dust.frag after optical_depth.glsl. Lit frames draw
 // a cluster's density as its Gaussian times 1 + a n, n a zero-mean noise
-// fixed in the cluster's frame, read where the ray meets the cluster: at
-// the density-weighted mean of the ray's visible segment through it.
+// carried with the dust, read where the ray meets the cluster: at the mean
+// of the cluster's particles on the ray ahead of the eye.
 
 flat in vec3 v_to_centre;  // c - eye
 flat in vec4 v_detail0;    // first sample's tile offset xyz, amplitude a (0: no detail)
@@ -59,6 +59,6 @@ vec2 detail_factors(float s) {
 }
 
 // The factors for this fragment's cluster: none without detail.
-vec2 detail_here() {
-  return v_detail0.w > 0.0 ? detail_factors(detail_point(ray_geometry())) : vec2(1.0);
+vec2 detail_here(RayGeometry g) {
+  return v_detail0.w > 0.0 ? detail_factors(detail_point(g)) : vec2(1.0);
 }

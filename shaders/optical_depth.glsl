@@ -75,8 +75,7 @@ float visible_optical_depth_to(RayGeometry g, float s_end) {
 #ifdef COARSE
 // Optical depth to the cell's nearest and farthest terrain: the upsampling
 // pass interpolates between them by each pixel's own distance.
-vec2 visible_optical_depth_range() {
-  RayGeometry g = ray_geometry();
+vec2 visible_optical_depth_range(RayGeometry g) {
   vec2 range = texelFetch(u_distance, ivec2(gl_FragCoord.xy), 0).rg;
   float near = visible_optical_depth_to(g, range.x);
   // Most cells see one distance (all sky, or one surface at this scale).
@@ -85,10 +84,10 @@ vec2 visible_optical_depth_range() {
 #elif defined(UNCLIPPED)
 // The depth test has found the terrain beyond everything this ray needs
 // (dust.vert, u_depth_plane): the whole line, no terrain to read.
-float visible_optical_depth() { return ray_geometry().line_tau; }
+float visible_optical_depth(RayGeometry g) { return g.line_tau; }
 #else
-float visible_optical_depth() {
+float visible_optical_depth(RayGeometry g) {
   float s_end = texelFetch(u_distance, ivec2(gl_FragCoord.xy), 0).r;
-  return visible_optical_depth_to(ray_geometry(), s_end);
+  return visible_optical_depth_to(g, s_end);
 }
 #endif

@@ -143,7 +143,8 @@ BROWNOUT_API brownout_status brownout_renderer_destroy(brownout_renderer* render
 
 /* Draws one frame into rgba (8 bits a channel, top row first, width * height
  * * 4 bytes; rgba_size says how many the caller has): the dust of `state`
- * (NULL: none), the aircraft at `aircraft` (NULL: not drawn), seen from
+ * (NULL: none), the aircraft at `aircraft` (NULL: not drawn) with its
+ * blades where they are at the state's time (t = 0 without one), seen from
  * `camera`. */
 BROWNOUT_API brownout_status brownout_render(brownout_renderer* renderer, const brownout_state* state,
                                              const brownout_pose* aircraft, const brownout_camera* camera,

@@ -138,7 +138,8 @@ brownout_status brownout_render(brownout_renderer* renderer, const brownout_stat
           kFunction,
           "aircraft: position and attitude must be finite, within " +
               tools::format_number(tools::kMaxCoordinate) + " m of the origin");
-      poses.push_back({renderer->aircraft_id, s});
+      // The blades where they are at the state's time (none: at t = 0).
+      poses.push_back({renderer->aircraft_id, s, state ? state->simulation.time() : 0.0});
     }
     renderer->context->make_current();
     const render::RenderSettings settings = scene ? scene->settings : render::RenderSettings{};

@@ -116,7 +116,7 @@ Eigen::Vector3d tip(const WakeModel& model_, size_t i, int blade, const Aircraft
   const Eigen::Vector3d fwd = w.col(0);
   const Eigen::Vector3d e1 = (fwd - fwd.dot(axis) * axis).normalized();
   const Eigen::Vector3d e2 = axis.cross(e1);
-  const double psi = r.direction * r.omega() * t + 2.0 * std::numbers::pi * blade / r.blades;
+  const double psi = blade_azimuth(r, blade, t);
   return s.position + w * r.hub_body + r.radius * (dmath::cos(psi) * e1 + dmath::sin(psi) * e2);
 }
 

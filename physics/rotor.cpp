@@ -4,6 +4,10 @@
 
 namespace brownout::physics {
 
+double blade_azimuth(const RotorSpec& r, int blade, double t) {
+  return r.direction * r.omega() * t + 2.0 * std::numbers::pi * blade / r.blades;
+}
+
 double thrust_coefficient(const RotorSpec& r, double thrust_n, const Atmosphere& air) {
   const double tip = r.tip_speed();
   return thrust_n / (air.density * r.disk_area() * tip * tip);

@@ -37,6 +37,12 @@ struct AircraftSpec {
   Eigen::Vector3d pilot_eye_body = Eigen::Vector3d(3.5, 0.6, -2.3);  // pilot's eye, body frame, m
 };
 
+// Blade `blade`'s azimuth at time t, rad (not wrapped): zero along the
+// body's forward axis projected on the disk, positive counter-clockwise
+// seen from above it; the free wake sheds its tip vortices there and the
+// renderer draws the blades there.
+double blade_azimuth(const RotorSpec& rotor, int blade, double t);
+
 // C_T = T / (rho pi R^2 (Omega R)^2).
 double thrust_coefficient(const RotorSpec& rotor, double thrust_n, const Atmosphere& air);
 

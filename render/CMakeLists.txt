@@ -20,6 +20,7 @@ add_library(brownout_render
   image_compare.cpp
   interrupt_cleanup.cpp
   png_writer.cpp
+  rotor_blur.cpp
   resolve_pass.cpp
   shader_program.cpp
   sky_pass.cpp

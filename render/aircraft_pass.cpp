@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "render/camera_uniforms.h"
+#include "render/rotor_blur.h"
 #include "render/surface_lighting.h"
 
 namespace brownout::render {
@@ -86,9 +87,14 @@ struct Builder {
   }
 };
 
-// A disc of radius r at `centre` with unit normal `n`, as triangles.
-void disc(std::vector<Eigen::Vector3f>* out, const Eigen::Vector3d& centre, const Eigen::Vector3d& n, double r) {
+// A rotor's disc about `centre` with unit normal `n` (its axis), as triangles.
+void disc(AircraftMesh* mesh, const physics::RotorSpec& rotor, const Eigen::Vector3d& centre, const Eigen::Vector3d& n) {
+  std::vector<Eigen::Vector3f>* out = &mesh->disc_positions;
+  mesh->discs.push_back({int(out->size()), 0, rotor, centre, n});
+  const double r = rotor.radius;
   const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+  // The disc's polygon spans 99.8% of its circle's area; the blades' tips
+  // reach the circle.
   constexpr int kSegments = 48;
   for (int i = 0; i < kSegments; ++i) {
     const double a0 = 2 * kPi * i / kSegments, a1 = 2 * kPi * (i + 1) / kSegments;
@@ -96,6 +102,7 @@ void disc(std::vector<Eigen::Vector3f>* out, const Eigen::Vector3d& centre, cons
     out->push_back((centre + r * (e1 * std::cos(a0) + e2 * std::sin(a0))).cast<float>());
     out->push_back((centre + r * (e1 * std::cos(a1) + e2 * std::sin(a1))).cast<float>());
   }
+  mesh->discs.back().count = int(out->size()) - mesh->discs.back().first;
 }
 
 GLuint upload(const Gl& gl, GLuint vao, GLuint buffer, const std::vector<float>& data, int attributes) {
@@ -144,8 +151,8 @@ AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft, const Ai
     // Tail rotor of a single-rotor helicopter: on the fin's side, about a
     // fifth of the main rotor (UH-60: 5.5 ft against 26.8 ft).
     if (aircraft.rotors.size() == 1)
-      disc(&mesh.disc_positions, top + Eigen::Vector3d(0.2 * fin, -0.3, 0.3 * fin), Eigen::Vector3d::UnitY(),
-           0.2 * aircraft.rotors[0].radius);
+      disc(&mesh, tail_rotor(aircraft.rotors[0]), top + Eigen::Vector3d(0.2 * fin, -0.3, 0.3 * fin),
+           Eigen::Vector3d::UnitY());
   }
   for (const physics::RotorSpec& r : aircraft.rotors) {
     // Mast from the cabin roof to the hub, then the disc, normal along the
@@ -164,8 +171,11 @@ AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft, const Ai
     } else if (r.hub_body.z() < roof.z()) {
       b.tube(roof, r.hub_body, 0.18, 0.15, 8);
     }
-    const Eigen::Vector3d shaft(-std::sin(r.shaft_tilt_forward), 0, std::cos(r.shaft_tilt_forward));
-    disc(&mesh.disc_positions, r.hub_body, shaft, r.radius);
+    // Up through the disc, as the wake has it (free_wake.cpp, shaft_axis_body).
+    const Eigen::Vector3d shaft(std::sin(r.shaft_tilt_forward) * std::cos(r.shaft_tilt_right),
+                                std::sin(r.shaft_tilt_right),
+                                -std::cos(r.shaft_tilt_forward) * std::cos(r.shaft_tilt_right));
+    disc(&mesh, r, r.hub_body, shaft);
   }
   // The cockpit's frame: a box per bar about the eye, one face towards it.
   AircraftMesh cockpit;
@@ -221,11 +231,13 @@ AircraftPass::AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir
       vertex(&solid, mesh.positions[i], mesh.normals[i], airframe.color);
     solid_count_ = GLsizei(mesh.positions.size());
   }
-  // A turning rotor: a dark blur.
-  for (const auto& p : mesh.disc_positions)
-    vertex(&discs, p, Eigen::Vector3f(0, 0, -1), Eigen::Vector3f(0.03f, 0.03f, 0.03f));
+  // The blades: dark paint (their opacity is the shutter's, rotor_blur.h).
+  for (const RotorDisc& d : mesh.discs)
+    for (int v = d.first; v < d.first + d.count; ++v)
+      vertex(&discs, mesh.disc_positions[size_t(v)], d.axis_body.cast<float>(), Eigen::Vector3f(0.03f, 0.03f, 0.03f));
   disc_count_ = GLsizei(mesh.disc_positions.size());
   disc_positions_ = mesh.disc_positions;
+  discs_ = mesh.discs;
   for (const auto& p : mesh.disc_positions) bounding_radius_ = std::max(bounding_radius_, double(p.norm()));
   for (size_t i = 0; i + 2 < solid.size(); i += 9)
     bounding_radius_ = std::max(bounding_radius_, double(Eigen::Vector3f(solid[i], solid[i + 1], solid[i + 2]).norm()));
@@ -255,6 +267,7 @@ void AircraftPass::set_uniforms(const Camera& camera, const RenderSettings& s, c
   set_surface_lighting_uniforms(program_, s);
   program_.set("u_sun_depth", SunShadowTexture::kUnit);  // its own unit, shadow or not
   program_.set("u_no_distance", 0);
+  program_.set("u_blades", 0);
   if (shadow)
     shadow->use(program_);
   else
@@ -292,19 +305,38 @@ void AircraftPass::draw_cockpit(const Camera& camera, const RenderSettings& s, c
 }
 
 void AircraftPass::draw_discs(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
-                              const SunShadowTexture* shadow) const {
+                              double time_s, const SunShadowTexture* shadow) const {
   set_uniforms(camera, s, pose, shadow);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
-  // A dark blur, 35% opaque: premultiplied "over" into the layer's colour;
-  // the distance is the nearest disc's where two overlap only when drawn
-  // last (rare: the tandem discs seen from the side).
-  program_.set("u_alpha", 0.35f);
+  // Premultiplied "over" into the layer's colour; the distance is the
+  // nearest disc's where two overlap only when drawn last (rare: the
+  // tandem discs seen from the side). Where no blade passed, nothing.
   gl_.DepthMask(GL_FALSE);
   gl_.Enablei(GL_BLEND, 0);
   gl_.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   gl_.BindVertexArray(vao_[1]);
-  gl_.DrawArrays(GL_TRIANGLES, 0, disc_count_);
+  const Eigen::Matrix3d world = pose.world_from_body();
+  const Eigen::Vector3d forward = world.col(0);
+  for (const RotorDisc& d : discs_) {
+    // The azimuth origin: the body's forward axis on the disc, as the wake
+    // has it (free_wake.cpp, tip); a quarter turn on, counter-clockwise
+    // about the axis, or clockwise for a rotor turning that way.
+    const Eigen::Vector3d axis = world * d.axis_body;
+    Eigen::Vector3d x = forward - forward.dot(axis) * axis;
+    x = x.squaredNorm() > 1e-12 ? x.normalized() : Eigen::Vector3d(axis.unitOrthogonal());
+    const Eigen::Vector3d y = d.rotor.direction * axis.cross(x);
+    const BladeSweep sweep = blade_sweep(d.rotor, time_s, s.shutter_s);
+    program_.set("u_blades", sweep.blades);
+    program_.set("u_hub", Eigen::Vector3f((pose.position + world * d.hub_body).cast<float>()));
+    program_.set("u_azimuth_x", Eigen::Vector3f(x.cast<float>()));
+    program_.set("u_azimuth_y", Eigen::Vector3f(y.cast<float>()));
+    program_.set("u_half_chord", float(0.5 * sweep.chord_m));
+    program_.set("u_blade_phase", float(sweep.phase_rad));
+    program_.set("u_blade_swept", float(sweep.swept_rad));
+    gl_.DrawArrays(GL_TRIANGLES, d.first, d.count);
+  }
+  program_.set("u_blades", 0);
   gl_.Disablei(GL_BLEND, 0);
   gl_.DepthMask(GL_TRUE);
   gl_.BindVertexArray(0);

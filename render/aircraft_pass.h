@@ -1,8 +1,8 @@
 #pragma once
 // The aircraft as chase and observer views see it: the airframe's outline
-// (an ellipsoidal cabin, a tapering tail boom with a fin, a mast) lit like
-// the terrain, and each rotor as a translucent disc (what a turning rotor
-// looks like to the eye). Writes ray distance like the terrain, so dust
+// (a cabin, a tapering tail boom with a fin, masts and pylons) lit like
+// the terrain, and each rotor as a disc as opaque as its turning blades
+// covered it while the shutter was open (render/rotor_blur.h). Writes ray distance like the terrain, so dust
 // behind the aircraft is clipped. The discs, mostly see-through, go to a
 // layer of their own (premultiplied colour and opacity, and their ray
 // distance): the frame sees them through the dust in front of them and
@@ -23,10 +23,20 @@
 
 namespace brownout::render {
 
+// A rotor's disc among AircraftMesh::disc_positions: its triangles, its
+// blades and where it turns, in the body frame.
+struct RotorDisc {
+  int first = 0, count = 0;  // vertices
+  physics::RotorSpec rotor;  // blades, chord, speed, direction, radius
+  Eigen::Vector3d hub_body = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis_body = -Eigen::Vector3d::UnitZ();  // unit: the blades turn counter-clockwise about it
+};
+
 // The outline's triangles in the body frame (x forward, y right, z down), m.
 struct AircraftMesh {
   std::vector<Eigen::Vector3f> positions, normals;  // solid parts, triangles
   std::vector<Eigen::Vector3f> disc_positions;      // rotor discs, triangles
+  std::vector<RotorDisc> discs;                     // which rotor each run of disc_positions is
   std::vector<Eigen::Vector3f> cockpit_positions, cockpit_normals;  // the cockpit's frame, triangles
 };
 AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft, const Airframe& airframe);
@@ -53,9 +63,10 @@ class AircraftPass {
   void draw_cockpit(const Camera& camera, const RenderSettings& settings, const physics::AircraftState& pose,
                     const SunShadowTexture* shadow = nullptr) const;
   // Draws the rotor discs into the bound disc layer (premultiplied RGBA,
-  // ray distance), depth-tested against the scene, writing no depth.
+  // ray distance), depth-tested against the scene, writing no depth: the
+  // blades as a shutter open from `time_s` for settings.shutter_s saw them.
   void draw_discs(const Camera& camera, const RenderSettings& settings, const physics::AircraftState& pose,
-                  const SunShadowTexture* shadow = nullptr) const;
+                  double time_s, const SunShadowTexture* shadow = nullptr) const;
   // Where the discs can be on the screen: the pixels they can cover, {x0,
   // y0, x1, y1} from the bottom-left (GL's rows), clamped to the screen,
   // empty (x1 <= x0) when none is in front of the eye; and the farthest
@@ -78,6 +89,7 @@ class AircraftPass {
   GLuint buffers_[3] = {0, 0, 0};
   GLsizei solid_count_ = 0, disc_count_ = 0, cockpit_count_ = 0;
   std::vector<Eigen::Vector3f> disc_positions_;  // body frame, for disc_extent
+  std::vector<RotorDisc> discs_;
   double bounding_radius_ = 0;
   // Draws part `part` (0 the airframe, 2 the cockpit frame) opaque, depth
   // tested and written, with the uniforms already set.

@@ -95,7 +95,7 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   double farthest_disc = 0;
   for (const AircraftPose& a : aircraft) {
     const AircraftPass& pass = *aircraft_.at(size_t(a.id));
-    pass.draw_discs(camera, settings, a.state, &sun_shadow_);
+    pass.draw_discs(camera, settings, a.state, a.time_s, &sun_shadow_);
     const AircraftPass::DiscExtent e = pass.disc_extent(camera, a.state);
     const std::array<int, 4>& r = e.rect;
     if (r[2] <= r[0] || r[3] <= r[1]) continue;

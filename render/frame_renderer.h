@@ -28,10 +28,12 @@ namespace brownout::render {
 
 class GlContext;
 
-// An aircraft to draw: which (add_aircraft's number) and where.
+// An aircraft to draw: which (add_aircraft's number), where, and when
+// (the flight's time, s, at which the shutter opens: where the blades are).
 struct AircraftPose {
   int id = 0;
   physics::AircraftState state;
+  double time_s = 0;
 };
 
 class FrameRenderer {

@@ -35,6 +35,11 @@ struct RenderSettings {
   bool pad_marking = false;
   Eigen::Vector2f pad_centre = Eigen::Vector2f::Zero();     // world x, y of its centre, m
   Eigen::Vector2f pad_forward = Eigen::Vector2f(0.0f, 1.0f);  // unit, the approach direction
+  // How long the shutter stays open, s: the rotor blades turn through
+  // Omega x this in a frame (render/rotor_blur.h). A film camera's 180
+  // degree shutter at 30 fps by default; the scene's frames.shutter_angle
+  // sets it from the frame rate.
+  double shutter_s = 0.5 / 30.0;
   bool dither = true;  // lit frames: ordered dithering before the 8-bit write (resolve.frag); unlit never
   // Dust.
   DustDetail detail = DustDetail::kLit;

@@ -21,12 +21,15 @@ layout(location = 0) out vec4 o_color;
 layout(location = 1) out float o_distance;
 
 #include "sun_shadow.glsl"
+#include "rotor_blur.glsl"
 
 void main() {
   float distance_m = length(v_world - u_eye);
   o_distance = u_no_distance != 0 ? -1.0 : distance_m;
+  // A rotor disc is as opaque as its blades' share of the shutter time.
+  float alpha = u_blades > 0 ? blade_coverage(v_world) : u_alpha;
   if (u_lit == 0) {
-    o_color = vec4(v_color * u_alpha, u_alpha);
+    o_color = vec4(v_color * alpha, alpha);
     return;
   }
   vec3 n = normalize(v_normal);
@@ -36,5 +39,5 @@ void main() {
   vec3 lit = v_color * (u_ambient + sun * max(dot(n, u_sun_direction), 0.0)) +
              0.04 * sun * pow(max(dot(reflect(-u_sun_direction, n), normalize(u_eye - v_world)), 0.0), 16.0);
   // Premultiplied by the opacity (the discs' layer blends "over").
-  o_color = vec4(mix(u_horizon, lit, exp(-u_haze_extinction * distance_m)) * u_alpha, u_alpha);
+  o_color = vec4(mix(u_horizon, lit, exp(-u_haze_extinction * distance_m)) * alpha, alpha);
 }

@@ -377,7 +377,7 @@ TEST(CApi, RenderedFrameIsTheRenderersAndRenderersDoNotInterfere) {
   view.vertical_fov_rad = camera.vertical_fov_rad;
   view.width = width;
   view.height = height;
-  brownout::render::AircraftPose aircraft{id, f->scene.flow->state};
+  brownout::render::AircraftPose aircraft{id, f->scene.flow->state, f->reference->time()};
   const std::vector<brownout::render::AircraftPose> poses{aircraft};
   const brownout::render::Image expected =
       frames.render(view, f->scene.settings, f->reference->render_clusters(), poses);

@@ -165,7 +165,11 @@ TEST(MultiResolutionDust, AircraftInTheCloud) {
   // and a few silhouette pixels (0.03%) differ by up to 13 levels.
   RenderSettings s;
   s.lighting_cells = 0;
-  EXPECT_GT(expect_fast_matches_exact(renderer, cam, s, clusters, poses, kSilhouetteMaxDifference), 0u);
+  // One level more: the tail rotor's hub, where its blades overlap and the
+  // disc is opaque (rotor_blur.h), shows the dust in front of it wholly,
+  // and that pass's silhouette error with it (3 levels at one pixel of the
+  // frame), which a disc of 35% everywhere used to hide.
+  EXPECT_GT(expect_fast_matches_exact(renderer, cam, s, clusters, poses, kSilhouetteMaxDifference + 1), 0u);
 }
 
 TEST(MultiResolutionDust, RotorDiscsInBigDust) {

@@ -169,7 +169,7 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
     for (size_t i = 0; i < sides_.size(); ++i) {
       // Each panel follows its own aircraft (a fixed camera is the same for both).
       const render::Camera camera = camera_at(view, k, i);
-      const render::AircraftPose own{sides_[i].aircraft_id, pose_at(k, i)};
+      const render::AircraftPose own{sides_[i].aircraft_id, pose_at(k, i), k / scene_.fps};
       std::vector<render::AircraftPose> poses;
       if (view.show_aircraft && own.id >= 0) poses.push_back(own);
       // Each panel's marking at its own landing point (an offset side lands elsewhere).

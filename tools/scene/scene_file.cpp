@@ -23,6 +23,11 @@ Scene build_scene(const YamlNode& root_node, const std::string& label,
     scene.frame_count = int(count);
     scene.fps = f.number("fps", 30.0);
     f.require_range("fps", scene.fps, 0.01, 1000.0);
+    // The shutter as a film camera's rotary one: open for angle / 360 of
+    // each frame (render/rotor_blur.h: what the blades turn through).
+    const double shutter_angle = f.number("shutter_angle", 180.0);
+    f.require_range("shutter_angle", shutter_angle, 0.0, 360.0);
+    scene.settings.shutter_s = shutter_angle / 360.0 / scene.fps;
     f.finish();
   }
   read_camera(root, scene);

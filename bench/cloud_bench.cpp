@@ -2,7 +2,8 @@
 // demo (scenes/demo.yaml, 1280x720, cockpit view) simulated to t = 3 s
 // (clear air) and to t = 20 s (the eye inside the cloud), each frame drawn
 // repeatedly (sky, terrain, aircraft, dust, resolve, read-back, overlay;
-// no physics, no PNG), with the dust's detail and smooth. Prints the
+// no physics, no PNG), with the dust's detail and smooth, and at one
+// sample a pixel against the default's multisampled surfaces. Prints the
 // medians, their ratios, the exact pass at t = 20 s, and the fast frame
 // against the exact one (golden metric).
 // Run: LP_NUM_THREADS=2 ./build/bench_cloud [repetitions]
@@ -46,14 +47,23 @@ int main(int argc, char** argv) {
   // off), in turn, so the two see the same machine.
   const render::DustDetail modes[2] = {render::DustDetail::kLit, render::DustDetail::kOff};
   const char* names[2] = {"detail", "smooth"};
-  double clear_ms[2], fast_ms[2], exact_ms[2];
+  double clear_ms[2], fast_ms[2], exact_ms[2], one_sample_ms[2];
+  const int samples = scene.settings.samples;
   job.render_frame(clear);  // simulates to 3 s
   for (int m = 0; m < 2; ++m) {
     scene.settings.detail = modes[m];
     clear_ms[m] = median_ms(job, clear, repetitions, &image);
   }
+  // One sample a pixel, detail on, in turn with the default.
+  scene.settings.detail = modes[0];
+  scene.settings.samples = 1;
+  one_sample_ms[0] = median_ms(job, clear, repetitions, &image);
+  scene.settings.samples = samples;
   const size_t clear_clusters = job.renderer().last_dust_stats().drawn;
   job.render_frame(inside);  // simulates to 20 s
+  scene.settings.samples = 1;
+  one_sample_ms[1] = median_ms(job, inside, repetitions, &image);
+  scene.settings.samples = samples;
   for (int m = 0; m < 2; ++m) {
     scene.settings.detail = modes[m];
     scene.settings.exact_dust = false;
@@ -74,5 +84,8 @@ int main(int argc, char** argv) {
   }
   std::printf("detail / smooth: clear air %.2f, inside %.2f fast, %.2f exact\n", clear_ms[0] / clear_ms[1],
               fast_ms[0] / fast_ms[1], exact_ms[0] / exact_ms[1]);
+  std::printf("%d samples / 1 (detail): clear air %.1f / %.1f ms (%.2f), inside %.1f / %.1f ms (%.2f)\n", samples,
+              clear_ms[0], one_sample_ms[0], clear_ms[0] / one_sample_ms[0], fast_ms[0], one_sample_ms[1],
+              fast_ms[0] / one_sample_ms[1]);
   return 0;
 }

@@ -18,6 +18,7 @@ add_library(brownout_render
   gl_context_osmesa.cpp
   gl_loader.cpp
   image_compare.cpp
+  multisample_resolve.cpp
   interrupt_cleanup.cpp
   png_writer.cpp
   rotor_blur.cpp

@@ -20,6 +20,7 @@ FrameRenderer::FrameRenderer(const GlContext& context, const std::filesystem::pa
       discs_(gl_, width, height, {ColorFormat::kRgba32f, ColorFormat::kR32f}, false, &scene_),
       disc_accumulation_(gl_, width, height, {ColorFormat::kRgba32f}, false),
       output_(gl_, width, height, {ColorFormat::kRgba8}, false),
+      multisample_resolve_(gl_, shader_dir),
       sky_(gl_, shader_dir),
       terrain_(terrain ? std::make_unique<TerrainPass>(gl_, shader_dir, *terrain) : nullptr),
       shader_dir_(shader_dir),
@@ -59,8 +60,17 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   draw_aircraft_shadow_map(settings, aircraft);
   lap(times_.aircraft_shadow, true);
 
-  // Scene: sky first (it writes infinite distance), then terrain with depth.
-  scene_.bind();
+  // Scene: sky first (it writes infinite distance), then terrain with depth;
+  // in lit frames at several samples a pixel, resolved to one after.
+  const bool multisampled = settings.lit && settings.samples > 1;
+  if (multisampled && (!multisampled_ || multisampled_asked_ != settings.samples)) {
+    multisampled_ = std::make_unique<Framebuffer>(gl_, width_, height_,
+                                                  std::vector{ColorFormat::kRgba32f, ColorFormat::kR32f}, true,
+                                                  nullptr, settings.samples);
+    multisampled_asked_ = settings.samples;
+  }
+  const Framebuffer& surfaces = multisampled ? *multisampled_ : scene_;
+  surfaces.bind();
   gl_.ClearDepth(1.0);
   gl_.Clear(GL_DEPTH_BUFFER_BIT);
   sky_.draw(camera, settings);
@@ -79,6 +89,7 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   // The cockpit's frame in front of everything, in lit frames only (the
   // unlit ones measure the dust's transmittance).
   if (cockpit && settings.lit) aircraft_.at(size_t(cockpit->id))->draw_cockpit(camera, settings, cockpit->state, &sun_shadow_);
+  if (multisampled) multisample_resolve_.draw(surfaces, scene_);
 
   lap(times_.surfaces, true);
 

@@ -17,6 +17,7 @@
 #include "render/dust_pass.h"
 #include "render/framebuffer.h"
 #include "render/image.h"
+#include "render/multisample_resolve.h"
 #include "render/render_settings.h"
 #include "render/resolve_pass.h"
 #include "render/sky_pass.h"
@@ -80,6 +81,11 @@ class FrameRenderer {
   const Gl& gl_;
   int width_, height_;
   Framebuffer scene_;         // colour RGBA32F, ray distance R32F, depth
+  // The surfaces at settings.samples a pixel (lit frames), made when first
+  // asked for, resolved into scene_.
+  std::unique_ptr<Framebuffer> multisampled_;
+  int multisampled_asked_ = 0;  // the samples it was made for (the GL may have given more)
+  MultisampleResolve multisample_resolve_;
   Framebuffer accumulation_;  // sum (tau L, tau), RGBA32F
   Framebuffer discs_;         // rotor discs: premultiplied RGBA32F, ray distance R32F; the scene's depth
   Framebuffer disc_accumulation_;  // the dust in front of the discs, as accumulation_

@@ -14,8 +14,11 @@ class Framebuffer {
  public:
   // `depth_of`: attach that framebuffer's depth (same size) instead of a
   // depth of its own, so that a later pass tests against what it drew.
+  // `samples` > 1: multisampled attachments (GL_TEXTURE_2D_MULTISAMPLE,
+  // read with texelFetch per sample; not read back); the GL may give more,
+  // and samples() says how many it gave.
   Framebuffer(const Gl& gl, int width, int height, const std::vector<ColorFormat>& colors,
-              bool with_depth, const Framebuffer* depth_of = nullptr);
+              bool with_depth, const Framebuffer* depth_of = nullptr, int samples = 1);
   ~Framebuffer();
   Framebuffer(const Framebuffer&) = delete;
   Framebuffer& operator=(const Framebuffer&) = delete;
@@ -26,6 +29,7 @@ class Framebuffer {
   GLuint depth_texture() const { return depth_; }
   int width() const { return width_; }
   int height() const { return height_; }
+  int samples() const { return samples_; }
   // Reads colour attachment `index` (RGBA8) bottom row first, as GL stores it.
   std::vector<unsigned char> read_rgba8(int index) const;
   // Reads colour attachment `index` as floats (4 per pixel), bottom row first.
@@ -34,6 +38,7 @@ class Framebuffer {
  private:
   const Gl& gl_;
   int width_, height_;
+  int samples_ = 1;
   GLuint fbo_ = 0;
   std::vector<GLuint> colors_;
   GLuint depth_ = 0;

@@ -64,6 +64,7 @@ namespace brownout::render {
   X(GetQueryObjectui64v, GETQUERYOBJECTUI64V)                \
   X(GetShaderInfoLog, GETSHADERINFOLOG)                      \
   X(GetShaderiv, GETSHADERIV)                                \
+  X(GetTexLevelParameteriv, GETTEXLEVELPARAMETERIV)          \
   X(GetString, GETSTRING)                                    \
   X(GetUniformLocation, GETUNIFORMLOCATION)                  \
   X(LinkProgram, LINKPROGRAM)                                \
@@ -72,6 +73,7 @@ namespace brownout::render {
   X(ReadPixels, READPIXELS)                                  \
   X(ShaderSource, SHADERSOURCE)                              \
   X(TexImage2D, TEXIMAGE2D)                                  \
+  X(TexImage2DMultisample, TEXIMAGE2DMULTISAMPLE)            \
   X(TexImage3D, TEXIMAGE3D)                                  \
   X(TexParameteri, TEXPARAMETERI)                            \
   X(Uniform1f, UNIFORM1F)                                    \

@@ -40,6 +40,11 @@ struct RenderSettings {
   // degree shutter at 30 fps by default; the scene's frames.shutter_angle
   // sets it from the frame rate.
   double shutter_s = 0.5 / 30.0;
+  // Lit frames: the sky, terrain and aircraft drawn at this many samples a
+  // pixel (render/multisample_resolve.h), so that edges cover pixels in
+  // proportion and the horizon does not crawl. 1: one sample. Unlit frames
+  // always take one (they measure the transmittance pixel by pixel).
+  int samples = 4;
   bool dither = true;  // lit frames: ordered dithering before the 8-bit write (resolve.frag); unlit never
   // Dust.
   DustDetail detail = DustDetail::kLit;

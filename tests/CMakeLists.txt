@@ -39,6 +39,7 @@ brownout_test(render_tests
   render/dust_pass_test.cpp
   render/image_compare_test.cpp
   render/multiresolution_dust_test.cpp
+  render/multisample_test.cpp
   render/rotor_blur_test.cpp
   render/rotor_disc_test.cpp
   render/cockpit_frame_test.cpp

@@ -143,10 +143,12 @@ struct Scene {
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr long long kMaxImagePixels = 8192LL * 8192LL;
 inline constexpr long long kBytesPerPixel = 44;
+inline constexpr long long kBytesPerSample = 24;  // multisampled surfaces: RGBA32F, R32F, depth32F
 
 // Memory a render of the scene needs at most: the render targets and each
 // view's finished frame; refused beyond kMaxRenderBytes (one view at the
-// largest image, 8192 x 8192, just fits).
+// largest image, 8192 x 8192, just fits at image.samples: 1; at the
+// default 4 the largest is about 4096 x 4096).
 inline constexpr long long kMaxRenderBytes = kMaxImagePixels * (kBytesPerPixel + 4);
 
 // Parses and validates a scene file, reads its cluster CSV. Throws

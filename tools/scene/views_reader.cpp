@@ -91,6 +91,11 @@ void read_image(YamlMap& root, Scene& scene) {
   const long width = image.integer("width");
   const long height = image.integer("height");
   validate_image_size(width, height, image.loc("width"), image.name("width"));
+  // Surfaces' samples a pixel in lit frames (render/multisample_resolve.h).
+  const long samples = image.integer("samples", scene.settings.samples);
+  if (samples != 1 && samples != 2 && samples != 4 && samples != 8)
+    image.fail("samples", "must be 1, 2, 4 or 8 (got " + std::to_string(samples) + ")");
+  scene.settings.samples = int(samples);
   image.finish();
   scene.camera.width = int(width);
   scene.camera.height = int(height);
@@ -154,7 +159,9 @@ long long estimate_render_bytes(const Scene& scene) {
   const long long frame_pixels =
       scene.compare.empty() ? w * h : 2 * w * (h + comparison_strip_height(int(h)));
   const long long views = std::max<long long>(1, (long long)scene.views.size());
-  return w * h * kBytesPerPixel + views * frame_pixels * 4;
+  // Multisampled surfaces: colour, distance and depth at each sample.
+  const long long multisampled = scene.settings.lit && scene.settings.samples > 1 ? w * h * kBytesPerSample * scene.settings.samples : 0;
+  return w * h * kBytesPerPixel + multisampled + views * frame_pixels * 4;
 }
 
 void validate_render_memory(const Scene& scene, const FileLoc& where, const std::string& key) {

@@ -15,6 +15,7 @@
 
 #include "physics/cluster.h"
 #include "render/camera.h"
+#include "render/aircraft_shadow_map.h"
 #include "render/cluster_lighting.h"
 #include "render/dust_detail_texture.h"
 #include "render/framebuffer.h"
@@ -69,6 +70,10 @@ class DustPass {
            const std::string& fragment_file = "dust.frag",
            const std::string& vertex_file = "dust.vert");
   ~DustPass();
+
+  // The airframes' depth from the sun for the frames to come (none: null):
+  // lit dust in their shadow loses its single-scattered sun (dust.frag).
+  void set_aircraft_shadow(const AircraftShadowMap* map) { aircraft_shadow_ = map; }
 
   // The nearest terrain distance over the 16-pixel cells of a frame (from
   // its `distance_texture`), read back: with it, draw finds the clusters
@@ -147,6 +152,7 @@ class DustPass {
   ShaderProgram depth_range_;
   ShaderProgram upsample_;
   DustDetailTexture detail_;
+  const AircraftShadowMap* aircraft_shadow_ = nullptr;
   GLuint vao_ = 0;
   GLuint empty_vao_ = 0;  // for full-screen triangles
   GLuint instance_buffer_ = 0;

@@ -59,6 +59,7 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   };
   draw_aircraft_shadow_map(settings, aircraft);
   lap(times_.aircraft_shadow, true);
+  dust_.set_aircraft_shadow(aircraft_shadow_.get());
 
   // Scene: sky first (it writes infinite distance), then terrain with depth;
   // in lit frames at several samples a pixel, resolved to one after.

@@ -46,6 +46,7 @@ flat out vec3 v_to_centre;       // c - eye (dust_detail.glsl)
 flat out vec4 v_detail0;         // a_detail0 (amplitude 0: no detail, as upload gives without it)
 flat out vec4 v_detail1;         // a_detail1
 flat out float v_shade;          // the lumps' self-shadowing weight
+flat out vec3 v_sun_direct;      // the single-scattered sun's share of v_radiance_tau.rgb (dust.frag)
 
 const float PI = 3.14159265358979;
 // cos(pi/8): an octagon of apothem h has its corners at h / cos(pi/8).
@@ -83,13 +84,17 @@ void main() {
     vec3 albedo = 1.0 - (1.0 - bulk) * (1.0 - bulk) / ((1.0 + bulk) * (1.0 + bulk));
     float g = u_phase_g;
     float cos_theta = dot(w, u_sun_direction);
-    float sun = 0.0;
+    float sun = 0.0, direct = 0.0;
     for (int i = 0; i < 4; ++i) {
       float phase4pi = (1.0 - g * g) / pow(1.0 + g * g - 2.0 * g * cos_theta, 1.5);
       sun += phase4pi * a_sun[i];
+      if (i == 0) direct = phase4pi * a_sun[0];
       g *= u_octave_eccentricity;
     }
     radiance = albedo * (u_ambient * a_sky.x + u_sun_color * sun);
+    v_sun_direct = albedo * u_sun_color * direct;
+  } else {
+    v_sun_direct = vec3(0.0);
   }
   v_radiance_tau = vec4(radiance, tau0);
 

@@ -1,13 +1,16 @@
 // The aircraft's shadow on the terrain (render/aircraft_shadow_map.h): the
 // ground the airframe hides from the sun keeps the sky's light only, the
 // ground beside it all of it; and the dust veils the shadow as it veils the
-// ground.
+// ground. On the dust (shaders/dust.frag): dust in the airframe's shadow
+// loses the single-scattered sun, and keeps the sky's and the multiply
+// scattered light.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
 #include "render/aircraft_pass.h"
+#include "render/cluster_lighting.h"
 #include "render_test_support.h"
 #include "tools/scene/aircraft_file.h"
 #include "tools/scene/data_dirs.h"
@@ -111,6 +114,68 @@ TEST(AircraftShadow, ItsAreaConvergesWithTheMapsResolution) {
   EXPECT_LT(std::abs(a1024 / a4096 - 1), 0.01);
   // Converging: the coarser maps err more.
   EXPECT_GT(std::abs(a256 / a4096 - 1), std::abs(a1024 / a4096 - 1));
+}
+
+TEST(AircraftShadow, DustInTheAirframesShadowLosesTheSunScatteredOnce) {
+  const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
+  FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), 320, 180, &ground);
+  const tools::AircraftDefinition uh60 =
+      tools::load_aircraft_definition("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
+  const int id = renderer.add_aircraft(uh60.spec, uh60.airframe);
+  physics::AircraftState pose;
+  pose.position = {0, 0, 20};
+  const AircraftMesh mesh = build_aircraft_mesh(uh60.spec, uh60.airframe);
+  Eigen::Vector3d cabin = Eigen::Vector3d::Zero();
+  for (const auto& p : mesh.positions) cabin += p.cast<double>();
+  cabin = pose.position + pose.world_from_body() * (cabin / double(mesh.positions.size()));
+  RenderSettings s;
+  s.dither = false;
+  s.detail = DustDetail::kOff;
+  // A black sky behind the dust (its light on the dust, s.ambient, kept):
+  // a pixel is then the dust's own L (1 - T).
+  s.sky_zenith = s.sky_horizon = Eigen::Vector3f::Zero();
+  s.sun_disc = false;
+  const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();
+  // A small cluster 8 m down the sun's ray through the cabin (in its
+  // shadow), another 12 m beside it (in the sun), seen from the side with
+  // the sky behind them.
+  const Eigen::Vector3d in_shaft = cabin - 8.0 * sun, beside = in_shaft + Eigen::Vector3d(0, 12, 0);
+  const std::vector<physics::Cluster> clusters = {
+      testing::cluster_with_depth(in_shaft, 0.6, 3.0, Eigen::Vector3f(0.6f, 0.5f, 0.4f)),
+      testing::cluster_with_depth(beside, 0.6, 3.0, Eigen::Vector3f(0.6f, 0.5f, 0.4f))};
+  const Eigen::Vector3d eye = 0.5 * (in_shaft + beside) + Eigen::Vector3d(40, 0, -4);
+  const Camera camera = testing::framed_camera(eye, 0.5 * (in_shaft + beside), 320, 180, 40.0);
+  const AircraftPose poses[] = {{id, pose}};
+  const Image sky = renderer.render(camera, s, {}, poses);
+  const Image sunlit = renderer.render(camera, s, clusters);
+  const Image shaded = renderer.render(camera, s, clusters, poses);
+  // The dust's own light, linear: L (1 - T), T the same in both frames.
+  auto dust = [&](const Image& im, const Eigen::Vector3d& p) {
+    const Eigen::Vector2i px = testing::pixel_of(camera, p);
+    const size_t i = (size_t(px.y()) * size_t(im.width) + size_t(px.x())) * 4;
+    return testing::srgb_to_linear(im.rgba[i]) - testing::srgb_to_linear(sky.rgba[i]);
+  };
+  // The expected share: the single-scattered sun's part of the red radiance
+  // (dust.vert), from the cluster's light.
+  const std::vector<ClusterLight> light =
+      light_clusters(clusters, sun, camera.position, LightingGrid{s.lighting_cells, s.epsilon});
+  const double cos_theta = (in_shaft - camera.position).normalized().dot(sun);
+  double g = s.phase_g, total_sun = 0, direct = 0;
+  for (int i = 0; i < 4; ++i) {
+    const double p = (1 - g * g) / std::pow(1 + g * g - 2 * g * cos_theta, 1.5);
+    total_sun += p * light[0].sun[size_t(i)];
+    if (i == 0) direct = p * light[0].sun[0];
+    g *= kOctaveEccentricity;
+  }
+  const double total = s.ambient.x() * light[0].sky + s.sun_color.x() * total_sun;
+  const double expected = 1.0 - s.sun_color.x() * direct / total;
+  const double in_ratio = dust(shaded, in_shaft) / dust(sunlit, in_shaft);
+  const double beside_ratio = dust(shaded, beside) / dust(sunlit, beside);
+  std::printf("dust in the airframe's shadow %.3f as bright as in the sun (expected %.3f), beside it %.3f\n",
+              in_ratio, expected, beside_ratio);
+  ASSERT_LT(expected, 0.8) << "the single-scattered sun must be a good share of the light";
+  EXPECT_NEAR(in_ratio, expected, 0.03);
+  EXPECT_NEAR(beside_ratio, 1.0, 0.01);
 }
 
 }  // namespace

@@ -35,4 +35,4 @@ target_include_directories(brownout_render PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/brownout>)
 target_link_libraries(brownout_render
   PUBLIC brownout_physics Eigen3::Eigen
-  PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::STB assimp::assimp)
+  PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::STB PkgConfig::SPNG assimp::assimp)

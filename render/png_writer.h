@@ -1,7 +1,7 @@
 #pragma once
-// PNG output through stb_image_write. A frame is written to a temporary name
-// in the same folder and renamed, so an interrupted run never leaves a
-// truncated PNG under the final name.
+// PNG output through libspng (reading through stb_image). A frame is
+// written to a temporary name in the same folder and renamed, so an
+// interrupted run never leaves a truncated PNG under the final name.
 
 #include <filesystem>
 

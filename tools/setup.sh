@@ -14,7 +14,7 @@ cd "$BROWNOUT_ROOT"
 BROWNOUT_PACKAGES=(
   g++ cmake ninja-build pkg-config
   libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
-  libeigen3-dev libsleef-dev libstb-dev libassimp-dev libyaml-cpp-dev
+  libeigen3-dev libsleef-dev libstb-dev libspng-dev libassimp-dev libyaml-cpp-dev
   libgtest-dev libbenchmark-dev
   ffmpeg fonts-dejavu-core
   clang libclang-rt-14-dev

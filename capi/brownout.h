@@ -145,7 +145,9 @@ BROWNOUT_API brownout_status brownout_renderer_destroy(brownout_renderer* render
  * * 4 bytes; rgba_size says how many the caller has): the dust of `state`
  * (NULL: none), the aircraft at `aircraft` (NULL: not drawn) with its
  * blades where they are at the state's time (t = 0 without one), seen from
- * `camera`. */
+ * `camera`. How it is drawn (lighting, the shutter's time, samples a
+ * pixel, the dust's detail) is the model's scene's, or the defaults
+ * (docs/scene-format.md) for a model without one. */
 BROWNOUT_API brownout_status brownout_render(brownout_renderer* renderer, const brownout_state* state,
                                              const brownout_pose* aircraft, const brownout_camera* camera,
                                              unsigned char* rgba, size_t rgba_size);

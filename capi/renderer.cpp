@@ -75,6 +75,13 @@ brownout_status brownout_renderer_create(const brownout_model* model, int width,
     r->width = width;
     r->height = height;
     const tools::Scene* scene = r->model->scene.get();
+    const render::RenderSettings settings = scene ? scene->settings : render::RenderSettings{};
+    const long long bytes = tools::render_target_bytes(width, height, settings);
+    require_argument(bytes <= tools::kMaxRenderBytes, kFunction,
+                     "width x height: " + std::to_string(width) + " x " + std::to_string(height) +
+                         " would need about " + std::to_string(bytes >> 20) + " MiB of render targets (limit " +
+                         std::to_string(tools::kMaxRenderBytes >> 20) + " MiB; the scene's image.samples: 1 " +
+                         "takes the least)");
     // The renderer's resources are made in its own context; a shader folder
     // without the shaders is the host's installation problem (SystemError).
     r->context = render::create_gl_context(backend);
@@ -87,6 +94,7 @@ brownout_status brownout_renderer_create(const brownout_model* model, int width,
     r->frames = std::make_unique<render::FrameRenderer>(
         *r->context, shaders, width, height,
         scene ? tools::drawn_terrain(*scene).get() : nullptr);  // with its ground objects, as `render` draws it
+    r->frames->prepare(settings);  // a GL short of image.samples fails here, not at the first frame
     r->aircraft_id = r->frames->add_aircraft(
         r->model->aircraft, r->model->airframe, scene && scene->flow ? scene->flow->model.get() : nullptr);
     *renderer = r.release();

@@ -268,6 +268,7 @@ void AircraftPass::set_uniforms(const Camera& camera, const RenderSettings& s, c
   program_.set("u_sun_depth", SunShadowTexture::kUnit);  // its own unit, shadow or not
   program_.set("u_no_distance", 0);
   program_.set("u_blades", 0);
+  program_.set("u_hub_body", Eigen::Vector3f(0, 0, 0));
   if (shadow)
     shadow->use(program_);
   else
@@ -328,7 +329,7 @@ void AircraftPass::draw_discs(const Camera& camera, const RenderSettings& s, con
     const Eigen::Vector3d y = d.rotor.direction * axis.cross(x);
     const BladeSweep sweep = blade_sweep(d.rotor, time_s, s.shutter_s);
     program_.set("u_blades", sweep.blades);
-    program_.set("u_hub", Eigen::Vector3f((pose.position + world * d.hub_body).cast<float>()));
+    program_.set("u_hub_body", Eigen::Vector3f(d.hub_body.cast<float>()));
     program_.set("u_azimuth_x", Eigen::Vector3f(x.cast<float>()));
     program_.set("u_azimuth_y", Eigen::Vector3f(y.cast<float>()));
     program_.set("u_half_chord", float(0.5 * sweep.chord_m));

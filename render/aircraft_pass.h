@@ -29,7 +29,7 @@ struct RotorDisc {
   int first = 0, count = 0;  // vertices
   physics::RotorSpec rotor;  // blades, chord, speed, direction, radius
   Eigen::Vector3d hub_body = Eigen::Vector3d::Zero();
-  Eigen::Vector3d axis_body = -Eigen::Vector3d::UnitZ();  // unit: the blades turn counter-clockwise about it
+  Eigen::Vector3d axis_body = -Eigen::Vector3d::UnitZ();  // unit, up through the disc (rotor.direction: which way about it)
 };
 
 // The outline's triangles in the body frame (x forward, y right, z down), m.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <string>
 
 #include "common/error.h"
 #include "physics/obscuration.h"
@@ -28,6 +29,25 @@ FrameRenderer::FrameRenderer(const GlContext& context, const std::filesystem::pa
       sun_shadow_(gl_),
       aircraft_shadow_(std::make_unique<AircraftShadowMap>(gl_, shader_dir)),
       resolve_(gl_, shader_dir) {}
+
+void FrameRenderer::prepare(const RenderSettings& settings) {
+  if (!settings.lit || settings.samples <= 1 || (multisampled_ && multisampled_asked_ == settings.samples)) return;
+  // Multisampled textures: the least of the limits for colour and depth.
+  GLint most = 0, color = 0, depth = 0;
+  gl_.GetIntegerv(GL_MAX_SAMPLES, &most);
+  gl_.GetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &color);
+  gl_.GetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &depth);
+  most = std::min({most, color, depth});
+  if (settings.samples > most)
+    throw SystemError("image.samples: " + std::to_string(settings.samples) +
+                      " samples a pixel asked; this OpenGL (" +
+                      reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER)) + ") gives at most " +
+                      std::to_string(most));
+  multisampled_ = std::make_unique<Framebuffer>(gl_, width_, height_,
+                                                std::vector{ColorFormat::kRgba32f, ColorFormat::kR32f}, true,
+                                                nullptr, settings.samples);
+  multisampled_asked_ = settings.samples;
+}
 
 void FrameRenderer::set_aircraft_shadow_texels(int size) {
   aircraft_shadow_ = std::make_unique<AircraftShadowMap>(gl_, shader_dir_, size);
@@ -64,12 +84,7 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   // Scene: sky first (it writes infinite distance), then terrain with depth;
   // in lit frames at several samples a pixel, resolved to one after.
   const bool multisampled = settings.lit && settings.samples > 1;
-  if (multisampled && (!multisampled_ || multisampled_asked_ != settings.samples)) {
-    multisampled_ = std::make_unique<Framebuffer>(gl_, width_, height_,
-                                                  std::vector{ColorFormat::kRgba32f, ColorFormat::kR32f}, true,
-                                                  nullptr, settings.samples);
-    multisampled_asked_ = settings.samples;
-  }
+  if (multisampled) prepare(settings);
   const Framebuffer& surfaces = multisampled ? *multisampled_ : scene_;
   surfaces.bind();
   gl_.ClearDepth(1.0);

@@ -47,6 +47,12 @@ class FrameRenderer {
   // default), for its convergence study.
   void set_aircraft_shadow_texels(int size);
 
+  // Makes now what frames drawn with `settings` need (the multisampled
+  // surfaces), so that a GL that cannot give them fails before any work:
+  // SystemError naming image.samples and the GL's limit. render() makes
+  // them too when first asked.
+  void prepare(const RenderSettings& settings);
+
   // Makes an aircraft drawable; returns its id for AircraftPose.
   // `model`: an assimp mesh to draw instead of the built outline (may be null).
   int add_aircraft(const physics::AircraftSpec& aircraft, const Airframe& airframe, const TriangleMesh* model = nullptr);

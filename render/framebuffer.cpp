@@ -62,7 +62,7 @@ Framebuffer::Framebuffer(const Gl& gl, int width, int height,
   }
   if (depth_of) {
     if (depth_of->width_ != width || depth_of->height_ != height || !depth_of->depth_ ||
-        depth_of->samples_ != samples)
+        (depth_of->samples_ > 1) != multisampled)
       throw SystemError("framebuffer: the shared depth is of another size or sampling, or missing");
     depth_ = depth_of->depth_;
     gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, target, depth_, 0);
@@ -80,9 +80,14 @@ Framebuffer::Framebuffer(const Gl& gl, int width, int height,
     samples_ = std::max(samples, int(given));
   }
   const GLenum status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
-  if (status != GL_FRAMEBUFFER_COMPLETE)
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    // The destructor does not run for a constructor that throws.
+    if (owns_depth_) gl_.DeleteTextures(1, &depth_);
+    gl_.DeleteTextures(GLsizei(colors_.size()), colors_.data());
+    gl_.DeleteFramebuffers(1, &fbo_);
     throw SystemError("framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
                       " is incomplete (status " + std::to_string(status) + ")");
+  }
   gl_.BindTexture(target, 0);
   check_gl(gl_, "framebuffer creation");
 }
@@ -102,6 +107,7 @@ void Framebuffer::bind() const {
 }
 
 std::vector<unsigned char> Framebuffer::read_rgba8(int index) const {
+  if (samples_ > 1) throw SystemError("framebuffer: a multisampled target is not read back");
   std::vector<unsigned char> pixels(size_t(width_) * height_ * 4);
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   gl_.ReadBuffer(GLenum(GL_COLOR_ATTACHMENT0 + index));
@@ -112,6 +118,7 @@ std::vector<unsigned char> Framebuffer::read_rgba8(int index) const {
 }
 
 std::vector<float> Framebuffer::read_rgba32f(int index) const {
+  if (samples_ > 1) throw SystemError("framebuffer: a multisampled target is not read back");
   std::vector<float> pixels(size_t(width_) * height_ * 4);
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   gl_.ReadBuffer(GLenum(GL_COLOR_ATTACHMENT0 + index));

@@ -58,6 +58,10 @@ void write_png_atomic(const std::filesystem::path& path, const Image& image) {
   // filters tried a row, and 110 ms and 806 kB from stb at its least
   // effort as RGBA (the dithered frames' noise leaves little to search for).
   const size_t pixels = size_t(image.width) * size_t(image.height);
+  if (image.width < 1 || image.height < 1 || image.rgba.size() != pixels * 4)
+    throw SystemError(path.string() + ": cannot encode PNG (an image of " + std::to_string(image.width) + " x " +
+                      std::to_string(image.height) + " pixels with " + std::to_string(image.rgba.size()) +
+                      " bytes)");
   bool opaque = true;
   for (size_t p = 0; p < pixels && opaque; ++p) opaque = image.rgba[p * 4 + 3] == 255;
   std::vector<std::uint8_t> rgb;

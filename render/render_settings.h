@@ -63,7 +63,8 @@ struct RenderSettings {
   float epsilon = 1e-3f;  // optical depth below which a ray is not drawn; 1e-3 changes T by 0.1%,
                           // a quarter of one 8-bit level
   int lighting_cells = 32;  // the lighting grid's cells along the cloud's longest side (cluster_lighting.h);
-                            // 0: single scattering, unshadowed (by the clouds or the airframes)
+                            // 0: single scattering, the dust unshadowed (by the clouds or the
+                            // airframes; the ground keeps the airframes' shadow)
   float phase_g = 0.5f;   // Henyey-Greenstein asymmetry; single-scatter g of mineral dust is ~0.7,
                           // multiple scattering in thick clouds makes it more isotropic
 };

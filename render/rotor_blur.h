@@ -5,7 +5,7 @@
 // time a blade covers it. Short shutters freeze the blades; a shutter of a
 // blade's period (2 pi / (N Omega)) leaves the time mean, an even disc of
 // the local solidity N c / (2 pi r): dense at the hub, faint at the tips,
-// as a rotor looks to the eye. shaders/rotor_disc.frag computes the same.
+// as a rotor looks to the eye. shaders/rotor_blur.glsl computes the same.
 
 #include "physics/rotor.h"
 
@@ -26,7 +26,9 @@ BladeSweep blade_sweep(const physics::RotorSpec& rotor, double time_s, double sh
 // The fraction of the shutter time that the disc point at radius r (m) and
 // azimuth psi (rad, in the rotation's sense, from the azimuth origin) lies
 // under a blade, also averaged over `footprint_rad` of azimuth centred on
-// psi (a pixel's width: a frozen blade's edge is then anti-aliased).
+// psi (a pixel's width: a frozen blade's edge is then anti-aliased; the
+// footprint widens the swept arc, exact when either is zero, a
+// trapezoid's mean otherwise).
 double blade_coverage(const BladeSweep& sweep, double r, double psi, double footprint_rad = 0);
 
 // The mean of blade_coverage over azimuth: N 2 asin(c / 2r) / (2 pi), the

@@ -27,7 +27,7 @@ void main() {
   float distance_m = length(v_world - u_eye);
   o_distance = u_no_distance != 0 ? -1.0 : distance_m;
   // A rotor disc is as opaque as its blades' share of the shutter time.
-  float alpha = u_blades > 0 ? blade_coverage(v_world) : u_alpha;
+  float alpha = u_blades > 0 ? blade_coverage() : u_alpha;
   if (u_lit == 0) {
     o_color = vec4(v_color * alpha, alpha);
     return;

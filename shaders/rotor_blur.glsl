@@ -1,8 +1,10 @@
 // A turning rotor's blades as the shutter saw them (render/rotor_blur.h,
 // blade_coverage; the same arithmetic): the fraction of the open shutter
-// a disc point lay under a blade, averaged over the pixel's azimuth.
+// a disc point lay under a blade, averaged over the pixel's azimuth
+// (the footprint widens the swept arc: exact when either is zero, a
+// trapezoid's mean otherwise).
 uniform int u_blades;          // 0: not a rotor disc
-uniform vec3 u_hub;            // world, m
+in vec3 v_from_hub;            // the point from the hub, world axes, m (aircraft.vert)
 uniform vec3 u_azimuth_x;      // unit, world: the azimuth origin in the disc's plane
 uniform vec3 u_azimuth_y;      // unit, world: a quarter turn on in the rotation's sense
 uniform float u_half_chord;    // m
@@ -15,18 +17,18 @@ float blade_train_integral(float y, float p, float h) {
   return periods * 2.0 * h + clamp(y - periods * p - (0.5 * p - h), 0.0, 2.0 * h);
 }
 
-float blade_coverage(vec3 world) {
-  vec3 d = world - u_hub;
-  float x = dot(d, u_azimuth_x), y = dot(d, u_azimuth_y);
+float blade_coverage() {
+  float x = dot(v_from_hub, u_azimuth_x), y = dot(v_from_hub, u_azimuth_y);
   float r = max(length(vec2(x, y)), 1e-4);
   float psi = atan(y, x);
   float p = 6.28318530718 / float(u_blades);
   float h = min(asin(min(1.0, u_half_chord / r)), 0.5 * p);
-  // The pixel's width in azimuth: its footprint on the disc over r.
-  float footprint = length(fwidth(world)) / r;
+  // The pixel's width in azimuth: d psi = (x dy - y dx) / r^2 across it
+  // (summed over the screen's two axes, as fwidth sums them).
+  float footprint = (abs(x * dFdx(y) - y * dFdx(x)) + abs(x * dFdy(y) - y * dFdy(x))) / (r * r);
   float u = psi - u_blade_phase + 0.5 * p;
   float width = u_blade_swept + footprint;
-  if (width <= 1e-6) return abs(psi - u_blade_phase - p * round((psi - u_blade_phase) / p)) < h ? 1.0 : 0.0;
+  if (width <= 1e-12) return abs(psi - u_blade_phase - p * round((psi - u_blade_phase) / p)) < h ? 1.0 : 0.0;
   return clamp((blade_train_integral(u + 0.5 * footprint, p, h) -
                 blade_train_integral(u - u_blade_swept - 0.5 * footprint, p, h)) / width, 0.0, 1.0);
 }

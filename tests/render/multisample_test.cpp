@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "common/error.h"
 #include "render_test_support.h"
 #include "tools/scene/aircraft_file.h"
 #include "tools/scene/data_dirs.h"
@@ -141,6 +142,25 @@ TEST(Multisample, TheDustIsUnchangedOffTheSurfacesEdges) {
   std::printf("%d dusty pixels; %d changed off the edges\n", dusty, changed);
   ASSERT_GT(dusty, 1000) << "the dust must cover part of the frame";
   EXPECT_EQ(changed, 0);
+}
+
+TEST(Multisample, MoreSamplesThanTheGlGivesFailBeforeAnyFrame) {
+  GLint most = 0;
+  testing::shared_context().gl().GetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &most);
+  FrameRenderer r(testing::shared_context(), testing::shader_dir(), 16, 16, nullptr);
+  RenderSettings s;
+  s.samples = 2 * most;
+  try {
+    r.prepare(s);
+    FAIL() << "prepare accepted " << s.samples << " samples";
+  } catch (const SystemError& e) {
+    EXPECT_NE(std::string(e.what()).find("image.samples: " + std::to_string(2 * most)), std::string::npos) << e.what();
+  }
+  s.samples = most;
+  EXPECT_NO_THROW(r.prepare(s));
+  s.lit = false;  // unlit frames take one sample whatever is asked
+  s.samples = 2 * most;
+  EXPECT_NO_THROW(r.prepare(s));
 }
 
 }  // namespace

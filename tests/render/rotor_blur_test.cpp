@@ -83,7 +83,10 @@ TEST(RotorBlur, AFrozenBladeIsItsChordWideAndASweptOneSmearsItOverItsTurn) {
 
 // The disc the renderer draws, read back from an unlit frame straight from
 // above (pixel = ground (1 - a) + blade a), against blade_coverage at each
-// pixel's point of the disc.
+// pixel's point of the disc, with the wake's azimuths (free_wake.cpp, tip:
+// zero along the nose projected on the disc, counter-clockwise about the
+// shaft seen from above), for the rotor as given or changed in its blades
+// and its sense.
 struct TopDown {
   static constexpr int kSize = 240;
   static constexpr float kGround = 0.8f;
@@ -94,9 +97,11 @@ struct TopDown {
   TriangleMesh speck;  // the airframe out of the way
   int id = 0;
   physics::AircraftState pose;
-  Eigen::Vector3d hub;
+  Eigen::Vector3d hub, axis;
   Camera camera;
-  TopDown() {
+  explicit TopDown(int blades = 0, int direction = 0) {
+    if (blades) uh60.spec.rotors[0].blades = blades;
+    if (direction) uh60.spec.rotors[0].direction = direction;
     speck.positions = {{0, 0, 0}, {0.01f, 0, 0}, {0, 0.01f, 0}};
     speck.normals.assign(3, Eigen::Vector3f::UnitZ());
     speck.colors.assign(3, Eigen::Vector3f::Constant(kGround));
@@ -104,7 +109,11 @@ struct TopDown {
     id = renderer.add_aircraft(uh60.spec, uh60.airframe, &speck);
     pose.position = {0, 0, 3};
     pose.heading = 0.3;
-    hub = pose.position + pose.world_from_body() * uh60.spec.rotors[0].hub_body;
+    const physics::RotorSpec& rotor = uh60.spec.rotors[0];
+    hub = pose.position + pose.world_from_body() * rotor.hub_body;
+    // Up the shaft (tilted forward on the UH-60M), as the wake has it.
+    axis = pose.world_from_body() * Eigen::Vector3d(std::sin(rotor.shaft_tilt_forward), 0,
+                                                    -std::cos(rotor.shaft_tilt_forward));
     camera.position = hub + Eigen::Vector3d(0, 0, 24);
     camera.forward = -Eigen::Vector3d::UnitZ();
     camera.up = Eigen::Vector3d::UnitY();
@@ -116,27 +125,40 @@ struct TopDown {
   struct Match {
     double mean_error = 0, image_mean = 0, model_mean = 0;
   };
-  // The model at `model_time_s` (the frame's time when negative).
-  Match match(double time_s, double shutter_s, double model_time_s = -1) {
+  // The pixel's ray (column i, row j from the top, at fractions) on the disc's plane, from the hub.
+  Eigen::Vector3d on_disc(double i, double j) const {
+    const double tan_half = std::tan(0.5 * camera.vertical_fov_rad);
+    const double u = (2 * i / kSize - 1) * tan_half, v = (1 - 2 * j / kSize) * tan_half;
+    const Eigen::Vector3d ray = camera.forward + u * camera.right() + v * camera.up;
+    const double t = (hub - camera.position).dot(axis) / ray.dot(axis);
+    return camera.position + t * ray - hub;
+  }
+  // The model at `model_time_s` (the frame's time when negative), of a
+  // rotor turning in `model_direction` (the drawn one's when 0).
+  Match match(double time_s, double shutter_s, double model_time_s = -1, int model_direction = 0) {
     RenderSettings s = testing::unlit_settings();
     s.shutter_s = shutter_s;
     const AircraftPose poses[] = {{id, pose, time_s}};
     const Image im = renderer.render(camera, s, {}, poses);
-    const physics::RotorSpec& rotor = uh60.spec.rotors[0];
+    physics::RotorSpec rotor = uh60.spec.rotors[0];
+    if (model_direction) rotor.direction = model_direction;
     const BladeSweep sweep = blade_sweep(rotor, model_time_s < 0 ? time_s : model_time_s, shutter_s);
-    // The azimuth origin: the nose's direction (the shaft is upright).
-    const Eigen::Vector3d x = pose.world_from_body().col(0), y = Eigen::Vector3d::UnitZ().cross(x);
-    const double tan_half = std::tan(0.5 * camera.vertical_fov_rad);
-    const double pixel_m = 24.0 * 2 * tan_half / kSize;
+    // The wake's azimuth (counter-clockwise), turned to the rotation's sense.
+    const Eigen::Vector3d forward = pose.world_from_body().col(0);
+    const Eigen::Vector3d x = (forward - forward.dot(axis) * axis).normalized(), y = axis.cross(x);
+    auto azimuth = [&](const Eigen::Vector3d& d) { return rotor.direction * std::atan2(d.dot(y), d.dot(x)); };
     Match m;
     int n = 0;
     for (int j = 0; j < kSize; ++j)
       for (int i = 0; i < kSize; ++i) {
-        const double u = (2 * (i + 0.5) / kSize - 1) * tan_half, v = (1 - 2 * (j + 0.5) / kSize) * tan_half;
-        const Eigen::Vector3d d = 24.0 * (u * camera.right() + v * camera.up);  // on the disc's plane
-        const double r = d.norm();
+        const Eigen::Vector3d d = on_disc(i + 0.5, j + 0.5);
+        const double r = (d - d.dot(axis) * axis).norm();
         if (r < 0.2 * rotor.radius || r > 0.95 * rotor.radius) continue;
-        const double model = blade_coverage(sweep, r, std::atan2(d.dot(y), d.dot(x)), pixel_m / r);
+        // The pixel's width in azimuth, over both screen axes (as the shader's).
+        const double psi = azimuth(d);
+        const double footprint = std::abs(std::remainder(azimuth(on_disc(i + 1.5, j + 0.5)) - psi, 2 * kPi)) +
+                                 std::abs(std::remainder(azimuth(on_disc(i + 0.5, j + 1.5)) - psi, 2 * kPi));
+        const double model = blade_coverage(sweep, r, psi, footprint);
         const double level = im.rgba[(size_t(j) * kSize + size_t(i)) * 4] / 255.0;
         const double image = (kGround - level) / (kGround - 0.03);  // the blades' unlit colour, aircraft_pass.cpp
         m.mean_error += std::abs(image - model);
@@ -162,12 +184,27 @@ TEST(RotorBlur, TheDrawnDiscIsTheBladesCoverageAndTurnsWithTime) {
                 m.mean_error, m.image_mean, m.model_mean);
     // Rounding to 8 bits is 0.002 of a; the rest is the frozen blades'
     // edges, rasterised where the model filters them.
-    EXPECT_LT(m.mean_error, 0.006);
+    EXPECT_LT(m.mean_error, 0.003);
     EXPECT_NEAR(m.image_mean, m.model_mean, 0.002);
   }
   // The blades moved: the frame 0.04 s on (the blades turned 1.08 rad,
   // not a multiple of their spacing) is not the model's at 0.
   EXPECT_GT(scene.match(0.04, 0.0, 0.0).mean_error, 0.1);
+}
+
+// Three blades (a quarter turn off would show, as it would not with four)
+// turning either way, frozen: each where the wake sheds its tip vortex.
+TEST(RotorBlur, BladesStandWhereTheWakeHasThemWhicheverWayTheyTurn) {
+  for (const int direction : {1, -1}) {
+    TopDown scene(3, direction);
+    const TopDown::Match m = scene.match(0.04, 0.0);
+    std::printf("3 blades, direction %+d: mean |a - model| %.4f, mean a %.4f (model %.4f)\n", direction,
+                m.mean_error, m.image_mean, m.model_mean);
+    EXPECT_LT(m.mean_error, 0.003);
+    // Turning the other way the blades would stand elsewhere: the error
+    // then exceeds the blades' own cover (2x it when wholly apart).
+    EXPECT_GT(scene.match(0.04, 0.0, -1, -direction).mean_error, m.image_mean);
+  }
 }
 
 }  // namespace

@@ -55,6 +55,27 @@ TEST(SceneFile, ErrorsNameFileLineAndKey) {
             std::string::npos);
 }
 
+TEST(SceneFile, TheShutterAndTheSamplesReachTheRenderSettings) {
+  const Scene defaults = parse_scene("image: {width: 8, height: 8}\ncamera: {position: [0,0,1]}\n", "s.yaml", kData);
+  EXPECT_DOUBLE_EQ(defaults.settings.shutter_s, 0.5 / 30.0);  // 180 degrees at 30 fps
+  EXPECT_EQ(defaults.settings.samples, 4);
+  const Scene s = parse_scene(
+      "image: {width: 8, height: 8, samples: 2}\nframes: {count: 2, fps: 25, shutter_angle: 90}\n"
+      "camera: {position: [0,0,1]}\n",
+      "s.yaml", kData);
+  EXPECT_DOUBLE_EQ(s.settings.shutter_s, 0.01);
+  EXPECT_EQ(s.settings.samples, 2);
+  // The memory estimate counts the samples (2 as the 4 llvmpipe gives) in
+  // lit frames only.
+  EXPECT_EQ(render_target_bytes(100, 10, s.settings), 1000 * (kBytesPerPixel + 4 * kBytesPerSample));
+  render::RenderSettings unlit = s.settings;
+  unlit.lit = false;
+  EXPECT_EQ(render_target_bytes(100, 10, unlit), 1000 * kBytesPerPixel);
+  EXPECT_NE(error_of("image: {width: 5000, height: 5000}\ncamera: {position: [0,0,1]}\n").find(
+                "image.samples: 1 would save"),
+            std::string::npos);
+}
+
 TEST(SceneFile, UnlitModeAndColours) {
   const Scene s = parse_scene(
       "image: {width: 8, height: 8}\ncamera: {position: [0,0,1], look_at: [0,1,1]}\nlighting: unlit\n"

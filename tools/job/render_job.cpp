@@ -46,6 +46,7 @@ RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
       *context_, shader_dir, scene.camera.width, scene.camera.height,
       drawn_terrain(scene).get());
   renderer_->set_stage_timing(true);  // the render command's timing line splits by stage
+  renderer_->prepare(scene.settings);  // a GL short of image.samples fails before any physics
   sides_.resize(scene.compare.empty() ? 1 : 2);
   sides_[0].scene = &scene;
   if (!scene.compare.empty()) {

@@ -148,7 +148,7 @@ inline constexpr long long kBytesPerSample = 24;  // multisampled surfaces: RGBA
 // Memory a render of the scene needs at most: the render targets and each
 // view's finished frame; refused beyond kMaxRenderBytes (one view at the
 // largest image, 8192 x 8192, just fits at image.samples: 1; at the
-// default 4 the largest is about 4096 x 4096).
+// default 4, in lit frames, the largest is about 4700 x 4700).
 inline constexpr long long kMaxRenderBytes = kMaxImagePixels * (kBytesPerPixel + 4);
 
 // Parses and validates a scene file, reads its cluster CSV. Throws
@@ -168,6 +168,9 @@ void validate_image_size(long width, long height, const FileLoc& where, const st
 // The estimate above, and the check against the cap (InputError with the
 // estimate); `where` and `key` label the error.
 long long estimate_render_bytes(const Scene& scene);
+// The render targets' part of it for one renderer of width x height
+// drawing with `settings` (brownout_renderer_create checks it too).
+long long render_target_bytes(long long width, long long height, const render::RenderSettings& settings);
 void validate_render_memory(const Scene& scene, const FileLoc& where, const std::string& key);
 
 }  // namespace brownout::tools

@@ -159,20 +159,30 @@ long long estimate_render_bytes(const Scene& scene) {
   const long long frame_pixels =
       scene.compare.empty() ? w * h : 2 * w * (h + comparison_strip_height(int(h)));
   const long long views = std::max<long long>(1, (long long)scene.views.size());
-  // Multisampled surfaces: colour, distance and depth at each sample.
-  const long long multisampled = scene.settings.lit && scene.settings.samples > 1 ? w * h * kBytesPerSample * scene.settings.samples : 0;
-  return w * h * kBytesPerPixel + multisampled + views * frame_pixels * 4;
+  return render_target_bytes(w, h, scene.settings) + views * frame_pixels * 4;
+}
+
+long long render_target_bytes(long long width, long long height, const render::RenderSettings& settings) {
+  // Multisampled surfaces: colour, distance and depth at each sample; a
+  // GL may give more than asked (llvmpipe gives 4 for 2).
+  const long long samples = settings.lit && settings.samples > 1 ? std::max(settings.samples, 4) : 0;
+  return width * height * (kBytesPerPixel + kBytesPerSample * samples);
 }
 
 void validate_render_memory(const Scene& scene, const FileLoc& where, const std::string& key) {
   const long long bytes = estimate_render_bytes(scene);
-  if (bytes > kMaxRenderBytes)
-    throw InputError(where, key,
-                     std::to_string(std::max<size_t>(1, scene.views.size())) + " view(s) of " +
-                         std::to_string(scene.camera.width) + "x" + std::to_string(scene.camera.height) +
-                         (scene.compare.empty() ? "" : " compared side by side") + " would need about " +
-                         std::to_string(bytes >> 20) + " MiB of render targets and frames (limit " +
-                         std::to_string(kMaxRenderBytes >> 20) + " MiB)");
+  if (bytes <= kMaxRenderBytes) return;
+  const long long w = scene.camera.width, h = scene.camera.height;
+  const long long samples_bytes = render_target_bytes(w, h, scene.settings) - w * h * kBytesPerPixel;
+  throw InputError(where, key,
+                   std::to_string(std::max<size_t>(1, scene.views.size())) + " view(s) of " + std::to_string(w) +
+                       "x" + std::to_string(h) + (scene.compare.empty() ? "" : " compared side by side") +
+                       " would need about " + std::to_string(bytes >> 20) +
+                       " MiB of render targets and frames (limit " + std::to_string(kMaxRenderBytes >> 20) +
+                       " MiB)" +
+                       (samples_bytes > 0 ? "; image.samples: 1 would save " + std::to_string(samples_bytes >> 20) +
+                                                " MiB"
+                                          : std::string()));
 }
 
 }  // namespace brownout::tools

@@ -79,13 +79,6 @@ Eigen::Vector3d Reader::hub(size_t i) const {
 }
 
 
-Eigen::Vector3d shaft_axis_body(const RotorSpec& r) {
-  // Up through the disk: body -z, leaning forward (+x) and right (+y).
-  return Eigen::Vector3d(dmath::sin(r.shaft_tilt_forward) * dmath::cos(r.shaft_tilt_right),
-                         dmath::sin(r.shaft_tilt_right),
-                         -dmath::cos(r.shaft_tilt_forward) * dmath::cos(r.shaft_tilt_right));
-}
-
 // 1 for a vortex within handoff_height R of the ground, fading to 0 at 1.5
 // times that: vortices aloft (a wake swept back in forward flight) stay free.
 double handoff_height_weight(double height, double radius, const WakeOptions& o) {

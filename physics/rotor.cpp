@@ -2,7 +2,16 @@
 
 #include <cmath>
 
+#include "physics/deterministic_math.h"
+
 namespace brownout::physics {
+
+Eigen::Vector3d shaft_axis_body(const RotorSpec& r) {
+  // Up through the disk: body -z, leaning forward (+x) and right (+y).
+  return Eigen::Vector3d(dmath::sin(r.shaft_tilt_forward) * dmath::cos(r.shaft_tilt_right),
+                         dmath::sin(r.shaft_tilt_right),
+                         -dmath::cos(r.shaft_tilt_forward) * dmath::cos(r.shaft_tilt_right));
+}
 
 double blade_azimuth(const RotorSpec& r, int blade, double t) {
   return r.direction * r.omega() * t + 2.0 * std::numbers::pi * blade / r.blades;

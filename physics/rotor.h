@@ -37,6 +37,11 @@ struct AircraftSpec {
   Eigen::Vector3d pilot_eye_body = Eigen::Vector3d(3.5, 0.6, -2.3);  // pilot's eye, body frame, m
 };
 
+// The unit axis up through the disk, body frame (x forward, y right, z
+// down): the shaft tilted forward and right from body -z. The wake sheds
+// about it and the renderer draws the disc about it.
+Eigen::Vector3d shaft_axis_body(const RotorSpec& rotor);
+
 // Blade `blade`'s azimuth at time t, rad (not wrapped): zero along the
 // body's forward axis projected on the disk, positive counter-clockwise
 // seen from above it; the free wake sheds its tip vortices there and the

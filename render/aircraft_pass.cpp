@@ -171,11 +171,7 @@ AircraftMesh build_aircraft_mesh(const physics::AircraftSpec& aircraft, const Ai
     } else if (r.hub_body.z() < roof.z()) {
       b.tube(roof, r.hub_body, 0.18, 0.15, 8);
     }
-    // Up through the disc, as the wake has it (free_wake.cpp, shaft_axis_body).
-    const Eigen::Vector3d shaft(std::sin(r.shaft_tilt_forward) * std::cos(r.shaft_tilt_right),
-                                std::sin(r.shaft_tilt_right),
-                                -std::cos(r.shaft_tilt_forward) * std::cos(r.shaft_tilt_right));
-    disc(&mesh, r, r.hub_body, shaft);
+    disc(&mesh, r, r.hub_body, physics::shaft_axis_body(r));  // about the axis the wake has
   }
   // The cockpit's frame: a box per bar about the eye, one face towards it.
   AircraftMesh cockpit;
@@ -235,7 +231,6 @@ AircraftPass::AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir
   for (const RotorDisc& d : mesh.discs)
     for (int v = d.first; v < d.first + d.count; ++v)
       vertex(&discs, mesh.disc_positions[size_t(v)], d.axis_body.cast<float>(), Eigen::Vector3f(0.03f, 0.03f, 0.03f));
-  disc_count_ = GLsizei(mesh.disc_positions.size());
   disc_positions_ = mesh.disc_positions;
   discs_ = mesh.discs;
   for (const auto& p : mesh.disc_positions) bounding_radius_ = std::max(bounding_radius_, double(p.norm()));
@@ -279,7 +274,6 @@ void AircraftPass::draw_opaque(int part, GLsizei count) const {
   // Solid parts: colour and ray distance, depth written.
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
-  program_.set("u_alpha", 1.0f);
   gl_.BindVertexArray(vao_[part]);
   gl_.DrawArrays(GL_TRIANGLES, 0, count);
   gl_.BindVertexArray(0);

@@ -87,7 +87,7 @@ class AircraftPass {
   ShaderProgram program_;
   GLuint vao_[3] = {0, 0, 0};
   GLuint buffers_[3] = {0, 0, 0};
-  GLsizei solid_count_ = 0, disc_count_ = 0, cockpit_count_ = 0;
+  GLsizei solid_count_ = 0, cockpit_count_ = 0;
   std::vector<Eigen::Vector3f> disc_positions_;  // body frame, for disc_extent
   std::vector<RotorDisc> discs_;
   double bounding_radius_ = 0;

@@ -32,12 +32,7 @@ FrameRenderer::FrameRenderer(const GlContext& context, const std::filesystem::pa
 
 void FrameRenderer::prepare(const RenderSettings& settings) {
   if (!settings.lit || settings.samples <= 1 || (multisampled_ && multisampled_asked_ == settings.samples)) return;
-  // Multisampled textures: the least of the limits for colour and depth.
-  GLint most = 0, color = 0, depth = 0;
-  gl_.GetIntegerv(GL_MAX_SAMPLES, &most);
-  gl_.GetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &color);
-  gl_.GetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &depth);
-  most = std::min({most, color, depth});
+  const int most = max_texture_samples(gl_);
   if (settings.samples > most)
     throw SystemError("image.samples: " + std::to_string(settings.samples) +
                       " samples a pixel asked; this OpenGL (" +

@@ -25,6 +25,14 @@ Format format_of(ColorFormat c) {
 
 }  // namespace
 
+int max_texture_samples(const Gl& gl) {
+  GLint most = 0, color = 0, depth = 0;
+  gl.GetIntegerv(GL_MAX_SAMPLES, &most);
+  gl.GetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &color);
+  gl.GetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &depth);
+  return std::min({most, color, depth});
+}
+
 Framebuffer::Framebuffer(const Gl& gl, int width, int height,
                          const std::vector<ColorFormat>& colors, bool with_depth,
                          const Framebuffer* depth_of, int samples)
@@ -32,13 +40,9 @@ Framebuffer::Framebuffer(const Gl& gl, int width, int height,
   if (samples < 1) throw SystemError("framebuffer: samples must be at least 1");
   const bool multisampled = samples > 1;
   const GLenum target = multisampled ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
-  if (multisampled) {
-    GLint most = 0;
-    gl_.GetIntegerv(GL_MAX_SAMPLES, &most);
-    if (samples > most)
-      throw SystemError("framebuffer: " + std::to_string(samples) + " samples asked, the GL allows at most " +
-                        std::to_string(most));
-  }
+  if (multisampled && samples > max_texture_samples(gl_))
+    throw SystemError("framebuffer: " + std::to_string(samples) + " samples asked, the GL allows at most " +
+                      std::to_string(max_texture_samples(gl_)));
   // A texture of `internal` format bound to `target`, single or multisampled.
   auto make = [&](GLuint texture, GLenum internal, GLenum format, GLenum type) {
     gl_.BindTexture(target, texture);

@@ -10,6 +10,9 @@ namespace brownout::render {
 
 enum class ColorFormat { kRgba8, kRgba32f, kR32f, kRg32f };
 
+// The most samples a multisampled colour and depth texture may have here.
+int max_texture_samples(const Gl& gl);
+
 class Framebuffer {
  public:
   // `depth_of`: attach that framebuffer's depth (same size) instead of a

@@ -7,7 +7,6 @@ in vec3 v_normal;
 in vec3 v_color;
 uniform vec3 u_eye;
 uniform int u_lit;
-uniform float u_alpha;
 uniform vec3 u_sun_direction;
 uniform vec3 u_sun_color;
 uniform vec3 u_ambient;
@@ -26,8 +25,9 @@ layout(location = 1) out float o_distance;
 void main() {
   float distance_m = length(v_world - u_eye);
   o_distance = u_no_distance != 0 ? -1.0 : distance_m;
-  // A rotor disc is as opaque as its blades' share of the shutter time.
-  float alpha = u_blades > 0 ? blade_coverage() : u_alpha;
+  // A rotor disc is as opaque as its blades' share of the shutter time;
+  // the rest is solid.
+  float alpha = u_blades > 0 ? blade_coverage() : 1.0;
   if (u_lit == 0) {
     o_color = vec4(v_color * alpha, alpha);
     return;

@@ -10,19 +10,21 @@
 uniform vec3 u_eye;
 flat in vec3 v_sun_direct;  // the single-scattered sun's share of the radiance (dust.vert)
 
-// The cluster's radiance where this ray meets it: the airframes' shadow
-// takes the single-scattered sun away at the mean of the cluster's
-// particles on the ray (dust_detail.glsl's point). The sun scattered more
-// than once has crossed the cloud from elsewhere (render/cluster_lighting.h:
-// the octaves, each a wider diffusion), and the shaft an airframe casts is
-// a few metres across: that light fills the shadow as the sky's does.
-vec3 radiance_here(RayGeometry g) {
+// The cluster where this ray meets it: its radiance (rgb) and its
+// detail's density factor (a), both read at one point of the ray, the mean
+// of the cluster's particles on it (dust_detail.glsl), computed once. The
+// airframes' shadow takes the single-scattered sun away there. The sun
+// scattered more than once has crossed the cloud from elsewhere
+// (render/cluster_lighting.h: the octaves, each a wider diffusion), and the
+// shaft an airframe casts is a few metres across: that light fills the
+// shadow as the sky's does.
+vec4 cluster_here(RayGeometry g) {
+  bool detail = v_detail0.w > 0.0, shadowed = u_aircraft_shadowed != 0;
+  float s = detail || shadowed ? detail_point(g) : 0.0;
+  vec2 f = detail ? detail_factors(s) : vec2(1.0);
   vec3 radiance = v_radiance_tau.rgb;
-  if (u_aircraft_shadowed != 0) {
-    vec3 point = u_eye + v_ray * (detail_point(g) * inversesqrt(dot(v_ray, v_ray)));
-    radiance -= v_sun_direct * (1.0 - aircraft_sun(point));
-  }
-  return radiance;
+  if (shadowed) radiance -= v_sun_direct * (1.0 - aircraft_sun(u_eye + v_ray * (s * inversesqrt(dot(v_ray, v_ray)))));
+  return vec4(radiance * f.y, f.x);
 }
 
 #ifdef COARSE
@@ -31,10 +33,9 @@ layout(location = 1) out vec4 o_accumulation_far;
 
 void main() {
   RayGeometry g = ray_geometry();
-  vec2 tau = visible_optical_depth_range(g);
-  vec2 f = detail_here(g);
-  tau *= f.x;
-  vec3 radiance = radiance_here(g) * f.y;
+  vec4 c = cluster_here(g);
+  vec2 tau = visible_optical_depth_range(g) * c.a;
+  vec3 radiance = c.rgb;
   o_accumulation_near = vec4(radiance * tau.x, tau.x);
   o_accumulation_far = vec4(radiance * tau.y, tau.y);
 }
@@ -43,10 +44,9 @@ out vec4 o_accumulation;
 
 void main() {
   RayGeometry g = ray_geometry();
-  float tau = visible_optical_depth(g);
-  vec2 f = detail_here(g);
-  tau *= f.x;
-  vec3 radiance = radiance_here(g) * f.y;
+  vec4 c = cluster_here(g);
+  float tau = visible_optical_depth(g) * c.a;
+  vec3 radiance = c.rgb;
   o_accumulation = vec4(radiance * tau, tau);
 }
 #endif

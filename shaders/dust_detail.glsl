@@ -58,7 +58,3 @@ vec2 detail_factors(float s) {
   return vec2(density, light);
 }
 
-// The factors for this fragment's cluster: none without detail.
-vec2 detail_here(RayGeometry g) {
-  return v_detail0.w > 0.0 ? detail_factors(detail_point(g)) : vec2(1.0);
-}

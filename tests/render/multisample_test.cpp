@@ -145,8 +145,7 @@ TEST(Multisample, TheDustIsUnchangedOffTheSurfacesEdges) {
 }
 
 TEST(Multisample, MoreSamplesThanTheGlGivesFailBeforeAnyFrame) {
-  GLint most = 0;
-  testing::shared_context().gl().GetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &most);
+  const int most = max_texture_samples(testing::shared_context().gl());
   FrameRenderer r(testing::shared_context(), testing::shader_dir(), 16, 16, nullptr);
   RenderSettings s;
   s.samples = 2 * most;

@@ -112,8 +112,7 @@ struct TopDown {
     const physics::RotorSpec& rotor = uh60.spec.rotors[0];
     hub = pose.position + pose.world_from_body() * rotor.hub_body;
     // Up the shaft (tilted forward on the UH-60M), as the wake has it.
-    axis = pose.world_from_body() * Eigen::Vector3d(std::sin(rotor.shaft_tilt_forward), 0,
-                                                    -std::cos(rotor.shaft_tilt_forward));
+    axis = pose.world_from_body() * physics::shaft_axis_body(rotor);
     camera.position = hub + Eigen::Vector3d(0, 0, 24);
     camera.forward = -Eigen::Vector3d::UnitZ();
     camera.up = Eigen::Vector3d::UnitY();

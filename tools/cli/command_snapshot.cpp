@@ -17,7 +17,11 @@ const char* kHelp = R"(usage: brownout snapshot SCENE --at T --out clusters.csv
 
 Flies the scene's aircraft over its ground cover up to time T and writes the
 dust clusters as the cluster CSV the renderer reads
-(x,y,z,sigma,count,diameter,r,g,b; metres, particles, metres, linear 0..1).
+(x,y,z,sigma,count,diameter,r,g,b; metres, particles, metres, linear 0..1),
+with what the lit frames' lumps read: each cluster's release point
+(origin_x,origin_y,origin_z, m), age (s) and its cover's detail_amplitude
+and detail_scale (m). Every value is written to round trip exactly: drawn
+from the file, the clusters look as they did in the flight at T.
 
 options:
   --at T         simulated time, s (0 to 3600)
@@ -53,12 +57,15 @@ int command_snapshot(int argc, char** argv) {
   FlightJob job(scene);
   job.advance_to(at);
   std::ostringstream csv;
-  csv << "x,y,z,sigma,count,diameter,r,g,b\n";
-  char line[320];
+  csv << "x,y,z,sigma,count,diameter,r,g,b,origin_x,origin_y,origin_z,age,detail_amplitude,detail_scale\n";
+  // 17 significant digits round trip a double, 9 a float.
+  char line[640];
   for (const physics::Cluster& c : job.simulation().render_clusters()) {
-    std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%.6f,%.9g,%.9g,%.4f,%.4f,%.4f\n", c.position.x(),
-                  c.position.y(), c.position.z(), c.sigma, c.count, c.diameter, c.color.x(),
-                  c.color.y(), c.color.z());
+    std::snprintf(line, sizeof line,
+                  "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.9g,%.9g,%.9g,%.17g,%.17g,%.17g,%.17g,%.9g,%.9g\n",
+                  c.position.x(), c.position.y(), c.position.z(), c.sigma, c.count, c.diameter,
+                  double(c.color.x()), double(c.color.y()), double(c.color.z()), c.origin.x(), c.origin.y(),
+                  c.origin.z(), c.age, double(c.detail_amplitude), double(c.detail_scale));
     csv << line;
   }
   write_text_atomic(out, csv.str());

@@ -10,19 +10,59 @@ namespace brownout::tools {
 namespace {
 
 const std::vector<std::string> kRequired = {"x", "y", "z", "sigma", "count", "diameter"};
-const std::vector<std::string> kOptional = {"r", "g", "b"};
+// A flight's clusters as `snapshot` writes them also carry what the lit
+// frames' detail reads (physics/cluster.h): where each was released, its
+// age and its cover's lumps. Without them a row holds still, fine_dust's.
+const std::vector<std::string> kOptional = {"r",   "g",   "b",   "origin_x",         "origin_y",
+                                            "origin_z", "age", "detail_amplitude", "detail_scale"};
+// Whether the table has all of `names` (true), none (false), or fails.
+bool all_or_none(const CsvTable& t, const std::vector<std::string>& names) {
+  size_t n = 0;
+  for (const std::string& name : names) n += t.has_column(name) ? 1 : 0;
+  if (n != 0 && n != names.size()) {
+    std::string list;
+    for (const std::string& name : names) list += (list.empty() ? "" : ",") + name;
+    throw InputError(FileLoc{t.file(), t.header_line()}, "header", "give all of " + list + " or none of them");
+  }
+  return n != 0;
+}
 
 std::vector<physics::Cluster> clusters_from(const CsvTable& t, const Eigen::Vector3f& fallback) {
-  const bool has_color = t.has_column("r") || t.has_column("g") || t.has_column("b");
-  if (has_color && !(t.has_column("r") && t.has_column("g") && t.has_column("b")))
-    throw InputError(FileLoc{t.file(), t.header_line()}, "header",
-                     "give all of r,g,b or none of them");
+  const bool has_color = all_or_none(t, {"r", "g", "b"});
+  const bool has_origin = all_or_none(t, {"origin_x", "origin_y", "origin_z"});
   std::vector<physics::Cluster> clusters(t.rows());
   for (size_t i = 0; i < t.rows(); ++i) {
     physics::Cluster& c = clusters[i];
     c.id = i + 1;  // the row
     c.position = {t.at(i, "x"), t.at(i, "y"), t.at(i, "z")};
     c.origin = c.position;  // still clusters: their detail lumps lie fixed in the world
+    if (has_origin)
+      for (int k = 0; k < 3; ++k) {
+        const char* name = k == 0 ? "origin_x" : k == 1 ? "origin_y" : "origin_z";
+        c.origin[k] = t.at(i, name);
+        if (!(std::abs(c.origin[k]) <= kMaxCoordinate))
+          t.fail(i, name, "must be within " + format_number(kMaxCoordinate) + " m (1000 km) of the origin (got " +
+                              format_number(c.origin[k]) + ")");
+      }
+    if (t.has_column("age")) {
+      c.age = t.at(i, "age");
+      if (!(c.age >= 0.0 && c.age <= kMaxClusterAge))
+        t.fail(i, "age", "must be in [0, " + format_number(kMaxClusterAge) + "] s (got " + format_number(c.age) + ")");
+    }
+    if (t.has_column("detail_amplitude")) {
+      const double a = t.at(i, "detail_amplitude");
+      if (!(a >= 0.0 && a <= kMaxDetailAmplitude))
+        t.fail(i, "detail_amplitude",
+               "must be in [0, " + format_number(kMaxDetailAmplitude) + "] (got " + format_number(a) + ")");
+      c.detail_amplitude = float(a);
+    }
+    if (t.has_column("detail_scale")) {
+      const double l = t.at(i, "detail_scale");
+      if (!(l >= kMinDetailScale && l <= kMaxDetailScale))
+        t.fail(i, "detail_scale", "must be in [" + format_number(kMinDetailScale) + ", " +
+                                      format_number(kMaxDetailScale) + "] m (got " + format_number(l) + ")");
+      c.detail_scale = float(l);
+    }
     c.sigma = t.at(i, "sigma");
     c.count = t.at(i, "count");
     c.diameter = t.at(i, "diameter");

@@ -246,9 +246,9 @@ GroundCover read_cover(YamlMap& g) {
   }
   c.albedo = g.color("albedo", c.albedo);
   c.detail_amplitude = g.number("detail_amplitude", c.detail_amplitude);
-  g.require_range("detail_amplitude", c.detail_amplitude, 0.0, 1.0);  // above 1 the density goes negative
+  g.require_range("detail_amplitude", c.detail_amplitude, 0.0, kMaxDetailAmplitude);
   c.detail_scale = g.length_m("detail_scale", c.detail_scale);
-  g.require_range("detail_scale", c.detail_scale, 0.1, 20.0);
+  g.require_range("detail_scale", c.detail_scale, kMinDetailScale, kMaxDetailScale);
   if (g.has("size_bins")) {
     std::vector<YamlMap> bins = g.list_of_maps("size_bins");
     if (bins.empty() || bins.size() > size_t(physics::kMaxSizeBins))

@@ -63,6 +63,14 @@ inline constexpr double kMaxVerticalSpeed = 20.0;
 inline constexpr double kMinClusterSigma = 1e-3, kMaxClusterSigma = 1e4;
 inline constexpr double kMaxClusterCount = 1e20;
 inline constexpr double kMinParticleDiameter = 1e-7, kMaxParticleDiameter = 0.01;
+// A cluster's detail (render/dust_detail.h), in a ground cover file or a
+// cluster CSV: the amplitude a of 1 + a n, at most 1 (beyond, the density
+// goes negative where n = -1); the largest lumps 0.1 to 20 m, from grains'
+// puffs to a sheet of blowing snow; a cluster's age at most a day (a
+// trajectory spans at most one: more is a unit slip).
+inline constexpr double kMaxDetailAmplitude = 1.0;
+inline constexpr double kMinDetailScale = 0.1, kMaxDetailScale = 20.0;  // m
+inline constexpr double kMaxClusterAge = 86400.0;                       // s
 
 // Each component of `v` within ±kMaxCoordinate, else fails at `key`.
 inline void require_coordinates(const YamlMap& m, const std::string& key, const Eigen::Vector3d& v) {

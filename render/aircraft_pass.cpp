@@ -310,6 +310,16 @@ void AircraftPass::draw_discs(const Camera& camera, const RenderSettings& s, con
   gl_.DepthMask(GL_FALSE);
   gl_.Enablei(GL_BLEND, 0);
   gl_.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  draw_each_disc(program_, pose, time_s, s.shutter_s);
+  program_.set("u_blades", 0);
+  gl_.Disablei(GL_BLEND, 0);
+  gl_.DepthMask(GL_TRUE);
+  gl_.BindVertexArray(0);
+  gl_.Disable(GL_DEPTH_TEST);
+}
+
+void AircraftPass::draw_each_disc(const ShaderProgram& program, const physics::AircraftState& pose, double time_s,
+                                  double shutter_s) const {
   gl_.BindVertexArray(vao_[1]);
   const Eigen::Matrix3d world = pose.world_from_body();
   const Eigen::Vector3d forward = world.col(0);
@@ -321,21 +331,25 @@ void AircraftPass::draw_discs(const Camera& camera, const RenderSettings& s, con
     Eigen::Vector3d x = forward - forward.dot(axis) * axis;
     x = x.squaredNorm() > 1e-12 ? x.normalized() : Eigen::Vector3d(axis.unitOrthogonal());
     const Eigen::Vector3d y = d.rotor.direction * axis.cross(x);
-    const BladeSweep sweep = blade_sweep(d.rotor, time_s, s.shutter_s);
-    program_.set("u_blades", sweep.blades);
-    program_.set("u_hub_body", Eigen::Vector3f(d.hub_body.cast<float>()));
-    program_.set("u_azimuth_x", Eigen::Vector3f(x.cast<float>()));
-    program_.set("u_azimuth_y", Eigen::Vector3f(y.cast<float>()));
-    program_.set("u_half_chord", float(0.5 * sweep.chord_m));
-    program_.set("u_blade_phase", float(sweep.phase_rad));
-    program_.set("u_blade_swept", float(sweep.swept_rad));
+    const BladeSweep sweep = blade_sweep(d.rotor, time_s, shutter_s);
+    program.set("u_blades", sweep.blades);
+    program.set("u_hub_body", Eigen::Vector3f(d.hub_body.cast<float>()));
+    program.set("u_azimuth_x", Eigen::Vector3f(x.cast<float>()));
+    program.set("u_azimuth_y", Eigen::Vector3f(y.cast<float>()));
+    program.set("u_half_chord", float(0.5 * sweep.chord_m));
+    program.set("u_blade_phase", float(sweep.phase_rad));
+    program.set("u_blade_swept", float(sweep.swept_rad));
     gl_.DrawArrays(GL_TRIANGLES, d.first, d.count);
   }
-  program_.set("u_blades", 0);
-  gl_.Disablei(GL_BLEND, 0);
-  gl_.DepthMask(GL_TRUE);
+}
+
+void AircraftPass::draw_disc_shadows(const ShaderProgram& disc_program, const Eigen::Matrix4f& light_view_projection,
+                                     const physics::AircraftState& pose, double time_s, double shutter_s) const {
+  disc_program.use();
+  disc_program.set("u_model", model_matrix(pose));
+  disc_program.set("u_view_projection", light_view_projection);
+  draw_each_disc(disc_program, pose, time_s, shutter_s);
   gl_.BindVertexArray(0);
-  gl_.Disable(GL_DEPTH_TEST);
 }
 
 void AircraftPass::draw_depth(const ShaderProgram& depth_program, const Eigen::Matrix4f& light_view_projection,

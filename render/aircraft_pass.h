@@ -79,6 +79,10 @@ class AircraftPass {
   // The airframe's depth into the bound shadow map, with the map's program.
   void draw_depth(const ShaderProgram& depth_program, const Eigen::Matrix4f& light_view_projection,
                   const physics::AircraftState& pose) const;
+  // The rotor discs into the bound shadow map, with its disc program
+  // (AircraftShadowMap::begin_discs): the same blades draw_discs draws.
+  void draw_disc_shadows(const ShaderProgram& disc_program, const Eigen::Matrix4f& light_view_projection,
+                         const physics::AircraftState& pose, double time_s, double shutter_s) const;
   // A sphere about the body origin that holds the airframe and the discs, m.
   double bounding_radius() const { return bounding_radius_; }
 
@@ -97,6 +101,9 @@ class AircraftPass {
   // Model matrix and the shared uniforms of both parts.
   void set_uniforms(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
                     const SunShadowTexture* shadow) const;
+  // Sets each disc's blades on `program` (rotor_blur.glsl) and draws it.
+  void draw_each_disc(const ShaderProgram& program, const physics::AircraftState& pose, double time_s,
+                      double shutter_s) const;
 };
 
 }  // namespace brownout::render

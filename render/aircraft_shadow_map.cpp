@@ -3,11 +3,20 @@
 namespace brownout::render {
 
 AircraftShadowMap::AircraftShadowMap(const Gl& gl, const std::filesystem::path& shader_dir, int size)
-    : gl_(gl), map_(gl, size, size, {}, true), depth_program_(gl, shader_dir, "aircraft.vert", "depth_only.frag") {
+    : gl_(gl),
+      map_(gl, size, size, {ColorFormat::kRg32f}, true),
+      depth_program_(gl, shader_dir, "aircraft.vert", "depth_only.frag"),
+      disc_program_(gl, shader_dir, "aircraft.vert", "rotor_shadow.frag") {
   // Compared in the shader (sampler2DShadow), filtered over 2 x 2 texels.
   gl_.BindTexture(GL_TEXTURE_2D, map_.depth_texture());
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  // The blades' shadow, filtered like the airframe's.
+  gl_.BindTexture(GL_TEXTURE_2D, map_.color_texture(0));
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -39,12 +48,32 @@ void AircraftShadowMap::begin(const Eigen::Vector3d& sun_in, const Eigen::Vector
   map_.bind();
   gl_.ClearDepth(1.0);
   gl_.Clear(GL_DEPTH_BUFFER_BIT);
+  // No disc: all the sunlight passes, at the farthest depth.
+  const float open[4] = {1, 1, 0, 0};
+  gl_.ClearBufferfv(GL_COLOR, 0, open);
+  // The airframes write depth only.
+  gl_.ColorMaski(0, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
   active_ = true;
 }
 
-void AircraftShadowMap::end() { gl_.Disable(GL_DEPTH_TEST); }
+void AircraftShadowMap::begin_discs() {
+  // Every disc's cover whatever lies nearer the sun (a receiver compares
+  // its depth with the disc's), kept by MIN: the least light passed and
+  // the nearest disc.
+  gl_.ColorMaski(0, GL_TRUE, GL_TRUE, GL_FALSE, GL_FALSE);
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Enable(GL_BLEND);
+  gl_.BlendEquation(GL_MIN);
+}
+
+void AircraftShadowMap::end() {
+  gl_.Disable(GL_BLEND);
+  gl_.BlendEquation(GL_FUNC_ADD);
+  gl_.ColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl_.Disable(GL_DEPTH_TEST);
+}
 
 void AircraftShadowMap::use(const ShaderProgram& program) const {
   program.set("u_aircraft_shadowed", active_ ? 1 : 0);
@@ -56,6 +85,9 @@ void AircraftShadowMap::use(const ShaderProgram& program) const {
   program.set("u_aircraft_shadow", kUnit);
   gl_.ActiveTexture(GL_TEXTURE0 + kUnit);
   gl_.BindTexture(GL_TEXTURE_2D, map_.depth_texture());
+  program.set("u_rotor_shadow", kRotorUnit);
+  gl_.ActiveTexture(GL_TEXTURE0 + kRotorUnit);
+  gl_.BindTexture(GL_TEXTURE_2D, map_.color_texture(0));
   gl_.ActiveTexture(GL_TEXTURE0);
 }
 

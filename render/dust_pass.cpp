@@ -517,6 +517,7 @@ unsigned long long DustPass::draw_instances(const ShaderProgram& program, const 
   program.set("u_distance", 0);
   // Its own unit, shadow or not (a sampler left at 0 would share u_distance's).
   program.set("u_aircraft_shadow", AircraftShadowMap::kUnit);
+  program.set("u_rotor_shadow", AircraftShadowMap::kRotorUnit);
   if (aircraft_shadow_ && s.lit && s.lighting_cells > 0)
     aircraft_shadow_->use(program);
   else

@@ -17,11 +17,11 @@ FrameRenderer::FrameRenderer(const GlContext& context, const std::filesystem::pa
       width_(width),
       height_(height),
       scene_(gl_, width, height, {ColorFormat::kRgba32f, ColorFormat::kR32f}, true),
+      multisample_resolve_(gl_, shader_dir),
       accumulation_(gl_, width, height, {ColorFormat::kRgba32f}, false),
       discs_(gl_, width, height, {ColorFormat::kRgba32f, ColorFormat::kR32f}, false, &scene_),
       disc_accumulation_(gl_, width, height, {ColorFormat::kRgba32f}, false),
       output_(gl_, width, height, {ColorFormat::kRgba8}, false),
-      multisample_resolve_(gl_, shader_dir),
       sky_(gl_, shader_dir),
       terrain_(terrain ? std::make_unique<TerrainPass>(gl_, shader_dir, *terrain) : nullptr),
       shader_dir_(shader_dir),
@@ -187,6 +187,11 @@ void FrameRenderer::draw_aircraft_shadow_map(const RenderSettings& settings, std
   for (const AircraftPose& a : aircraft)
     aircraft_.at(size_t(a.id))->draw_depth(aircraft_shadow_->depth_program(), aircraft_shadow_->light_view_projection(),
                                            a.state);
+  aircraft_shadow_->begin_discs();
+  for (const AircraftPose& a : aircraft)
+    aircraft_.at(size_t(a.id))->draw_disc_shadows(aircraft_shadow_->disc_program(),
+                                                  aircraft_shadow_->light_view_projection(), a.state, a.time_s,
+                                                  settings.shutter_s);
   aircraft_shadow_->end();
 }
 

@@ -50,6 +50,7 @@ void TerrainPass::draw(const Camera& camera, const RenderSettings& s, const SunS
   // one unit (both default to 0) make the draw an error.
   program_.set("u_sun_depth", SunShadowTexture::kUnit);
   program_.set("u_aircraft_shadow", AircraftShadowMap::kUnit);
+  program_.set("u_rotor_shadow", AircraftShadowMap::kRotorUnit);
   program_.set("u_pad_marking", s.pad_marking ? 1 : 0);
   program_.set("u_pad_centre", s.pad_centre);
   program_.set("u_pad_forward", s.pad_forward);

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "physics/rotor.h"
+#include "render/cluster_lighting.h"
 #include "render/rotor_blur.h"
 #include "render_test_support.h"
 #include "tools/scene/aircraft_file.h"
@@ -204,6 +205,172 @@ TEST(RotorBlur, BladesStandWhereTheWakeHasThemWhicheverWayTheyTurn) {
     // then exceeds the blades' own cover (2x it when wholly apart).
     EXPECT_GT(scene.match(0.04, 0.0, -1, -direction).mean_error, m.image_mean);
   }
+}
+
+// The turning blades' shadow on the ground (render/aircraft_shadow_map.h):
+// each ground point loses the sun in proportion to the blades' cover of
+// the disc point between it and the sun, the same closed form the camera's
+// disc takes. The eye below the disc, beside its column, looks straight
+// down on the disc's shadow; the airframe is a speck, so only the blades
+// cast one.
+TEST(RotorBlur, TheBladesShadowTheGroundByTheirCover) {
+  constexpr int kSize = 320;
+  const TriangleMesh ground = testing::flat_ground(300, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
+  FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), kSize, kSize, &ground);
+  tools::AircraftDefinition uh60 =
+      tools::load_aircraft_definition("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
+  TriangleMesh speck;
+  speck.positions = {{0, 0, 0}, {0.01f, 0, 0}, {0, 0.01f, 0}};
+  speck.normals.assign(3, Eigen::Vector3f::UnitZ());
+  speck.colors.assign(3, Eigen::Vector3f::Constant(0.5f));
+  speck.indices = {0, 1, 2};
+  const int id = renderer.add_aircraft(uh60.spec, uh60.airframe, &speck);
+  physics::AircraftState pose;
+  pose.position = {0, 0, 20};
+  pose.heading = 0.3;
+  const physics::RotorSpec& rotor = uh60.spec.rotors[0];
+  const Eigen::Vector3d hub = pose.position + pose.world_from_body() * rotor.hub_body;
+  const Eigen::Vector3d axis = pose.world_from_body() * physics::shaft_axis_body(rotor);
+  RenderSettings s;
+  s.dither = false;
+  s.samples = 1;  // the ground shaded at each pixel's centre, as the model is taken
+  s.haze_visual_range_m = 1e9f;
+  const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();
+  const Eigen::Vector3d under = hub - (hub.z() / sun.z()) * sun;  // the hub's shadow
+  Camera camera;
+  camera.position = under + Eigen::Vector3d(0, 0, 12);
+  camera.forward = -Eigen::Vector3d::UnitZ();
+  camera.up = Eigen::Vector3d::UnitY();
+  camera.width = camera.height = kSize;
+  camera.vertical_fov_rad = 80.0 * kPi / 180;
+  ASSERT_GT((camera.position - hub).head<2>().norm(), rotor.radius + 4.0) << "the eye must be beside the disc";
+  // The share of the ground's green light the sun gives: what a blade's
+  // full cover takes away.
+  const double sun_share = s.sun_color.y() * sun.z() / (s.ambient.y() + s.sun_color.y() * sun.z());
+  const Image clear = renderer.render(camera, s, {});
+  // Pixel (i, j from the top) to the ground, then along the sun to the disc.
+  const double tan_half = std::tan(0.5 * camera.vertical_fov_rad);
+  auto on_disc = [&](double i, double j) {
+    const double u = (2 * i / kSize - 1) * tan_half, v = (1 - 2 * j / kSize) * tan_half;
+    const Eigen::Vector3d ray = camera.forward + u * camera.right() + v * camera.up;
+    const Eigen::Vector3d g = camera.position - (camera.position.z() / ray.z()) * ray;
+    return Eigen::Vector3d(g + ((hub - g).dot(axis) / sun.dot(axis)) * sun - hub);
+  };
+  const Eigen::Vector3d forward = pose.world_from_body().col(0);
+  const Eigen::Vector3d x = (forward - forward.dot(axis) * axis).normalized(), y = axis.cross(x);
+  auto azimuth = [&](const Eigen::Vector3d& d) { return rotor.direction * std::atan2(d.dot(y), d.dot(x)); };
+  const double period = 2 * kPi / (rotor.blades * rotor.omega());
+  struct Case {
+    double time, shutter;
+  };
+  for (const Case c : {Case{0.04, 0.0}, Case{1.7, 1.0 / 60}, Case{5.0, period}}) {
+    RenderSettings here = s;
+    here.shutter_s = c.shutter;
+    const AircraftPose poses[] = {{id, pose, c.time}};
+    const Image shaded = renderer.render(camera, here, {}, poses);
+    const BladeSweep sweep = blade_sweep(rotor, c.time, c.shutter);
+    double error = 0, image_mean = 0, model_mean = 0, darkest = 1;
+    int n = 0;
+    for (int j = 0; j < kSize; ++j)
+      for (int i = 0; i < kSize; ++i) {
+        const Eigen::Vector3d d = on_disc(i + 0.5, j + 0.5);
+        const double r = (d - d.dot(axis) * axis).norm();
+        if (r < 0.2 * rotor.radius || r > 0.95 * rotor.radius) continue;
+        const double psi = azimuth(d);
+        const double footprint = std::abs(std::remainder(azimuth(on_disc(i + 1.5, j + 0.5)) - psi, 2 * kPi)) +
+                                 std::abs(std::remainder(azimuth(on_disc(i + 0.5, j + 1.5)) - psi, 2 * kPi));
+        const double model = blade_coverage(sweep, r, psi, footprint);
+        const size_t k = (size_t(j) * kSize + size_t(i)) * 4 + 1;
+        const double ratio = testing::srgb_to_linear(shaded.rgba[k]) / testing::srgb_to_linear(clear.rgba[k]);
+        const double image = (1.0 - ratio) / sun_share;  // the cover the ground sees
+        error += std::abs(image - model);
+        image_mean += image;
+        model_mean += model;
+        darkest = std::min(darkest, ratio);
+        ++n;
+      }
+    error /= n, image_mean /= n, model_mean /= n;
+    std::printf("blades' shadow, t %.3f s, shutter %.4f s: %d pixels, mean |a - model| %.4f, mean a %.4f "
+                "(model %.4f), darkest %.3f of the sunlit ground\n",
+                c.time, c.shutter, n, error, image_mean, model_mean, darkest);
+    ASSERT_GT(n, 20000);
+    // The map's texels (2 cm) and the 8-bit levels (a level is 0.01 of a
+    // here) blur and round what the model filters by the pixel alone.
+    EXPECT_LT(error, 0.01);
+    EXPECT_NEAR(image_mean, model_mean, 0.005);
+    if (c.shutter == 0.0) EXPECT_LT(darkest, 1.0 - 0.9 * sun_share);  // a frozen blade's full shadow
+  }
+}
+
+// And on the dust: a small cluster under a frozen blade, down the sun's ray
+// through it, loses the sun scattered once, as in the airframe's shadow
+// (tests/render/aircraft_shadow_test.cpp); one under the gap between two
+// blades keeps it.
+TEST(RotorBlur, DustUnderAFrozenBladeLosesTheSunScatteredOnce) {
+  const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
+  FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), 320, 180, &ground);
+  const tools::AircraftDefinition uh60 =
+      tools::load_aircraft_definition("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
+  const int id = renderer.add_aircraft(uh60.spec, uh60.airframe);
+  physics::AircraftState pose;
+  pose.position = {0, 0, 20};
+  const physics::RotorSpec& rotor = uh60.spec.rotors[0];
+  const Eigen::Vector3d hub = pose.position + pose.world_from_body() * rotor.hub_body;
+  const Eigen::Vector3d axis = pose.world_from_body() * physics::shaft_axis_body(rotor);
+  const Eigen::Vector3d forward = pose.world_from_body().col(0);
+  const Eigen::Vector3d x = (forward - forward.dot(axis) * axis).normalized(), y = axis.cross(x);
+  RenderSettings s;
+  s.dither = false;
+  s.detail = DustDetail::kOff;
+  s.shutter_s = 0.0;
+  s.sky_zenith = s.sky_horizon = Eigen::Vector3f::Zero();
+  s.sun_disc = false;
+  const double time = 0.3;
+  const BladeSweep sweep = blade_sweep(rotor, time, 0.0);
+  // A blade abeam (to the side of the cabin, clear of the airframe's
+  // shadow), and the gap an eighth of a turn on, 6 m out.
+  auto disc_point = [&](double psi) {
+    const double a = rotor.direction * psi;
+    return Eigen::Vector3d(hub + 6.0 * (std::cos(a) * x + std::sin(a) * y));
+  };
+  const double abeam = sweep.phase_rad + 2 * kPi / sweep.blades * std::round((0.5 * kPi - sweep.phase_rad) /
+                                                                              (2 * kPi / sweep.blades));
+  const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();
+  const Eigen::Vector3d under_blade = disc_point(abeam) - 6.0 * sun;
+  const Eigen::Vector3d under_gap = disc_point(abeam + kPi / sweep.blades) - 6.0 * sun;
+  const std::vector<physics::Cluster> clusters = {
+      testing::cluster_with_depth(under_blade, 0.08, 3.0, Eigen::Vector3f(0.6f, 0.5f, 0.4f)),
+      testing::cluster_with_depth(under_gap, 0.08, 3.0, Eigen::Vector3f(0.6f, 0.5f, 0.4f))};
+  const Eigen::Vector3d middle = 0.5 * (under_blade + under_gap);
+  const Eigen::Vector3d side = (under_blade - under_gap).cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Camera camera = testing::framed_camera(middle + 12.0 * side - Eigen::Vector3d(0, 0, 2), middle, 320, 180, 40.0);
+  const AircraftPose poses[] = {{id, pose, time}};
+  const Image sky = renderer.render(camera, s, {}, poses);
+  const Image sunlit = renderer.render(camera, s, clusters);
+  const Image shaded = renderer.render(camera, s, clusters, poses);
+  auto dust = [&](const Image& im, const Eigen::Vector3d& p) {
+    const Eigen::Vector2i px = testing::pixel_of(camera, p);
+    const size_t i = (size_t(px.y()) * size_t(im.width) + size_t(px.x())) * 4;
+    return testing::srgb_to_linear(im.rgba[i]) - testing::srgb_to_linear(sky.rgba[i]);
+  };
+  const std::vector<ClusterLight> light =
+      light_clusters(clusters, sun, camera.position, LightingGrid{s.lighting_cells, s.epsilon});
+  const double cos_theta = (under_blade - camera.position).normalized().dot(sun);
+  double g = s.phase_g, total_sun = 0, direct = 0;
+  for (int i = 0; i < 4; ++i) {
+    const double p = (1 - g * g) / std::pow(1 + g * g - 2 * g * cos_theta, 1.5);
+    total_sun += p * light[0].sun[size_t(i)];
+    if (i == 0) direct = p * light[0].sun[0];
+    g *= kOctaveEccentricity;
+  }
+  const double expected = 1.0 - s.sun_color.x() * direct / (s.ambient.x() * light[0].sky + s.sun_color.x() * total_sun);
+  const double blade_ratio = dust(shaded, under_blade) / dust(sunlit, under_blade);
+  const double gap_ratio = dust(shaded, under_gap) / dust(sunlit, under_gap);
+  std::printf("dust under a frozen blade %.3f as bright as in the sun (expected %.3f), under the gap %.3f\n",
+              blade_ratio, expected, gap_ratio);
+  ASSERT_LT(expected, 0.8);
+  EXPECT_NEAR(blade_ratio, expected, 0.03);
+  EXPECT_NEAR(gap_ratio, 1.0, 0.01);
 }
 
 }  // namespace

@@ -254,7 +254,7 @@ AircraftPass::~AircraftPass() {
 }
 
 void AircraftPass::set_uniforms(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
-                                const SunShadowTexture* shadow) const {
+                                const SunShadowTexture* shadow, const AircraftShadowMap* aircraft_shadow) const {
   const Eigen::Matrix4f model = model_matrix(pose);
   program_.use();
   set_camera_uniforms(program_, camera);
@@ -268,6 +268,13 @@ void AircraftPass::set_uniforms(const Camera& camera, const RenderSettings& s, c
     shadow->use(program_);
   else
     program_.set("u_shadowed", 0);
+  // Every sampler on its own unit, shadowed or not.
+  program_.set("u_aircraft_shadow", AircraftShadowMap::kUnit);
+  program_.set("u_rotor_shadow", AircraftShadowMap::kRotorUnit);
+  if (aircraft_shadow && s.lit)
+    aircraft_shadow->use(program_);
+  else
+    program_.set("u_aircraft_shadowed", 0);
 }
 
 void AircraftPass::draw_opaque(int part, GLsizei count) const {
@@ -281,8 +288,8 @@ void AircraftPass::draw_opaque(int part, GLsizei count) const {
 }
 
 void AircraftPass::draw(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
-                        const SunShadowTexture* shadow) const {
-  set_uniforms(camera, s, pose, shadow);
+                        const SunShadowTexture* shadow, const AircraftShadowMap* aircraft_shadow) const {
+  set_uniforms(camera, s, pose, shadow, aircraft_shadow);
   draw_opaque(0, solid_count_);
 }
 

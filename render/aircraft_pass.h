@@ -18,6 +18,7 @@
 #include "render/render_settings.h"
 #include "render/shader_program.h"
 #include "render/airframe.h"
+#include "render/aircraft_shadow_map.h"
 #include "render/sun_shadow_texture.h"
 #include "render/triangle_mesh.h"
 
@@ -53,9 +54,11 @@ class AircraftPass {
   AircraftPass(const AircraftPass&) = delete;
   AircraftPass& operator=(const AircraftPass&) = delete;
   // Draws the airframe into the scene target (colour, ray distance, depth).
-  // `shadow`: the clouds' shadow on the sunlit airframe (none when null).
+  // `shadow`: the clouds' shadow on the sunlit airframe (none when null);
+  // `aircraft_shadow`: this frame's airframes' and blades' shadow map, for
+  // the airframe's shadow on itself (and another's, and the blades').
   void draw(const Camera& camera, const RenderSettings& settings, const physics::AircraftState& pose,
-            const SunShadowTexture* shadow = nullptr) const;
+            const SunShadowTexture* shadow = nullptr, const AircraftShadowMap* aircraft_shadow = nullptr) const;
   // Draws the cockpit's frame (Airframe::cockpit) into the scene target
   // like the airframe: for the aircraft's own cockpit view, whose eye is
   // inside the airframe (which that view does not draw). Its ray distance
@@ -100,7 +103,7 @@ class AircraftPass {
   void draw_opaque(int part, GLsizei count) const;
   // Model matrix and the shared uniforms of both parts.
   void set_uniforms(const Camera& camera, const RenderSettings& s, const physics::AircraftState& pose,
-                    const SunShadowTexture* shadow) const;
+                    const SunShadowTexture* shadow, const AircraftShadowMap* aircraft_shadow = nullptr) const;
   // Sets each disc's blades on `program` (rotor_blur.glsl) and draws it.
   void draw_each_disc(const ShaderProgram& program, const physics::AircraftState& pose, double time_s,
                       double shutter_s) const;

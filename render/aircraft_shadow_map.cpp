@@ -45,6 +45,7 @@ void AircraftShadowMap::begin(const Eigen::Vector3d& sun_in, const Eigen::Vector
   ortho(2, 2) = -2.0 / (f - n);
   ortho(2, 3) = -(f + n) / (f - n);
   light_view_projection_ = (ortho * view).cast<float>();
+  texel_m_ = float(2.0 * radius / map_.width());
   map_.bind();
   gl_.ClearDepth(1.0);
   gl_.Clear(GL_DEPTH_BUFFER_BIT);
@@ -83,6 +84,7 @@ void AircraftShadowMap::use(const ShaderProgram& program) const {
   to_texture.topRightCorner<3, 1>().setConstant(0.5f);
   program.set("u_aircraft_shadow_from_world", Eigen::Matrix4f(to_texture * light_view_projection_));
   program.set("u_aircraft_shadow", kUnit);
+  program.set("u_aircraft_shadow_texel", texel_m_);
   gl_.ActiveTexture(GL_TEXTURE0 + kUnit);
   gl_.BindTexture(GL_TEXTURE_2D, map_.depth_texture());
   program.set("u_rotor_shadow", kRotorUnit);

@@ -45,8 +45,8 @@ class AircraftShadowMap {
   const ShaderProgram& disc_program() const { return disc_program_; }
   const Eigen::Matrix4f& light_view_projection() const { return light_view_projection_; }
   // Binds the maps to kUnit and kRotorUnit and sets u_aircraft_shadowed,
-  // u_aircraft_shadow_from_world, u_aircraft_shadow and u_rotor_shadow on
-  // the bound program.
+  // u_aircraft_shadow_from_world, u_aircraft_shadow, u_rotor_shadow and
+  // u_aircraft_shadow_texel on the bound program.
   void use(const ShaderProgram& program) const;
 
  private:
@@ -55,6 +55,7 @@ class AircraftShadowMap {
   ShaderProgram depth_program_;
   ShaderProgram disc_program_;
   Eigen::Matrix4f light_view_projection_ = Eigen::Matrix4f::Identity();
+  float texel_m_ = 0.0f;  // a texel's side, m
   bool active_ = false;
 };
 

@@ -96,7 +96,8 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   sun_shadow_.upload(shadow);
   lap(times_.lighting, true);
   if (terrain_) terrain_->draw(camera, settings, &sun_shadow_, aircraft_shadow_.get());
-  for (const AircraftPose& a : aircraft) aircraft_.at(size_t(a.id))->draw(camera, settings, a.state, &sun_shadow_);
+  for (const AircraftPose& a : aircraft)
+    aircraft_.at(size_t(a.id))->draw(camera, settings, a.state, &sun_shadow_, aircraft_shadow_.get());
   // The cockpit's frame in front of everything, in lit frames only (the
   // unlit ones measure the dust's transmittance).
   if (cockpit && settings.lit) aircraft_.at(size_t(cockpit->id))->draw_cockpit(camera, settings, cockpit->state, &sun_shadow_);

@@ -21,6 +21,7 @@ layout(location = 1) out float o_distance;
 
 #include "sun_shadow.glsl"
 #include "rotor_blur.glsl"
+#include "aircraft_shadow.glsl"
 
 void main() {
   float distance_m = length(v_world - u_eye);
@@ -36,6 +37,15 @@ void main() {
   if (dot(n, u_eye - v_world) < 0.0) n = -n;  // the fin is one plate seen from both sides
   // A little sheen so the shape reads against dark ground.
   vec3 sun = u_sun_color * sun_transmittance(v_world);
+  // The airframes' and the blades' shadow on the airframe (not on the
+  // discs, nor the cockpit's frame, which the canopy lights). Read two
+  // texels off the surface along its sunward normal: the map's own depth
+  // of a surface varies across the 2 x 2 texels filtered, by up to a texel
+  // times the slope toward the sun, which the constant bias alone does not
+  // hold on a curved hull ("acne").
+  float lambert = dot(n, u_sun_direction);
+  if (u_blades == 0 && u_no_distance == 0 && lambert > 0.0)
+    sun *= aircraft_sun(v_world + n * (2.0 * u_aircraft_shadow_texel));
   vec3 lit = v_color * (u_ambient + sun * max(dot(n, u_sun_direction), 0.0)) +
              0.04 * sun * pow(max(dot(reflect(-u_sun_direction, n), normalize(u_eye - v_world)), 0.0), 16.0);
   // Premultiplied by the opacity (the discs' layer blends "over").

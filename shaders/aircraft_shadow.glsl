@@ -10,6 +10,7 @@ uniform int u_aircraft_shadowed;
 uniform mat4 u_aircraft_shadow_from_world;
 uniform sampler2DShadow u_aircraft_shadow;
 uniform sampler2D u_rotor_shadow;  // R: sunlight the blades pass, G: the disc's depth
+uniform float u_aircraft_shadow_texel;  // a texel's side, m
 
 float aircraft_sun(vec3 world) {
   if (u_aircraft_shadowed == 0) return 1.0;

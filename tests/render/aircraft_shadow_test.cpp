@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "render/aircraft_pass.h"
 #include "render/cluster_lighting.h"
@@ -176,6 +177,144 @@ TEST(AircraftShadow, DustInTheAirframesShadowLosesTheSunScatteredOnce) {
   ASSERT_LT(expected, 0.8) << "the single-scattered sun must be a good share of the light";
   EXPECT_NEAR(in_ratio, expected, 0.03);
   EXPECT_NEAR(beside_ratio, 1.0, 0.01);
+}
+
+// The airframe's shadow on itself (shaders/aircraft.frag): an airframe of
+// two level plates (aircraft.model), a 2 m one 3 m above an 8 m one. The
+// lower plate keeps the sky's light only under the upper one's shadow and
+// is lit as Lambert and the sheen say everywhere else: no speckle of
+// self-shadowing ("acne") on a plate the map sees edge-on to a texel.
+TEST(AircraftShadow, TheAirframeShadowsItselfAndNowhereElse) {
+  const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
+  FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), 320, 180, &ground);
+  tools::AircraftDefinition uh60 =
+      tools::load_aircraft_definition("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
+  for (physics::RotorSpec& r : uh60.spec.rotors) r.chord = 1e-4;  // blades too thin to shade the plates
+  const Eigen::Vector3f grey(0.5f, 0.5f, 0.5f);
+  TriangleMesh plates;  // model axes: x forward, y left, z up
+  auto plate = [&](float half, float z) {
+    const std::uint32_t base = std::uint32_t(plates.positions.size());
+    for (const auto& [x, y] : {std::pair{-half, -half}, {half, -half}, {half, half}, {-half, half}}) {
+      plates.positions.emplace_back(x, y, z);
+      plates.normals.emplace_back(0, 0, 1);
+      plates.colors.push_back(grey);
+    }
+    for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) plates.indices.push_back(base + i);
+  };
+  plate(4.0f, 0.0f);
+  plate(1.0f, 3.0f);
+  const int id = renderer.add_aircraft(uh60.spec, uh60.airframe, &plates);
+  physics::AircraftState pose;
+  pose.position = {0, 0, 10};
+  RenderSettings s;
+  s.dither = false;
+  s.haze_visual_range_m = 1e9f;
+  const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();
+  // The upper plate's shadow on the lower: 3 m down the sun's ray from its centre.
+  const Eigen::Vector3d shadow = pose.position - 3.0 * Eigen::Vector3d(sun.x(), sun.y(), 0) / sun.z();
+  const Camera camera = testing::framed_camera(shadow + Eigen::Vector3d(0, 6, 5), shadow, 320, 180, 70.0);
+  const AircraftPose poses[] = {{id, pose}};
+  const Image im = renderer.render(camera, s, {}, poses);
+  // The lower plate's light at a point, linear, green (aircraft.frag).
+  auto expected = [&](const Eigen::Vector3d& p, bool sunlit) {
+    const Eigen::Vector3d n = Eigen::Vector3d::UnitZ(), v = (camera.position - p).normalized();
+    const Eigen::Vector3d reflected = -sun + 2.0 * sun.dot(n) * n;
+    const double sheen = 0.04 * s.sun_color.y() * std::pow(std::max(reflected.dot(v), 0.0), 16.0);
+    return double(grey.y()) * (s.ambient.y() + (sunlit ? s.sun_color.y() * sun.dot(n) : 0.0)) + (sunlit ? sheen : 0.0);
+  };
+  auto seen = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector2i px = testing::pixel_of(camera, p);
+    return testing::srgb_to_linear(im.rgba[(size_t(px.y()) * size_t(im.width) + size_t(px.x())) * 4 + 1]);
+  };
+  const double in_shadow = seen(shadow) / expected(shadow, false);
+  std::printf("the plate under the other's shadow: %.3f of the sky's light alone\n", in_shadow);
+  EXPECT_NEAR(in_shadow, 1.0, 0.03);
+  // Sunlit points of the lower plate a texel-spread away from the shadow
+  // and the plate's edges, on a 0.25 m grid.
+  double worst = 1.0;
+  int n = 0;
+  for (double x = -3.5; x <= 3.5; x += 0.25)
+    for (double y = -3.5; y <= 3.5; y += 0.25) {
+      const Eigen::Vector3d p = pose.position + Eigen::Vector3d(x, y, 0);
+      if (std::abs(p.x() - shadow.x()) < 1.3 && std::abs(p.y() - shadow.y()) < 1.3) continue;
+      // Not hidden from the eye by the upper plate: the eye's ray to p
+      // crosses its height outside it.
+      const Eigen::Vector3d d = p - camera.position;
+      const Eigen::Vector3d at = camera.position + d * ((pose.position.z() + 3.0 - camera.position.z()) / d.z());
+      if (std::abs(at.x() - pose.position.x()) < 1.2 && std::abs(at.y() - pose.position.y()) < 1.2) continue;
+      const Eigen::Vector2i px = testing::pixel_of(camera, p);
+      if (px.x() < 1 || px.y() < 1 || px.x() >= im.width - 1 || px.y() >= im.height - 1) continue;
+      worst = std::min(worst, seen(p) / expected(p, true));
+      ++n;
+    }
+  std::printf("sunlit plate: %d points, the darkest %.3f of its Lambert and sheen light\n", n, worst);
+  EXPECT_GT(n, 200);
+  EXPECT_GT(worst, 0.97);
+}
+
+// A curved hull: a sphere of 2 m (smooth normals, 64 x 32 facets), whose
+// depth in the map changes fastest toward the terminator. Every pixel of
+// its sunlit side with n.l > 0.1 takes its Lambert and sheen light (as its
+// analytic normal gives it): no acne.
+TEST(AircraftShadow, ACurvedHullCastsNoShadowOnItsOwnSunlitSide) {
+  const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
+  FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), 320, 320, &ground);
+  tools::AircraftDefinition uh60 =
+      tools::load_aircraft_definition("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
+  for (physics::RotorSpec& r : uh60.spec.rotors) r.chord = 1e-4;
+  const Eigen::Vector3f grey(0.5f, 0.5f, 0.5f);
+  constexpr double kRadius = 2.0;
+  TriangleMesh ball;
+  const int slices = 64, stacks = 32;
+  for (int j = 0; j <= stacks; ++j)
+    for (int i = 0; i <= slices; ++i) {
+      const double th = std::numbers::pi * j / stacks, ph = 2 * std::numbers::pi * i / slices;
+      const Eigen::Vector3f n(float(std::sin(th) * std::cos(ph)), float(std::sin(th) * std::sin(ph)), float(std::cos(th)));
+      ball.positions.push_back(float(kRadius) * n);
+      ball.normals.push_back(n);
+      ball.colors.push_back(grey);
+    }
+  for (int j = 0; j < stacks; ++j)
+    for (int i = 0; i < slices; ++i) {
+      const std::uint32_t a = std::uint32_t(j * (slices + 1) + i), b = a + 1, c = a + std::uint32_t(slices + 1), d = c + 1;
+      for (std::uint32_t k : {a, c, b, b, c, d}) ball.indices.push_back(k);
+    }
+  const int id = renderer.add_aircraft(uh60.spec, uh60.airframe, &ball);
+  physics::AircraftState pose;
+  pose.position = {0, 0, 10};
+  RenderSettings s;
+  s.dither = false;
+  s.haze_visual_range_m = 1e9f;
+  const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();
+  // The eye off to the side of the sun, seeing the terminator.
+  const Eigen::Vector3d eye = pose.position + 9.0 * Eigen::Vector3d(0.8, -0.3, 0.52).normalized();
+  Camera camera = testing::framed_camera(eye, pose.position, 320, 320, 30.0);
+  const AircraftPose poses[] = {{id, pose}};
+  const Image im = renderer.render(camera, s, {}, poses);
+  const double tan_half = std::tan(0.5 * camera.vertical_fov_rad);
+  double worst = 1.0;
+  int n = 0;
+  for (int py = 1; py < 319; ++py)
+    for (int px = 1; px < 319; ++px) {
+      // The pixel's ray (row py from the top, as Image stores them) to the analytic sphere.
+      const double u = (2.0 * (px + 0.5) / 320 - 1) * tan_half, v = (1 - 2.0 * (py + 0.5) / 320) * tan_half;
+      const Eigen::Vector3d d = (camera.forward + u * camera.right() + v * camera.up).normalized();
+      const Eigen::Vector3d oc = camera.position - pose.position;
+      const double b = oc.dot(d), disc = b * b - (oc.squaredNorm() - kRadius * kRadius);
+      if (disc < 0.2 * kRadius * kRadius) continue;  // off the ball or near its rim
+      const Eigen::Vector3d p = camera.position + (-b - std::sqrt(disc)) * d;
+      const Eigen::Vector3d normal = (p - pose.position) / kRadius;
+      if (normal.dot(sun) < 0.1) continue;
+      const Eigen::Vector3d reflected = -sun + 2.0 * sun.dot(normal) * normal;
+      const double sheen = 0.04 * s.sun_color.y() * std::pow(std::max(reflected.dot(-d), 0.0), 16.0);
+      const double expected = grey.y() * (s.ambient.y() + s.sun_color.y() * normal.dot(sun)) + sheen;
+      const size_t k = (size_t(py) * 320 + size_t(px)) * 4 + 1;
+      worst = std::min(worst, testing::srgb_to_linear(im.rgba[k]) / expected);
+      ++n;
+    }
+  std::printf("sunlit side of a 2 m ball: %d pixels, the darkest %.3f of its Lambert and sheen light\n", n, worst);
+  EXPECT_GT(n, 5000);
+  EXPECT_GT(worst, 0.95);
 }
 
 }  // namespace

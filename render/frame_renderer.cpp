@@ -72,7 +72,12 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
     into += std::chrono::duration<double>(now - mark).count();
     mark = now;
   };
-  draw_aircraft_shadow_map(settings, aircraft);
+  // The own aircraft of a cockpit view casts its shadow too (a pilot judges
+  // height by it), drawn or not.
+  std::vector<AircraftPose> casting(aircraft.begin(), aircraft.end());
+  if (cockpit && std::none_of(casting.begin(), casting.end(), [&](const AircraftPose& a) { return a.id == cockpit->id; }))
+    casting.push_back(*cockpit);
+  draw_aircraft_shadow_map(settings, casting);
   lap(times_.aircraft_shadow, true);
   dust_.set_aircraft_shadow(aircraft_shadow_.get());
 
@@ -100,7 +105,7 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
     aircraft_.at(size_t(a.id))->draw(camera, settings, a.state, &sun_shadow_, aircraft_shadow_.get());
   // The cockpit's frame in front of everything, in lit frames only (the
   // unlit ones measure the dust's transmittance).
-  if (cockpit && settings.lit) aircraft_.at(size_t(cockpit->id))->draw_cockpit(camera, settings, cockpit->state, &sun_shadow_);
+  if (cockpit && settings.lit && settings.cockpit_frame) aircraft_.at(size_t(cockpit->id))->draw_cockpit(camera, settings, cockpit->state, &sun_shadow_);
   if (multisampled) multisample_resolve_.draw(surfaces, scene_);
 
   lap(times_.surfaces, true);

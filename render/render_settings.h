@@ -33,6 +33,7 @@ struct RenderSettings {
   // radius. At 100 m from the cockpit's 0.08 degrees a pixel (1280 px over
   // 100 degrees) the H spans 30 pixels: a pilot picks it out on short final.
   bool pad_marking = false;
+  bool cockpit_frame = true;  // with a cockpit pose (FrameRenderer::render): draw its frame in lit frames
   Eigen::Vector2f pad_centre = Eigen::Vector2f::Zero();     // world x, y of its centre, m
   Eigen::Vector2f pad_forward = Eigen::Vector2f(0.0f, 1.0f);  // unit, the approach direction
   // How long the shutter stays open, s: the rotor blades turn through

@@ -57,6 +57,16 @@ TEST(AircraftShadow, TheGroundTheAirframeHidesFromTheSunKeepsTheSkysLightOnly) {
   EXPECT_NEAR(in_shadow, expected, 0.03);
   EXPECT_NEAR(beside, 1.0, 0.01);
 
+  // From its own cockpit the airframe is not drawn, yet it shades the
+  // ground all the same: the pilot sees the own shadow.
+  RenderSettings no_frame = s;
+  no_frame.cockpit_frame = false;  // the test's eye is not at the pilot's
+  const AircraftPose own{id, pose};
+  const double own_shadow =
+      row_brightness(renderer.render(camera, no_frame, {}, {}, &own), camera, under) / row_brightness(clear, camera, under);
+  std::printf("from the own cockpit, the ground in its shadow %.3f as bright as in the sun\n", own_shadow);
+  EXPECT_NEAR(own_shadow, in_shadow, 0.005);
+
   // Unlit frames (the measurement mode) have no shadow.
   const RenderSettings unlit = testing::unlit_settings();
   const double unlit_ratio = row_brightness(renderer.render(camera, unlit, {}, poses), camera, under) /

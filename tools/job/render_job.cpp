@@ -177,8 +177,10 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
       render::RenderSettings settings = scene_.settings;
       if (sides_[i].scene->dust)
         settings.pad_centre = sides_[i].scene->dust->landing_point.head<2>().cast<float>();
-      const bool frame = view.cockpit_frame && own.id >= 0;  // only a cockpit view has one (views_reader)
-      panels.push_back(renderer_->render(camera, settings, clusters[i], poses, frame ? &own : nullptr));
+      // From the own cockpit: its frame (if the view keeps it) and its shadow.
+      const bool in_cockpit = view.kind == ViewKind::kCockpit && own.id >= 0;
+      settings.cockpit_frame = view.cockpit_frame;
+      panels.push_back(renderer_->render(camera, settings, clusters[i], poses, in_cockpit ? &own : nullptr));
       if (scene_.overlay) {
         const auto t = Clock::now();
         OverlayValues values = overlay[i];

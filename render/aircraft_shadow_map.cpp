@@ -4,7 +4,7 @@ namespace brownout::render {
 
 AircraftShadowMap::AircraftShadowMap(const Gl& gl, const std::filesystem::path& shader_dir, int size)
     : gl_(gl),
-      map_(gl, size, size, {ColorFormat::kRg32f}, true),
+      map_(gl, size, size, {ColorFormat::kRgba32f}, true),
       depth_program_(gl, shader_dir, "aircraft.vert", "depth_only.frag"),
       disc_program_(gl, shader_dir, "aircraft.vert", "rotor_shadow.frag") {
   // Compared in the shader (sampler2DShadow), filtered over 2 x 2 texels.
@@ -49,8 +49,8 @@ void AircraftShadowMap::begin(const Eigen::Vector3d& sun_in, const Eigen::Vector
   map_.bind();
   gl_.ClearDepth(1.0);
   gl_.Clear(GL_DEPTH_BUFFER_BIT);
-  // No disc: all the sunlight passes, at the farthest depth.
-  const float open[4] = {1, 1, 0, 0};
+  // No disc: all the sunlight passes (R), at the farthest depth (A).
+  const float open[4] = {1, 0, 0, 1};
   gl_.ClearBufferfv(GL_COLOR, 0, open);
   // The airframes write depth only.
   gl_.ColorMaski(0, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -61,17 +61,19 @@ void AircraftShadowMap::begin(const Eigen::Vector3d& sun_in, const Eigen::Vector
 
 void AircraftShadowMap::begin_discs() {
   // Every disc's cover whatever lies nearer the sun (a receiver compares
-  // its depth with the disc's), kept by MIN: the least light passed and
-  // the nearest disc.
-  gl_.ColorMaski(0, GL_TRUE, GL_TRUE, GL_FALSE, GL_FALSE);
+  // its depth with the disc's): the light passed multiplies (R: source
+  // times destination), the nearest disc's depth is kept (A: MIN).
+  gl_.ColorMaski(0, GL_TRUE, GL_FALSE, GL_FALSE, GL_TRUE);
   gl_.Disable(GL_DEPTH_TEST);
   gl_.Enable(GL_BLEND);
-  gl_.BlendEquation(GL_MIN);
+  gl_.BlendEquationSeparate(GL_FUNC_ADD, GL_MIN);
+  gl_.BlendFuncSeparate(GL_DST_COLOR, GL_ZERO, GL_ONE, GL_ONE);
 }
 
 void AircraftShadowMap::end() {
   gl_.Disable(GL_BLEND);
   gl_.BlendEquation(GL_FUNC_ADD);
+  gl_.BlendFunc(GL_ONE, GL_ZERO);
   gl_.ColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   gl_.Disable(GL_DEPTH_TEST);
 }

@@ -3,8 +3,8 @@
 // airframes seen from the sun (an orthographic view of a sphere around
 // them), which the terrain and dust shaders compare their own depth against
 // (shaders/aircraft_shadow.glsl), and beside it the turning blades' shadow:
-// the sunlight each rotor disc passes over the shutter (1 - the blades'
-// cover, rotor_blur.h) with the disc's depth. A pilot judges height from
+// the sunlight the rotor discs pass over the shutter (the product of 1 -
+// each's blade cover, rotor_blur.h) with the nearest disc's depth. A pilot judges height from
 // the own aircraft's shadow on the ground; it is lost when the dust covers
 // it, which the frame must show.
 
@@ -20,9 +20,9 @@ namespace brownout::render {
 class AircraftShadowMap {
  public:
   // Texels a side: 2 cm each over the UH-60M's 21 m sphere. The shadow's
-  // area converges with the size (its edge is within a texel): 1.45%,
-  // 1.04% and 0.20% from 4096's at 256, 512 and 1024
-  // (tests/render/aircraft_shadow_test.cpp).
+  // area (the blades' with it) converges with the size (its edge is
+  // within a texel): -1.56%, -1.02% and -0.33% from 4096's at 256, 512 and
+  // 1024 (tests/render/aircraft_shadow_test.cpp).
   static constexpr int kSize = 1024;
   static constexpr int kUnit = 4;       // texture unit the terrain shader reads it from
   static constexpr int kRotorUnit = 6;  // ... and the blades' shadow

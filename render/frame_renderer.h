@@ -60,9 +60,9 @@ class FrameRenderer {
   // Renders one frame; camera.width/height must match the renderer's size.
   // `cockpit`: the aircraft whose cockpit the camera is in, whose cockpit
   // frame (Airframe::cockpit) is drawn in lit frames (unless
-  // settings.cockpit_frame is false); none when null. Its
-  // airframe and blades are not drawn, but they shade the ground and the
-  // dust: the pilot sees the own shadow.
+  // settings.cockpit_frame is false); none when null. It casts its
+  // airframe's and blades' shadow on the ground and the dust whether or
+  // not `aircraft` draws it (the pilot sees the own shadow).
   Image render(const Camera& camera, const RenderSettings& settings,
                std::span<const physics::Cluster> clusters, std::span<const AircraftPose> aircraft = {},
                const AircraftPose* cockpit = nullptr);

@@ -19,7 +19,9 @@ namespace brownout::render {
   X(BindTexture, BINDTEXTURE)                                \
   X(BindVertexArray, BINDVERTEXARRAY)                        \
   X(BlendEquation, BLENDEQUATION)                            \
+  X(BlendEquationSeparate, BLENDEQUATIONSEPARATE)            \
   X(BlendFunc, BLENDFUNC)                                    \
+  X(BlendFuncSeparate, BLENDFUNCSEPARATE)                    \
   X(BufferData, BUFFERDATA)                                  \
   X(BufferSubData, BUFFERSUBDATA)                            \
   X(CheckFramebufferStatus, CHECKFRAMEBUFFERSTATUS)          \

@@ -9,13 +9,16 @@
 uniform int u_aircraft_shadowed;
 uniform mat4 u_aircraft_shadow_from_world;
 uniform sampler2DShadow u_aircraft_shadow;
-uniform sampler2D u_rotor_shadow;  // R: sunlight the blades pass, G: the disc's depth
+uniform sampler2D u_rotor_shadow;  // R: sunlight the blades pass, A: the nearest disc's depth
 uniform float u_aircraft_shadow_texel;  // a texel's side, m
 
 float aircraft_sun(vec3 world) {
   if (u_aircraft_shadowed == 0) return 1.0;
   vec4 t = u_aircraft_shadow_from_world * vec4(world, 1.0);
+  // Off the map nothing of the aircraft lies sunward (the map holds a
+  // sphere round it); its edge texels must not be stretched over the land.
+  if (any(lessThan(t.xy, vec2(0.0))) || any(greaterThan(t.xy, vec2(1.0)))) return 1.0;
   float depth = min(t.z, 1.0) - 1e-4;
-  vec2 rotor = texture(u_rotor_shadow, t.xy).rg;
-  return texture(u_aircraft_shadow, vec3(t.xy, depth)) * (depth > rotor.g ? rotor.r : 1.0);
+  vec4 rotor = texture(u_rotor_shadow, t.xy);
+  return texture(u_aircraft_shadow, vec3(t.xy, depth)) * (depth > rotor.a ? rotor.r : 1.0);
 }

@@ -210,95 +210,122 @@ TEST(RotorBlur, BladesStandWhereTheWakeHasThemWhicheverWayTheyTurn) {
 // The turning blades' shadow on the ground (render/aircraft_shadow_map.h):
 // each ground point loses the sun in proportion to the blades' cover of
 // the disc point between it and the sun, the same closed form the camera's
-// disc takes. The eye below the disc, beside its column, looks straight
-// down on the disc's shadow; the airframe is a speck, so only the blades
-// cast one.
+// disc takes; under two discs (the CH-47F's overlap) the light each passes
+// multiplies. The eye, below the discs, looks straight down on their
+// shadow; the airframe is a speck, so only the blades cast one.
 TEST(RotorBlur, TheBladesShadowTheGroundByTheirCover) {
   constexpr int kSize = 320;
   const TriangleMesh ground = testing::flat_ground(300, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
   FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), kSize, kSize, &ground);
-  tools::AircraftDefinition uh60 =
-      tools::load_aircraft_definition("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
   TriangleMesh speck;
   speck.positions = {{0, 0, 0}, {0.01f, 0, 0}, {0, 0.01f, 0}};
   speck.normals.assign(3, Eigen::Vector3f::UnitZ());
   speck.colors.assign(3, Eigen::Vector3f::Constant(0.5f));
   speck.indices = {0, 1, 2};
-  const int id = renderer.add_aircraft(uh60.spec, uh60.airframe, &speck);
-  physics::AircraftState pose;
-  pose.position = {0, 0, 20};
-  pose.heading = 0.3;
-  const physics::RotorSpec& rotor = uh60.spec.rotors[0];
-  const Eigen::Vector3d hub = pose.position + pose.world_from_body() * rotor.hub_body;
-  const Eigen::Vector3d axis = pose.world_from_body() * physics::shaft_axis_body(rotor);
   RenderSettings s;
   s.dither = false;
   s.samples = 1;  // the ground shaded at each pixel's centre, as the model is taken
   s.haze_visual_range_m = 1e9f;
   const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();
-  const Eigen::Vector3d under = hub - (hub.z() / sun.z()) * sun;  // the hub's shadow
-  Camera camera;
-  camera.position = under + Eigen::Vector3d(0, 0, 12);
-  camera.forward = -Eigen::Vector3d::UnitZ();
-  camera.up = Eigen::Vector3d::UnitY();
-  camera.width = camera.height = kSize;
-  camera.vertical_fov_rad = 80.0 * kPi / 180;
-  ASSERT_GT((camera.position - hub).head<2>().norm(), rotor.radius + 4.0) << "the eye must be beside the disc";
   // The share of the ground's green light the sun gives: what a blade's
   // full cover takes away.
   const double sun_share = s.sun_color.y() * sun.z() / (s.ambient.y() + s.sun_color.y() * sun.z());
-  const Image clear = renderer.render(camera, s, {});
-  // Pixel (i, j from the top) to the ground, then along the sun to the disc.
-  const double tan_half = std::tan(0.5 * camera.vertical_fov_rad);
-  auto on_disc = [&](double i, double j) {
-    const double u = (2 * i / kSize - 1) * tan_half, v = (1 - 2 * j / kSize) * tan_half;
-    const Eigen::Vector3d ray = camera.forward + u * camera.right() + v * camera.up;
-    const Eigen::Vector3d g = camera.position - (camera.position.z() / ray.z()) * ray;
-    return Eigen::Vector3d(g + ((hub - g).dot(axis) / sun.dot(axis)) * sun - hub);
-  };
-  const Eigen::Vector3d forward = pose.world_from_body().col(0);
-  const Eigen::Vector3d x = (forward - forward.dot(axis) * axis).normalized(), y = axis.cross(x);
-  auto azimuth = [&](const Eigen::Vector3d& d) { return rotor.direction * std::atan2(d.dot(y), d.dot(x)); };
-  const double period = 2 * kPi / (rotor.blades * rotor.omega());
-  struct Case {
-    double time, shutter;
-  };
-  for (const Case c : {Case{0.04, 0.0}, Case{1.7, 1.0 / 60}, Case{5.0, period}}) {
-    RenderSettings here = s;
-    here.shutter_s = c.shutter;
-    const AircraftPose poses[] = {{id, pose, c.time}};
-    const Image shaded = renderer.render(camera, here, {}, poses);
-    const BladeSweep sweep = blade_sweep(rotor, c.time, c.shutter);
-    double error = 0, image_mean = 0, model_mean = 0, darkest = 1;
-    int n = 0;
-    for (int j = 0; j < kSize; ++j)
-      for (int i = 0; i < kSize; ++i) {
-        const Eigen::Vector3d d = on_disc(i + 0.5, j + 0.5);
-        const double r = (d - d.dot(axis) * axis).norm();
-        if (r < 0.2 * rotor.radius || r > 0.95 * rotor.radius) continue;
-        const double psi = azimuth(d);
-        const double footprint = std::abs(std::remainder(azimuth(on_disc(i + 1.5, j + 0.5)) - psi, 2 * kPi)) +
-                                 std::abs(std::remainder(azimuth(on_disc(i + 0.5, j + 1.5)) - psi, 2 * kPi));
-        const double model = blade_coverage(sweep, r, psi, footprint);
-        const size_t k = (size_t(j) * kSize + size_t(i)) * 4 + 1;
-        const double ratio = testing::srgb_to_linear(shaded.rgba[k]) / testing::srgb_to_linear(clear.rgba[k]);
-        const double image = (1.0 - ratio) / sun_share;  // the cover the ground sees
-        error += std::abs(image - model);
-        image_mean += image;
-        model_mean += model;
-        darkest = std::min(darkest, ratio);
-        ++n;
-      }
-    error /= n, image_mean /= n, model_mean /= n;
-    std::printf("blades' shadow, t %.3f s, shutter %.4f s: %d pixels, mean |a - model| %.4f, mean a %.4f "
-                "(model %.4f), darkest %.3f of the sunlit ground\n",
-                c.time, c.shutter, n, error, image_mean, model_mean, darkest);
-    ASSERT_GT(n, 20000);
-    // The map's texels (2 cm) and the 8-bit levels (a level is 0.01 of a
-    // here) blur and round what the model filters by the pixel alone.
-    EXPECT_LT(error, 0.01);
-    EXPECT_NEAR(image_mean, model_mean, 0.005);
-    if (c.shutter == 0.0) EXPECT_LT(darkest, 1.0 - 0.9 * sun_share);  // a frozen blade's full shadow
+  for (const char* preset : {"UH-60M", "CH-47F"}) {
+    const tools::AircraftDefinition craft =
+        tools::load_aircraft_definition(preset, tools::default_assets_dir(), {"test", 0}, "aircraft");
+    const int id = renderer.add_aircraft(craft.spec, craft.airframe, &speck);
+    physics::AircraftState pose;
+    pose.position = {0, 0, 20};
+    pose.heading = 0.3;
+    const Eigen::Vector3d forward = pose.world_from_body().col(0);
+    // Each main rotor's hub, shaft and azimuth axes (the wake's, turned to
+    // the rotation's sense).
+    struct Disc {
+      physics::RotorSpec rotor;
+      Eigen::Vector3d hub, axis, x, y;
+    };
+    std::vector<Disc> discs;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const physics::RotorSpec& rotor : craft.spec.rotors) {
+      Disc d{rotor, pose.position + pose.world_from_body() * rotor.hub_body,
+             pose.world_from_body() * physics::shaft_axis_body(rotor), {}, {}};
+      d.x = (forward - forward.dot(d.axis) * d.axis).normalized();
+      d.y = d.axis.cross(d.x);
+      discs.push_back(d);
+      centre += d.hub / double(craft.spec.rotors.size());
+    }
+    Camera camera;
+    camera.position = centre - (centre.z() / sun.z()) * sun + Eigen::Vector3d(0, 0, 12);
+    camera.forward = -Eigen::Vector3d::UnitZ();
+    camera.up = Eigen::Vector3d::UnitY();
+    camera.width = camera.height = kSize;
+    camera.vertical_fov_rad = 90.0 * kPi / 180;
+    const Image clear = renderer.render(camera, s, {});
+    const double tan_half = std::tan(0.5 * camera.vertical_fov_rad);
+    // Pixel (i, j from the top) to the ground, then along the sun to disc d.
+    auto on_disc = [&](const Disc& d, double i, double j) {
+      const double u = (2 * i / kSize - 1) * tan_half, v = (1 - 2 * j / kSize) * tan_half;
+      const Eigen::Vector3d ray = camera.forward + u * camera.right() + v * camera.up;
+      const Eigen::Vector3d g = camera.position - (camera.position.z() / ray.z()) * ray;
+      return Eigen::Vector3d(g + ((d.hub - g).dot(d.axis) / sun.dot(d.axis)) * sun - d.hub);
+    };
+    auto azimuth = [&](const Disc& d, const Eigen::Vector3d& p) {
+      return d.rotor.direction * std::atan2(p.dot(d.y), p.dot(d.x));
+    };
+    const double period = 2 * kPi / (discs[0].rotor.blades * discs[0].rotor.omega());
+    struct Case {
+      double time, shutter;
+    };
+    for (const Case c : {Case{0.04, 0.0}, Case{1.7, 1.0 / 60}, Case{5.0, period}}) {
+      RenderSettings here = s;
+      here.shutter_s = c.shutter;
+      const AircraftPose poses[] = {{id, pose, c.time}};
+      const Image shaded = renderer.render(camera, here, {}, poses);
+      double error = 0, image_mean = 0, model_mean = 0, darkest = 1;
+      int n = 0, both = 0;
+      for (int j = 0; j < kSize; ++j)
+        for (int i = 0; i < kSize; ++i) {
+          // The light every disc over the point passes; points near a
+          // hub or a rim (the polygon's edge) are left out.
+          double light = 1.0;
+          int over = 0;
+          bool clean = true;
+          for (const Disc& d : discs) {
+            const Eigen::Vector3d p = on_disc(d, i + 0.5, j + 0.5);
+            const double r = (p - p.dot(d.axis) * d.axis).norm();
+            if (r > 1.02 * d.rotor.radius) continue;
+            if (r < 0.2 * d.rotor.radius || r > 0.95 * d.rotor.radius) clean = false;
+            const double psi = azimuth(d, p);
+            const double footprint =
+                std::abs(std::remainder(azimuth(d, on_disc(d, i + 1.5, j + 0.5)) - psi, 2 * kPi)) +
+                std::abs(std::remainder(azimuth(d, on_disc(d, i + 0.5, j + 1.5)) - psi, 2 * kPi));
+            light *= 1.0 - blade_coverage(blade_sweep(d.rotor, c.time, c.shutter), r, psi, footprint);
+            ++over;
+          }
+          if (!clean || over == 0) continue;
+          const double model = 1.0 - light;
+          const size_t k = (size_t(j) * kSize + size_t(i)) * 4 + 1;
+          const double ratio = testing::srgb_to_linear(shaded.rgba[k]) / testing::srgb_to_linear(clear.rgba[k]);
+          const double image = (1.0 - ratio) / sun_share;  // the cover the ground sees
+          error += std::abs(image - model);
+          image_mean += image;
+          model_mean += model;
+          darkest = std::min(darkest, ratio);
+          both += over > 1;
+          ++n;
+        }
+      error /= n, image_mean /= n, model_mean /= n;
+      std::printf("%s blades' shadow, t %.3f s, shutter %.4f s: %d pixels (%d under two discs), mean |a - model| "
+                  "%.4f, mean a %.4f (model %.4f), darkest %.3f of the sunlit ground\n",
+                  preset, c.time, c.shutter, n, both, error, image_mean, model_mean, darkest);
+      ASSERT_GT(n, 20000);
+      if (discs.size() > 1) ASSERT_GT(both, 2000) << "the tandem's discs overlap";
+      // The map's texels (2 cm) and the 8-bit levels (a level is 0.01 of a
+      // here) blur and round what the model filters by the pixel alone.
+      EXPECT_LT(error, 0.01);
+      EXPECT_NEAR(image_mean, model_mean, 0.005);
+      if (c.shutter == 0.0) EXPECT_LT(darkest, 1.0 - 0.9 * sun_share);  // a frozen blade's full shadow
+    }
   }
 }
 

@@ -268,13 +268,7 @@ void AircraftPass::set_uniforms(const Camera& camera, const RenderSettings& s, c
     shadow->use(program_);
   else
     program_.set("u_shadowed", 0);
-  // Every sampler on its own unit, shadowed or not.
-  program_.set("u_aircraft_shadow", AircraftShadowMap::kUnit);
-  program_.set("u_rotor_shadow", AircraftShadowMap::kRotorUnit);
-  if (aircraft_shadow && s.lit)
-    aircraft_shadow->use(program_);
-  else
-    program_.set("u_aircraft_shadowed", 0);
+  AircraftShadowMap::use_or_none(s.lit ? aircraft_shadow : nullptr, program_);
 }
 
 void AircraftPass::draw_opaque(int part, GLsizei count) const {

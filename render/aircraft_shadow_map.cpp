@@ -7,20 +7,18 @@ AircraftShadowMap::AircraftShadowMap(const Gl& gl, const std::filesystem::path& 
       map_(gl, size, size, {ColorFormat::kRgba32f}, true),
       depth_program_(gl, shader_dir, "aircraft.vert", "depth_only.frag"),
       disc_program_(gl, shader_dir, "aircraft.vert", "rotor_shadow.frag") {
-  // Compared in the shader (sampler2DShadow), filtered over 2 x 2 texels.
+  // The airframes' depth and the blades' light, both filtered over 2 x 2
+  // texels; the depth compared in the shader (sampler2DShadow).
+  for (const GLuint texture : {map_.depth_texture(), map_.color_texture(0)}) {
+    gl_.BindTexture(GL_TEXTURE_2D, texture);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
   gl_.BindTexture(GL_TEXTURE_2D, map_.depth_texture());
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  // The blades' shadow, filtered like the airframe's.
-  gl_.BindTexture(GL_TEXTURE_2D, map_.color_texture(0));
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   gl_.BindTexture(GL_TEXTURE_2D, 0);
   check_gl(gl_, "aircraft shadow map");
 }
@@ -93,6 +91,15 @@ void AircraftShadowMap::use(const ShaderProgram& program) const {
   gl_.ActiveTexture(GL_TEXTURE0 + kRotorUnit);
   gl_.BindTexture(GL_TEXTURE_2D, map_.color_texture(0));
   gl_.ActiveTexture(GL_TEXTURE0);
+}
+
+void AircraftShadowMap::use_or_none(const AircraftShadowMap* map, const ShaderProgram& program) {
+  program.set("u_aircraft_shadow", kUnit);
+  program.set("u_rotor_shadow", kRotorUnit);
+  if (map)
+    map->use(program);
+  else
+    program.set("u_aircraft_shadowed", 0);
 }
 
 }  // namespace brownout::render

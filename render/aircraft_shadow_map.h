@@ -48,6 +48,11 @@ class AircraftShadowMap {
   // u_aircraft_shadow_from_world, u_aircraft_shadow, u_rotor_shadow and
   // u_aircraft_shadow_texel on the bound program.
   void use(const ShaderProgram& program) const;
+  // What every program that reads aircraft_shadow.glsl calls: both samplers
+  // on their own units whether or not a map is read (two sampler types on
+  // one unit make a draw an error), then `map`'s use(), or no shadow when
+  // null.
+  static void use_or_none(const AircraftShadowMap* map, const ShaderProgram& program);
 
  private:
   const Gl& gl_;

@@ -515,13 +515,7 @@ unsigned long long DustPass::draw_instances(const ShaderProgram& program, const 
   program.set("u_phase_g", s.phase_g);
   program.set("u_octave_eccentricity", float(kOctaveEccentricity));
   program.set("u_distance", 0);
-  // Its own unit, shadow or not (a sampler left at 0 would share u_distance's).
-  program.set("u_aircraft_shadow", AircraftShadowMap::kUnit);
-  program.set("u_rotor_shadow", AircraftShadowMap::kRotorUnit);
-  if (aircraft_shadow_ && s.lit && s.lighting_cells > 0)
-    aircraft_shadow_->use(program);
-  else
-    program.set("u_aircraft_shadowed", 0);
+  AircraftShadowMap::use_or_none(s.lit && s.lighting_cells > 0 ? aircraft_shadow_ : nullptr, program);
   const LevelMapping m = level_mapping(camera.width, camera.height, level);
   program.set("u_target_bounds", m.bounds);
   program.set("u_ndc_to_target", m.ndc_to_target);

@@ -49,8 +49,6 @@ void TerrainPass::draw(const Camera& camera, const RenderSettings& s, const SunS
   // Every sampler on its own unit, shadows or not: two sampler types on
   // one unit (both default to 0) make the draw an error.
   program_.set("u_sun_depth", SunShadowTexture::kUnit);
-  program_.set("u_aircraft_shadow", AircraftShadowMap::kUnit);
-  program_.set("u_rotor_shadow", AircraftShadowMap::kRotorUnit);
   program_.set("u_pad_marking", s.pad_marking ? 1 : 0);
   program_.set("u_pad_centre", s.pad_centre);
   program_.set("u_pad_forward", s.pad_forward);
@@ -58,10 +56,7 @@ void TerrainPass::draw(const Camera& camera, const RenderSettings& s, const SunS
     shadow->use(program_);
   else
     program_.set("u_shadowed", 0);
-  if (aircraft_shadow)
-    aircraft_shadow->use(program_);
-  else
-    program_.set("u_aircraft_shadowed", 0);
+  AircraftShadowMap::use_or_none(aircraft_shadow, program_);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
   gl_.BindVertexArray(vao_);

@@ -161,25 +161,10 @@ TEST(AircraftShadow, DustInTheAirframesShadowLosesTheSunScatteredOnce) {
   const Image sunlit = renderer.render(camera, s, clusters);
   const Image shaded = renderer.render(camera, s, clusters, poses);
   // The dust's own light, linear: L (1 - T), T the same in both frames.
-  auto dust = [&](const Image& im, const Eigen::Vector3d& p) {
-    const Eigen::Vector2i px = testing::pixel_of(camera, p);
-    const size_t i = (size_t(px.y()) * size_t(im.width) + size_t(px.x())) * 4;
-    return testing::srgb_to_linear(im.rgba[i]) - testing::srgb_to_linear(sky.rgba[i]);
-  };
+  auto dust = [&](const Image& im, const Eigen::Vector3d& p) { return testing::dust_light(im, sky, camera, p); };
   // The expected share: the single-scattered sun's part of the red radiance
   // (dust.vert), from the cluster's light.
-  const std::vector<ClusterLight> light =
-      light_clusters(clusters, sun, camera.position, LightingGrid{s.lighting_cells, s.epsilon});
-  const double cos_theta = (in_shaft - camera.position).normalized().dot(sun);
-  double g = s.phase_g, total_sun = 0, direct = 0;
-  for (int i = 0; i < 4; ++i) {
-    const double p = (1 - g * g) / std::pow(1 + g * g - 2 * g * cos_theta, 1.5);
-    total_sun += p * light[0].sun[size_t(i)];
-    if (i == 0) direct = p * light[0].sun[0];
-    g *= kOctaveEccentricity;
-  }
-  const double total = s.ambient.x() * light[0].sky + s.sun_color.x() * total_sun;
-  const double expected = 1.0 - s.sun_color.x() * direct / total;
+  const double expected = testing::without_single_scattered_sun(clusters, 0, camera, s);
   const double in_ratio = dust(shaded, in_shaft) / dust(sunlit, in_shaft);
   const double beside_ratio = dust(shaded, beside) / dust(sunlit, beside);
   std::printf("dust in the airframe's shadow %.3f as bright as in the sun (expected %.3f), beside it %.3f\n",
@@ -187,6 +172,18 @@ TEST(AircraftShadow, DustInTheAirframesShadowLosesTheSunScatteredOnce) {
   ASSERT_LT(expected, 0.8) << "the single-scattered sun must be a good share of the light";
   EXPECT_NEAR(in_ratio, expected, 0.03);
   EXPECT_NEAR(beside_ratio, 1.0, 0.01);
+}
+
+// aircraft.frag's light on a surface of albedo `grey` (green, linear):
+// the sky's, and with the sun the Lambert term and the sheen toward the
+// eye (`to_eye`, unit).
+double airframe_light(double grey, const Eigen::Vector3d& n, const Eigen::Vector3d& to_eye, const RenderSettings& s,
+                      bool sunlit) {
+  if (!sunlit) return grey * s.ambient.y();
+  const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();
+  const Eigen::Vector3d reflected = -sun + 2.0 * sun.dot(n) * n;
+  const double sheen = 0.04 * s.sun_color.y() * std::pow(std::max(reflected.dot(to_eye), 0.0), 16.0);
+  return grey * (s.ambient.y() + s.sun_color.y() * sun.dot(n)) + sheen;
 }
 
 // The airframe's shadow on itself (shaders/aircraft.frag): an airframe of
@@ -227,10 +224,7 @@ TEST(AircraftShadow, TheAirframeShadowsItselfAndNowhereElse) {
   const Image im = renderer.render(camera, s, {}, poses);
   // The lower plate's light at a point, linear, green (aircraft.frag).
   auto expected = [&](const Eigen::Vector3d& p, bool sunlit) {
-    const Eigen::Vector3d n = Eigen::Vector3d::UnitZ(), v = (camera.position - p).normalized();
-    const Eigen::Vector3d reflected = -sun + 2.0 * sun.dot(n) * n;
-    const double sheen = 0.04 * s.sun_color.y() * std::pow(std::max(reflected.dot(v), 0.0), 16.0);
-    return double(grey.y()) * (s.ambient.y() + (sunlit ? s.sun_color.y() * sun.dot(n) : 0.0)) + (sunlit ? sheen : 0.0);
+    return airframe_light(grey.y(), Eigen::Vector3d::UnitZ(), (camera.position - p).normalized(), s, sunlit);
   };
   auto seen = [&](const Eigen::Vector3d& p) {
     const Eigen::Vector2i px = testing::pixel_of(camera, p);
@@ -315,9 +309,7 @@ TEST(AircraftShadow, ACurvedHullCastsNoShadowOnItsOwnSunlitSide) {
       const Eigen::Vector3d p = camera.position + (-b - std::sqrt(disc)) * d;
       const Eigen::Vector3d normal = (p - pose.position) / kRadius;
       if (normal.dot(sun) < 0.1) continue;
-      const Eigen::Vector3d reflected = -sun + 2.0 * sun.dot(normal) * normal;
-      const double sheen = 0.04 * s.sun_color.y() * std::pow(std::max(reflected.dot(-d), 0.0), 16.0);
-      const double expected = grey.y() * (s.ambient.y() + s.sun_color.y() * normal.dot(sun)) + sheen;
+      const double expected = airframe_light(grey.y(), normal, -d, s, true);
       const size_t k = (size_t(py) * 320 + size_t(px)) * 4 + 1;
       worst = std::min(worst, testing::srgb_to_linear(im.rgba[k]) / expected);
       ++n;

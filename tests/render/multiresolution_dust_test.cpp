@@ -183,11 +183,7 @@ TEST(MultiResolutionDust, RotorDiscsInBigDust) {
   // to 4 levels on the airframe's outline, does not hide the discs'.
   const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.4f, 0.35f, 0.3f));
   FrameRenderer renderer(shared_context(), shader_dir(), 320, 180, &ground);
-  TriangleMesh speck;
-  speck.positions = {{0, 0, 0}, {0.01f, 0, 0}, {0, 0.01f, 0}};
-  speck.normals.assign(3, Eigen::Vector3f::UnitZ());
-  speck.colors.assign(3, Eigen::Vector3f::Constant(0.2f));
-  speck.indices = {0, 1, 2};
+  const TriangleMesh speck = testing::speck_mesh(Eigen::Vector3f::Constant(0.2f));
   const tools::AircraftDefinition uh60 =
       tools::load_aircraft_definition("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
   const int id = renderer.add_aircraft(uh60.spec, uh60.airframe, &speck);

@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "physics/cluster.h"
 #include "physics/obscuration.h"
 #include "render/camera.h"
+#include "render/cluster_lighting.h"
 #include "render/frame_renderer.h"
 #include "render/image.h"
 #include "render/gl_context.h"
@@ -95,6 +97,46 @@ inline render::RenderSettings unlit_settings(float epsilon = 1e-3f) {
   s.background = Eigen::Vector3f::Zero();
   s.epsilon = epsilon;
   return s;
+}
+
+// An airframe out of the way: one small triangle at the body origin
+// (aircraft.model), so that only the rotor discs are seen and cast shadows.
+inline render::TriangleMesh speck_mesh(const Eigen::Vector3f& color) {
+  render::TriangleMesh speck;
+  speck.positions = {{0, 0, 0}, {0.01f, 0, 0}, {0, 0.01f, 0}};
+  speck.normals.assign(3, Eigen::Vector3f::UnitZ());
+  speck.colors.assign(3, color);
+  speck.indices = {0, 1, 2};
+  return speck;
+}
+
+// A lit dust pixel's own light, linear red: the frame's at the world
+// point's pixel less the same pixel of `sky`, the frame without the dust
+// (L (1 - T) over a black sky).
+inline double dust_light(const render::Image& im, const render::Image& sky, const render::Camera& camera,
+                         const Eigen::Vector3d& world) {
+  const Eigen::Vector2i px = pixel_of(camera, world);
+  const size_t i = (size_t(px.y()) * size_t(im.width) + size_t(px.x())) * 4;
+  return srgb_to_linear(im.rgba[i]) - srgb_to_linear(sky.rgba[i]);
+}
+
+// What cluster k's red radiance keeps without its single-scattered sun, as
+// a fraction (dust.vert's terms: the sky's light and the sun's scattering
+// orders, from the cluster's light through the others).
+inline double without_single_scattered_sun(const std::vector<physics::Cluster>& clusters, size_t k,
+                                           const render::Camera& camera, const render::RenderSettings& s) {
+  const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();
+  const std::vector<render::ClusterLight> light =
+      render::light_clusters(clusters, sun, camera.position, render::LightingGrid{s.lighting_cells, s.epsilon});
+  const double cos_theta = (clusters[k].position - camera.position).normalized().dot(sun);
+  double g = s.phase_g, total_sun = 0, direct = 0;
+  for (int i = 0; i < 4; ++i) {
+    const double p = (1 - g * g) / std::pow(1 + g * g - 2 * g * cos_theta, 1.5);
+    total_sun += p * light[k].sun[size_t(i)];
+    if (i == 0) direct = p * light[k].sun[0];
+    g *= render::kOctaveEccentricity;
+  }
+  return 1.0 - s.sun_color.x() * direct / (s.ambient.x() * light[k].sky + s.sun_color.x() * total_sun);
 }
 
 }  // namespace brownout::testing

@@ -9,7 +9,6 @@
 #include <numbers>
 
 #include "physics/rotor.h"
-#include "render/cluster_lighting.h"
 #include "render/rotor_blur.h"
 #include "render_test_support.h"
 #include "tools/scene/aircraft_file.h"
@@ -95,7 +94,7 @@ struct TopDown {
   FrameRenderer renderer{testing::shared_context(), testing::shader_dir(), kSize, kSize, &ground};
   tools::AircraftDefinition uh60 =
       tools::load_aircraft_definition("UH-60M", tools::default_assets_dir(), {"test", 0}, "aircraft");
-  TriangleMesh speck;  // the airframe out of the way
+  TriangleMesh speck = testing::speck_mesh(Eigen::Vector3f::Constant(kGround));  // the airframe out of the way
   int id = 0;
   physics::AircraftState pose;
   Eigen::Vector3d hub, axis;
@@ -103,10 +102,6 @@ struct TopDown {
   explicit TopDown(int blades = 0, int direction = 0) {
     if (blades) uh60.spec.rotors[0].blades = blades;
     if (direction) uh60.spec.rotors[0].direction = direction;
-    speck.positions = {{0, 0, 0}, {0.01f, 0, 0}, {0, 0.01f, 0}};
-    speck.normals.assign(3, Eigen::Vector3f::UnitZ());
-    speck.colors.assign(3, Eigen::Vector3f::Constant(kGround));
-    speck.indices = {0, 1, 2};
     id = renderer.add_aircraft(uh60.spec, uh60.airframe, &speck);
     pose.position = {0, 0, 3};
     pose.heading = 0.3;
@@ -217,11 +212,7 @@ TEST(RotorBlur, TheBladesShadowTheGroundByTheirCover) {
   constexpr int kSize = 320;
   const TriangleMesh ground = testing::flat_ground(300, 0.0, Eigen::Vector3f(0.55f, 0.47f, 0.36f));
   FrameRenderer renderer(testing::shared_context(), testing::shader_dir(), kSize, kSize, &ground);
-  TriangleMesh speck;
-  speck.positions = {{0, 0, 0}, {0.01f, 0, 0}, {0, 0.01f, 0}};
-  speck.normals.assign(3, Eigen::Vector3f::UnitZ());
-  speck.colors.assign(3, Eigen::Vector3f::Constant(0.5f));
-  speck.indices = {0, 1, 2};
+  const TriangleMesh speck = testing::speck_mesh(Eigen::Vector3f::Constant(0.5f));
   RenderSettings s;
   s.dither = false;
   s.samples = 1;  // the ground shaded at each pixel's centre, as the model is taken
@@ -319,12 +310,16 @@ TEST(RotorBlur, TheBladesShadowTheGroundByTheirCover) {
                   "%.4f, mean a %.4f (model %.4f), darkest %.3f of the sunlit ground\n",
                   preset, c.time, c.shutter, n, both, error, image_mean, model_mean, darkest);
       ASSERT_GT(n, 20000);
-      if (discs.size() > 1) ASSERT_GT(both, 2000) << "the tandem's discs overlap";
+      if (discs.size() > 1) {
+        ASSERT_GT(both, 2000) << "the tandem's discs overlap";
+      }
       // The map's texels (2 cm) and the 8-bit levels (a level is 0.01 of a
       // here) blur and round what the model filters by the pixel alone.
       EXPECT_LT(error, 0.01);
       EXPECT_NEAR(image_mean, model_mean, 0.005);
-      if (c.shutter == 0.0) EXPECT_LT(darkest, 1.0 - 0.9 * sun_share);  // a frozen blade's full shadow
+      if (c.shutter == 0.0) {
+        EXPECT_LT(darkest, 1.0 - 0.9 * sun_share);  // a frozen blade's full shadow
+      }
     }
   }
 }
@@ -375,22 +370,8 @@ TEST(RotorBlur, DustUnderAFrozenBladeLosesTheSunScatteredOnce) {
   const Image sky = renderer.render(camera, s, {}, poses);
   const Image sunlit = renderer.render(camera, s, clusters);
   const Image shaded = renderer.render(camera, s, clusters, poses);
-  auto dust = [&](const Image& im, const Eigen::Vector3d& p) {
-    const Eigen::Vector2i px = testing::pixel_of(camera, p);
-    const size_t i = (size_t(px.y()) * size_t(im.width) + size_t(px.x())) * 4;
-    return testing::srgb_to_linear(im.rgba[i]) - testing::srgb_to_linear(sky.rgba[i]);
-  };
-  const std::vector<ClusterLight> light =
-      light_clusters(clusters, sun, camera.position, LightingGrid{s.lighting_cells, s.epsilon});
-  const double cos_theta = (under_blade - camera.position).normalized().dot(sun);
-  double g = s.phase_g, total_sun = 0, direct = 0;
-  for (int i = 0; i < 4; ++i) {
-    const double p = (1 - g * g) / std::pow(1 + g * g - 2 * g * cos_theta, 1.5);
-    total_sun += p * light[0].sun[size_t(i)];
-    if (i == 0) direct = p * light[0].sun[0];
-    g *= kOctaveEccentricity;
-  }
-  const double expected = 1.0 - s.sun_color.x() * direct / (s.ambient.x() * light[0].sky + s.sun_color.x() * total_sun);
+  auto dust = [&](const Image& im, const Eigen::Vector3d& p) { return testing::dust_light(im, sky, camera, p); };
+  const double expected = testing::without_single_scattered_sun(clusters, 0, camera, s);
   const double blade_ratio = dust(shaded, under_blade) / dust(sunlit, under_blade);
   const double gap_ratio = dust(shaded, under_gap) / dust(sunlit, under_gap);
   std::printf("dust under a frozen blade %.3f as bright as in the sun (expected %.3f), under the gap %.3f\n",

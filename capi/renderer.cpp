@@ -94,6 +94,7 @@ brownout_status brownout_renderer_create(const brownout_model* model, int width,
     r->frames = std::make_unique<render::FrameRenderer>(
         *r->context, shaders, width, height,
         scene ? tools::drawn_terrain(*scene).get() : nullptr);  // with its ground objects, as `render` draws it
+    if (scene) r->frames->set_terrain_relief(tools::shadow_relief(*scene));  // its hills' shadow
     r->frames->prepare(settings);  // a GL short of image.samples fails here, not at the first frame
     r->aircraft_id = r->frames->add_aircraft(
         r->model->aircraft, r->model->airframe, scene && scene->flow ? scene->flow->model.get() : nullptr);

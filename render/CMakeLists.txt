@@ -26,6 +26,7 @@ add_library(brownout_render
   shader_program.cpp
   sky_pass.cpp
   sun_shadow_texture.cpp
+  terrain_sun_shadow.cpp
   triangle_mesh.cpp
   terrain_pass.cpp
   text_renderer.cpp

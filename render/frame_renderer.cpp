@@ -44,6 +44,13 @@ void FrameRenderer::prepare(const RenderSettings& settings) {
   multisampled_asked_ = settings.samples;
 }
 
+void FrameRenderer::set_terrain_relief(std::shared_ptr<const physics::TerrainRaycast> relief) {
+  relief_ = std::move(relief);
+  terrain_shadow_ = TerrainSunShadow{};
+  terrain_shadow_sun_ = Eigen::Vector3f::Zero();
+  sun_shadow_.upload_terrain(terrain_shadow_);
+}
+
 void FrameRenderer::set_aircraft_shadow_texels(int size) {
   aircraft_shadow_ = std::make_unique<AircraftShadowMap>(gl_, shader_dir_, size);
 }
@@ -95,9 +102,24 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   std::vector<ClusterLight> light;
   SunShadow shadow;
   lap(times_.surfaces, true);
-  if (settings.lit)
+  if (settings.lit && relief_ && settings.sun_direction != terrain_shadow_sun_) {
+    terrain_shadow_ = bake_terrain_sun_shadow(*relief_, settings.sun_direction.cast<double>());
+    terrain_shadow_sun_ = settings.sun_direction;
+    sun_shadow_.upload_terrain(terrain_shadow_);
+  }
+  if (settings.lit) {
     light = light_clusters(clusters, settings.sun_direction.cast<double>(), camera.position,
                            LightingGrid{settings.lighting_cells, settings.epsilon}, &shadow);
+    // A hill between a cluster and the sun takes the sun from it, every
+    // order of its scattering (the light enters the cloud from the sun's
+    // side): by the share of the cluster's particles, spread over sigma in
+    // height, that lie above the sun's horizon.
+    if (!terrain_shadow_.empty())
+      for (size_t i = 0; i < clusters.size(); ++i) {
+        const float v = float(terrain_shadow_.visibility(clusters[i].position, clusters[i].sigma));
+        for (float& w : light[i].sun) w *= v;
+      }
+  }
   sun_shadow_.upload(shadow);
   lap(times_.lighting, true);
   if (terrain_) terrain_->draw(camera, settings, &sun_shadow_, aircraft_shadow_.get());

@@ -47,6 +47,15 @@ class FrameRenderer {
   // default), for its convergence study.
   void set_aircraft_shadow_texels(int size);
 
+  // The terrain whose hills shade the land behind them, the aircraft and
+  // the dust from the sun (terrain_sun_shadow.h): the physics' ground, the
+  // mesh without its drawn ground objects (a rock's shadow is finer than
+  // the map's cells). Null: none (flat ground casts no shadow). The map is
+  // baked on the first lit frame and again when the sun moves.
+  void set_terrain_relief(std::shared_ptr<const physics::TerrainRaycast> relief);
+  // The map the last lit frame used (empty without relief).
+  const TerrainSunShadow& terrain_sun_shadow() const { return terrain_shadow_; }
+
   // Makes now what frames drawn with `settings` need (the multisampled
   // surfaces), so that a GL that cannot give them fails before any work:
   // SystemError naming image.samples and the GL's limit. render() makes
@@ -105,6 +114,9 @@ class FrameRenderer {
   std::filesystem::path shader_dir_;
   DustPass dust_;
   SunShadowTexture sun_shadow_;
+  std::shared_ptr<const physics::TerrainRaycast> relief_;
+  TerrainSunShadow terrain_shadow_;
+  Eigen::Vector3f terrain_shadow_sun_ = Eigen::Vector3f::Zero();  // the sun it was baked for
   std::unique_ptr<AircraftShadowMap> aircraft_shadow_;
   ResolvePass resolve_;
   DustDrawStats dust_stats_;

@@ -16,10 +16,42 @@ SunShadowTexture::SunShadowTexture(const Gl& gl) : gl_(gl) {
   const float none = 0.0f;
   gl_.TexImage3D(GL_TEXTURE_3D, 0, GL_R32F, 1, 1, 1, 0, GL_RED, GL_FLOAT, &none);
   gl_.BindTexture(GL_TEXTURE_3D, 0);
+  // The terrain's: bilinear between cell centres, clamped (the shader
+  // leaves off-map points lit).
+  gl_.GenTextures(1, &terrain_texture_);
+  gl_.BindTexture(GL_TEXTURE_2D, terrain_texture_);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T}) gl_.TexParameteri(GL_TEXTURE_2D, wrap, GL_CLAMP_TO_EDGE);
+  const float nothing[3] = {-1e30f, 0.0f, -1e30f};
+  gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, 1, 1, 0, GL_RGB, GL_FLOAT, nothing);
+  gl_.BindTexture(GL_TEXTURE_2D, 0);
   check_gl(gl_, "sun shadow texture");
 }
 
-SunShadowTexture::~SunShadowTexture() { gl_.DeleteTextures(1, &texture_); }
+SunShadowTexture::~SunShadowTexture() {
+  gl_.DeleteTextures(1, &texture_);
+  gl_.DeleteTextures(1, &terrain_texture_);
+}
+
+void SunShadowTexture::upload_terrain(const TerrainSunShadow& terrain) {
+  terrain_shadowed_ = !terrain.empty();
+  if (!terrain_shadowed_) return;
+  terrain_from_world_ = terrain.texture_from_world;
+  cos2_elevation_ = float(terrain.cos2_elevation);
+  gl_.BindTexture(GL_TEXTURE_2D, terrain_texture_);
+  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  // RGB: h_s, its crest's distance, the ground.
+  std::vector<float> texels(3 * terrain.ground.size());
+  for (size_t i = 0; i < terrain.ground.size(); ++i) {
+    texels[3 * i] = terrain.horizon[2 * i];
+    texels[3 * i + 1] = terrain.horizon[2 * i + 1];
+    texels[3 * i + 2] = terrain.ground[i];
+  }
+  gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, terrain.nx, terrain.ny, 0, GL_RGB, GL_FLOAT, texels.data());
+  gl_.BindTexture(GL_TEXTURE_2D, 0);
+  check_gl(gl_, "terrain shadow upload");
+}
 
 void SunShadowTexture::upload(const SunShadow& shadow) {
   shadowed_ = !shadow.empty();
@@ -39,6 +71,12 @@ void SunShadowTexture::use(const ShaderProgram& program) const {
   program.set("u_sun_depth", kUnit);
   gl_.ActiveTexture(GL_TEXTURE0 + kUnit);
   gl_.BindTexture(GL_TEXTURE_3D, texture_);
+  program.set("u_terrain_shadowed", terrain_shadowed_ ? 1 : 0);
+  program.set("u_terrain_shadow_from_world", terrain_from_world_);
+  program.set("u_terrain_horizon", kTerrainUnit);
+  program.set("u_terrain_penumbra", Eigen::Vector2f(float(kSunAngularDiameter), cos2_elevation_));
+  gl_.ActiveTexture(GL_TEXTURE0 + kTerrainUnit);
+  gl_.BindTexture(GL_TEXTURE_2D, terrain_texture_);
   gl_.ActiveTexture(GL_TEXTURE0);
 }
 

@@ -1,9 +1,11 @@
 #pragma once
-// The clouds' shadow (cluster_lighting.h, SunShadow) as a 3-D texture for
-// the surface shaders: terrain and aircraft take the direct sun times
-// exp(-tau) from it (shaders/sun_shadow.glsl).
+// The sun's shadows for the surface shaders (shaders/sun_shadow.glsl): the
+// clouds' (cluster_lighting.h, SunShadow) as a 3-D texture, terrain and
+// aircraft taking the direct sun times exp(-tau) from it; and the
+// terrain's (terrain_sun_shadow.h) as a 2-D map of the sun's horizon height.
 
 #include "render/cluster_lighting.h"
+#include "render/terrain_sun_shadow.h"
 #include "render/gl_loader.h"
 #include "render/shader_program.h"
 
@@ -14,6 +16,7 @@ class SunShadowTexture {
   // The texture unit the surface shaders read the shadow from (the dust
   // pass uses unit 0 for the terrain distance).
   static constexpr int kUnit = 3;
+  static constexpr int kTerrainUnit = 7;  // ... and the terrain's
 
   explicit SunShadowTexture(const Gl& gl);
   ~SunShadowTexture();
@@ -22,8 +25,11 @@ class SunShadowTexture {
 
   // The frame's shadow; an empty one casts none.
   void upload(const SunShadow& shadow);
-  // Binds the texture to kUnit and sets u_shadowed, u_shadow_from_world and
-  // u_sun_depth on the bound program.
+  // The terrain's shadow, kept until the next; an empty map casts none.
+  void upload_terrain(const TerrainSunShadow& terrain);
+  // Binds the textures to kUnit and kTerrainUnit and sets their uniforms
+  // (u_shadowed, u_shadow_from_world, u_sun_depth, u_terrain_*) on the
+  // bound program.
   void use(const ShaderProgram& program) const;
 
  private:
@@ -31,6 +37,10 @@ class SunShadowTexture {
   GLuint texture_ = 0;
   bool shadowed_ = false;
   Eigen::Matrix4f texture_from_world_ = Eigen::Matrix4f::Identity();
+  GLuint terrain_texture_ = 0;
+  bool terrain_shadowed_ = false;
+  Eigen::Matrix3f terrain_from_world_ = Eigen::Matrix3f::Identity();
+  float cos2_elevation_ = 1.0f;
 };
 
 }  // namespace brownout::render

@@ -1,14 +1,42 @@
-// The clouds' shadow on a surface (render/cluster_lighting.h, SunShadow):
-// the direct sun's transmittance exp(-tau), tau the dust's optical depth
-// from the point towards the sun, sampled trilinearly from the lighting
-// grid. The sky's light is left as it is: a bright cloud of albedo ~0.9
-// hides about as much sky as its own scattered light replaces.
+// The sun's shadows on a surface: the clouds' (render/cluster_lighting.h,
+// SunShadow), the direct sun's transmittance exp(-tau), tau the dust's
+// optical depth from the point towards the sun, sampled trilinearly from
+// the lighting grid; and the terrain's (render/terrain_sun_shadow.h), the
+// share of the sun's disc above the hills toward it. The sky's light is
+// left as it is: a bright cloud of albedo ~0.9 hides about as much sky as
+// its own scattered light replaces.
 uniform int u_shadowed;
 uniform mat4 u_shadow_from_world;
 uniform sampler3D u_sun_depth;
+uniform int u_terrain_shadowed;
+uniform mat3 u_terrain_shadow_from_world;  // (x, y, 1) to the map's texture coordinates
+uniform sampler2D u_terrain_horizon;       // RGB: the sun's horizon height h_s, the distance to its crest, the ground (m)
+uniform vec2 u_terrain_penumbra;           // the sun's angular diameter, cos^2 of its elevation
+
+// render/terrain_sun_shadow.cpp, TerrainSunShadow::visibility at spread 0.
+float terrain_sun(vec3 world) {
+  if (u_terrain_shadowed == 0) return 1.0;
+  vec2 t = (u_terrain_shadow_from_world * vec3(world.xy, 1.0)).xy;
+  if (any(lessThan(t, vec2(0.0))) || any(greaterThan(t, vec2(1.0)))) return 1.0;  // off the map: nothing casts
+  vec3 h = texture(u_terrain_horizon, t).rgb;
+  float half_height = max(0.5 * u_terrain_penumbra.x * h.y / u_terrain_penumbra.y, 1e-6);
+  float z = world.z;
+#ifdef TERRAIN_SURFACE
+  // The terrain's own surface is the map's ground where the mesh dips
+  // below it (a crease between the map's cell centres): both sides of the
+  // comparison then come from one sampling, and a sunlit slope keeps the
+  // margin the march leaves it (a half cell's climb at the sun's slope
+  // less the slope's own). Ground objects stand above it.
+  z = max(z, h.z);
+#endif
+  // The share of the sun's disc above the crest (sun_disc_above).
+  float d = clamp((z - h.x) / half_height, -1.0, 1.0);
+  return (acos(-d) + d * sqrt(1.0 - d * d)) * 0.31830988618;
+}
 
 float sun_transmittance(vec3 world) {
-  if (u_shadowed == 0) return 1.0;
+  float terrain = terrain_sun(world);
+  if (u_shadowed == 0) return terrain;
   vec3 t = (u_shadow_from_world * vec4(world, 1.0)).xyz;
-  return exp(-texture(u_sun_depth, t).r);
+  return exp(-texture(u_sun_depth, t).r) * terrain;
 }

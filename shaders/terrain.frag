@@ -15,6 +15,7 @@ uniform float u_haze_extinction;  // 1/m; 3.912 / visual range (2% contrast)
 
 layout(location = 0) out vec4 o_color;
 
+#define TERRAIN_SURFACE
 #include "sun_shadow.glsl"
 #include "aircraft_shadow.glsl"
 

@@ -45,6 +45,7 @@ brownout_test(render_tests
   render/cockpit_frame_test.cpp
   render/ground_objects_test.cpp
   render/aircraft_shadow_test.cpp
+  render/terrain_sun_shadow_test.cpp
   render/airframe_test.cpp
   render/dither_test.cpp
   render/pad_marking_test.cpp

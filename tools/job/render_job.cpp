@@ -45,6 +45,8 @@ RenderJob::RenderJob(const Scene& scene, render::GlBackend backend,
   renderer_ = std::make_unique<render::FrameRenderer>(
       *context_, shader_dir, scene.camera.width, scene.camera.height,
       drawn_terrain(scene).get());
+  // Its hills' shadow from the sun: the physics' ground (no rocks or scrub).
+  renderer_->set_terrain_relief(shadow_relief(scene));
   renderer_->set_stage_timing(true);  // the render command's timing line splits by stage
   renderer_->prepare(scene.settings);  // a GL short of image.samples fails before any physics
   sides_.resize(scene.compare.empty() ? 1 : 2);

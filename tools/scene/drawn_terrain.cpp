@@ -26,4 +26,10 @@ std::shared_ptr<const render::TriangleMesh> drawn_terrain(const Scene& scene) {
   return std::make_shared<const render::TriangleMesh>(render::with_objects(*t.loaded, objects));
 }
 
+std::shared_ptr<const physics::TerrainRaycast> shadow_relief(const Scene& scene) {
+  if (scene.flow && scene.flow->terrain) return scene.flow->terrain;
+  if (!scene.terrain || !scene.terrain->loaded) return nullptr;
+  return std::make_shared<physics::TerrainRaycast>(scene.terrain->loaded->positions, scene.terrain->loaded->indices);
+}
+
 }  // namespace brownout::tools

@@ -16,4 +16,9 @@ namespace brownout::tools {
 // none stands on it); null without a terrain section.
 std::shared_ptr<const render::TriangleMesh> drawn_terrain(const Scene& scene);
 
+// The terrain whose hills cast the sun's shadow (render::FrameRenderer::
+// set_terrain_relief): the physics' own ray cast when the scene has one,
+// else one built from the loaded mesh; null without a terrain section.
+std::shared_ptr<const physics::TerrainRaycast> shadow_relief(const Scene& scene);
+
 }  // namespace brownout::tools

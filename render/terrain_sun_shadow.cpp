@@ -1,0 +1,133 @@
+#include "render/terrain_sun_shadow.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace brownout::render {
+namespace {
+
+constexpr float kNothing = -1e30f;  // h_s where no terrain lies toward the sun
+
+// The penumbra's half-height at distance t from the crest (the header).
+double penumbra_half_height(double t, double cos2_elevation) {
+  return 0.5 * kSunAngularDiameter * t / cos2_elevation;
+}
+
+}  // namespace
+
+double sun_disc_above(double d) {
+  d = std::clamp(d, -1.0, 1.0);
+  return (std::acos(-d) + d * std::sqrt(1.0 - d * d)) / std::numbers::pi;
+}
+
+double TerrainSunShadow::visibility(const Eigen::Vector3d& world, double spread) const {
+  if (empty()) return 1.0;
+  // Texel centres at integer + 0.5 of the texture, as GL_LINEAR reads them.
+  const double fx = (world.x() - origin.x()) / cell, fy = (world.y() - origin.y()) / cell;
+  if (!(fx >= -0.5 && fy >= -0.5 && fx <= nx - 0.5 && fy <= ny - 0.5)) return 1.0;  // off the map: nothing casts
+  const int x0 = std::clamp(int(std::floor(fx)), 0, std::max(nx - 2, 0));
+  const int y0 = std::clamp(int(std::floor(fy)), 0, std::max(ny - 2, 0));
+  const int x1 = std::min(x0 + 1, nx - 1), y1 = std::min(y0 + 1, ny - 1);
+  const double ax = std::clamp(fx - x0, 0.0, 1.0), ay = std::clamp(fy - y0, 0.0, 1.0);
+  double h = 0, t = 0, g = 0;
+  bool on_ground = true;
+  const int xs[2] = {x0, x1}, ys[2] = {y0, y1};
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const double w = (i ? ax : 1 - ax) * (j ? ay : 1 - ay);
+      const size_t c = size_t(ys[j]) * size_t(nx) + size_t(xs[i]);
+      h += w * horizon[2 * c];
+      t += w * horizon[2 * c + 1];
+      on_ground = on_ground && ground[c] != kNothing;
+      g += w * ground[c];
+    }
+  const double dz = world.z() - h;
+  const double half = std::max(penumbra_half_height(t, cos2_elevation), 1e-6);
+  if (spread <= 0.0) return sun_disc_above(dz / half);
+  // Spread over heights: the normal's CDF, its variance the point's spread
+  // plus the disc's (a uniform disc of radius r projects onto a line with
+  // variance r^2 / 4).
+  const double s = std::sqrt(spread * spread + 0.25 * half * half);
+  auto above = [&](double level) { return 0.5 * std::erfc((level - world.z()) / (s * std::sqrt(2.0))); };
+  if (!on_ground) return above(h);
+  if (h <= g) return 1.0;  // every particle above the ground is above the line
+  const double seen = above(g);
+  return seen > 1e-12 ? above(h) / seen : 0.0;
+}
+
+TerrainSunShadow bake_terrain_sun_shadow(const physics::TerrainRaycast& terrain, const Eigen::Vector3d& sun,
+                                         int cells) {
+  TerrainSunShadow m;
+  const Eigen::Vector3d s = sun.normalized();
+  const double horizontal = s.head<2>().norm();
+  // At or below the horizon, or overhead (no shadow longer than nothing).
+  if (!(s.z() > 0.0) || !(horizontal > 1e-9) || cells < 2) return m;
+  const Eigen::Vector2d lo = terrain.min_xy(), hi = terrain.max_xy();
+  const Eigen::Vector2d extent = hi - lo;
+  m.cell = std::max(extent.maxCoeff() / double(cells - 1), 1e-3);
+  m.nx = std::max(2, int(std::floor(extent.x() / m.cell)) + 1);
+  m.ny = std::max(2, int(std::floor(extent.y() / m.cell)) + 1);
+  m.origin = lo;
+  m.tan_elevation = s.z() / horizontal;
+  m.cos2_elevation = horizontal * horizontal;
+  const Eigen::Vector2d toward = s.head<2>() / horizontal;
+
+  // The terrain's height at every cell centre (the highest surface there).
+  const size_t n = size_t(m.nx) * size_t(m.ny);
+  std::vector<float> height(n, kNothing);
+  float top = kNothing;
+  for (int y = 0; y < m.ny; ++y)
+    for (int x = 0; x < m.nx; ++x) {
+      const std::optional<double> h = terrain.height_at(lo.x() + x * m.cell, lo.y() + y * m.cell);
+      if (!h) continue;
+      height[size_t(y) * size_t(m.nx) + size_t(x)] = float(*h);
+      top = std::max(top, float(*h));
+    }
+  // Bilinear between cell centres; off the mesh (any corner) nothing.
+  auto height_near = [&](double px, double py) -> double {
+    const double fx = (px - lo.x()) / m.cell, fy = (py - lo.y()) / m.cell;
+    if (!(fx >= 0.0 && fy >= 0.0 && fx <= m.nx - 1 && fy <= m.ny - 1)) return kNothing;
+    const int x0 = std::min(int(fx), m.nx - 2), y0 = std::min(int(fy), m.ny - 2);
+    const double ax = fx - x0, ay = fy - y0;
+    const size_t k = size_t(y0) * size_t(m.nx) + size_t(x0);
+    const float c[4] = {height[k], height[k + 1], height[k + size_t(m.nx)], height[k + size_t(m.nx) + 1]};
+    for (float v : c)
+      if (v == kNothing) return kNothing;
+    return (1 - ay) * ((1 - ax) * c[0] + ax * c[1]) + ay * ((1 - ax) * c[2] + ax * c[3]);
+  };
+
+  // March from each cell centre toward the sun in half-cell steps (a crest
+  // is sampled within a quarter cell), until even the terrain's top would
+  // lie below the best found.
+  const double step = 0.5 * m.cell;
+  m.horizon.assign(2 * n, 0.0f);
+  for (int y = 0; y < m.ny; ++y)
+    for (int x = 0; x < m.nx; ++x) {
+      const double px = lo.x() + x * m.cell, py = lo.y() + y * m.cell;
+      double best = kNothing, best_t = 0.0;
+      for (double t = step;; t += step) {
+        const double rise = t * m.tan_elevation;
+        if (!(top - rise > best)) break;
+        const double qx = px + t * toward.x(), qy = py + t * toward.y();
+        if (!(qx >= lo.x() && qy >= lo.y() && qx <= hi.x() && qy <= hi.y())) break;
+        const double h = height_near(qx, qy);
+        if (h == kNothing) continue;
+        if (h - rise > best) {
+          best = h - rise;
+          best_t = t;
+        }
+      }
+      const size_t k = 2 * (size_t(y) * size_t(m.nx) + size_t(x));
+      m.horizon[k] = float(best);
+      m.horizon[k + 1] = float(best_t);
+    }
+  m.ground = std::move(height);
+  // Texel (i + 0.5) / nx holds cell i's centre, lo + i cell.
+  m.texture_from_world << float(1.0 / (m.cell * m.nx)), 0.0f, float((0.5 - lo.x() / m.cell) / m.nx), 0.0f,
+      float(1.0 / (m.cell * m.ny)), float((0.5 - lo.y() / m.cell) / m.ny), 0.0f, 0.0f, 1.0f;
+  return m;
+}
+
+}  // namespace brownout::render

@@ -93,14 +93,17 @@ void disc(AircraftMesh* mesh, const physics::RotorSpec& rotor, const Eigen::Vect
   mesh->discs.push_back({int(out->size()), 0, rotor, centre, n});
   const double r = rotor.radius;
   const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
-  // The disc's polygon spans 99.8% of its circle's area; the blades' tips
-  // reach the circle.
+  // The disc's polygon holds a circle 5% wider than the rotor: the shaders
+  // cut the disc at the blades' tips themselves, each rim pixel covered in
+  // proportion (rotor_blur.glsl, disc_rim), and what lies past the fade
+  // is discarded.
   constexpr int kSegments = 48;
+  const double out_radius = 1.05 * r / std::cos(kPi / kSegments);
   for (int i = 0; i < kSegments; ++i) {
     const double a0 = 2 * kPi * i / kSegments, a1 = 2 * kPi * (i + 1) / kSegments;
     out->push_back(centre.cast<float>());
-    out->push_back((centre + r * (e1 * std::cos(a0) + e2 * std::sin(a0))).cast<float>());
-    out->push_back((centre + r * (e1 * std::cos(a1) + e2 * std::sin(a1))).cast<float>());
+    out->push_back((centre + out_radius * (e1 * std::cos(a0) + e2 * std::sin(a0))).cast<float>());
+    out->push_back((centre + out_radius * (e1 * std::cos(a1) + e2 * std::sin(a1))).cast<float>());
   }
   mesh->discs.back().count = int(out->size()) - mesh->discs.back().first;
 }
@@ -233,7 +236,14 @@ AircraftPass::AircraftPass(const Gl& gl, const std::filesystem::path& shader_dir
       vertex(&discs, mesh.disc_positions[size_t(v)], d.axis_body.cast<float>(), Eigen::Vector3f(0.03f, 0.03f, 0.03f));
   disc_positions_ = mesh.disc_positions;
   discs_ = mesh.discs;
-  for (const auto& p : mesh.disc_positions) bounding_radius_ = std::max(bounding_radius_, double(p.norm()));
+  // The discs reach the blades' tips (the polygon's margin past them is
+  // discarded).
+  for (const RotorDisc& d : mesh.discs)
+    for (int v = d.first; v < d.first + d.count; ++v) {
+      const Eigen::Vector3d q = mesh.disc_positions[size_t(v)].cast<double>() - d.hub_body;
+      const Eigen::Vector3d tip = q.norm() > 0.0 ? Eigen::Vector3d(d.hub_body + q * (d.rotor.radius / q.norm())) : d.hub_body;
+      bounding_radius_ = std::max(bounding_radius_, tip.norm());
+    }
   for (size_t i = 0; i + 2 < solid.size(); i += 9)
     bounding_radius_ = std::max(bounding_radius_, double(Eigen::Vector3f(solid[i], solid[i + 1], solid[i + 2]).norm()));
   std::vector<float> cockpit;
@@ -338,6 +348,7 @@ void AircraftPass::draw_each_disc(const ShaderProgram& program, const physics::A
     program.set("u_azimuth_x", Eigen::Vector3f(x.cast<float>()));
     program.set("u_azimuth_y", Eigen::Vector3f(y.cast<float>()));
     program.set("u_half_chord", float(0.5 * sweep.chord_m));
+    program.set("u_rotor_radius", float(d.rotor.radius));
     program.set("u_blade_phase", float(sweep.phase_rad));
     program.set("u_blade_swept", float(sweep.swept_rad));
     gl_.DrawArrays(GL_TRIANGLES, d.first, d.count);

@@ -28,7 +28,13 @@ void main() {
   o_distance = u_no_distance != 0 ? -1.0 : distance_m;
   // A rotor disc is as opaque as its blades' share of the shutter time;
   // the rest is solid.
-  float alpha = u_blades > 0 ? blade_coverage() : 1.0;
+  float alpha = 1.0;
+  if (u_blades > 0) {
+    // Both before the discard: their derivatives need the whole quad.
+    float cover = blade_coverage(), rim = disc_rim();
+    if (rim <= 0.0) discard;
+    alpha = cover * rim;
+  }
   if (u_lit == 0) {
     o_color = vec4(v_color * alpha, alpha);
     return;

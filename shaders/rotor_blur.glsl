@@ -10,6 +10,7 @@ uniform vec3 u_azimuth_y;      // unit, world: a quarter turn on in the rotation
 uniform float u_half_chord;    // m
 uniform float u_blade_phase;   // blade 0 at the shutter's opening, rad, in [0, 2 pi / blades)
 uniform float u_blade_swept;   // rad turned while the shutter is open
+uniform float u_rotor_radius;  // m: the blades' tips
 
 // K of blade_coverage: the integral of the blades' box train, from -p/2.
 float blade_train_integral(float y, float p, float h) {
@@ -31,4 +32,14 @@ float blade_coverage() {
   if (width <= 1e-12) return abs(psi - u_blade_phase - p * round((psi - u_blade_phase) / p)) < h ? 1.0 : 0.0;
   return clamp((blade_train_integral(u + 0.5 * footprint, p, h) -
                 blade_train_integral(u - u_blade_swept - 0.5 * footprint, p, h)) / width, 0.0, 1.0);
+}
+
+// The share of the pixel inside the blades' tip circle: the disc's polygon
+// reaches past it (aircraft_pass.cpp), and the rim is a straight edge
+// across a pixel, covered by the distance to it over the radius's change
+// along the screen (a box filter across the edge). 0: discard the fragment.
+float disc_rim() {
+  float r = length(vec2(dot(v_from_hub, u_azimuth_x), dot(v_from_hub, u_azimuth_y)));
+  float per_pixel = max(length(vec2(dFdx(r), dFdy(r))), 1e-6);
+  return clamp(0.5 + (u_rotor_radius - r) / per_pixel, 0.0, 1.0);
 }

@@ -9,5 +9,7 @@
 #include "rotor_blur.glsl"
 out vec4 o_rotor;
 void main() {
-  o_rotor = vec4(1.0 - blade_coverage(), 0.0, 0.0, gl_FragCoord.z);
+  float cover = blade_coverage(), rim = disc_rim();  // before the discard: derivatives
+  if (rim <= 0.0) discard;
+  o_rotor = vec4(1.0 - cover * rim, 0.0, 0.0, gl_FragCoord.z);
 }

@@ -166,6 +166,49 @@ struct TopDown {
   }
 };
 
+// The disc's rim, seen from above: blades so wide that they cover the
+// whole disc (a chord of the tip circle's circumference over the blades),
+// so that the rim is the only edge. Each pixel across the tip circle is
+// covered in proportion to its area inside it, against 8 x 8 points of the
+// pixel; a hard edge at the pixel's centre (a polygon drawn at one sample)
+// errs by a quarter of a pixel's cover on average and steps along the rim.
+TEST(RotorBlur, TheDiscsRimCoversItsPixelsInProportion) {
+  TopDown scene;
+  physics::AircraftSpec solid = scene.uh60.spec;
+  physics::RotorSpec& rotor = solid.rotors[0];
+  rotor.chord = 2 * kPi * rotor.radius / rotor.blades;
+  const int id = scene.renderer.add_aircraft(solid, scene.uh60.airframe, &scene.speck);
+  const AircraftPose poses[] = {{id, scene.pose, 0.3}};
+  const Image im = scene.renderer.render(scene.camera, testing::unlit_settings(), {}, poses);
+  auto radius_of = [&](double i, double j) {
+    const Eigen::Vector3d d = scene.on_disc(i, j);
+    return (d - d.dot(scene.axis) * scene.axis).norm();
+  };
+  double error = 0, hard_error = 0, image_sum = 0, model_sum = 0;
+  int n = 0;
+  for (int j = 0; j < TopDown::kSize; ++j)
+    for (int i = 0; i < TopDown::kSize; ++i) {
+      double model = 0;
+      for (int b = 0; b < 8; ++b)
+        for (int a = 0; a < 8; ++a)
+          if (radius_of(i + (a + 0.5) / 8, j + (b + 0.5) / 8) <= rotor.radius) model += 1.0 / 64;
+      if (model == 0.0 || model == 1.0) continue;  // not on the rim
+      const double hard = radius_of(i + 0.5, j + 0.5) <= rotor.radius ? 1.0 : 0.0;
+      const double level = im.rgba[(size_t(j) * TopDown::kSize + size_t(i)) * 4] / 255.0;
+      const double image = (TopDown::kGround - level) / (TopDown::kGround - 0.03);
+      error += std::abs(image - model);
+      hard_error += std::abs(hard - model);
+      image_sum += image;
+      model_sum += model;
+      ++n;
+    }
+  ASSERT_GT(n, 300);
+  std::printf("%d rim pixels: mean |a - model| %.4f (a hard edge: %.4f), mean a %.4f (model %.4f)\n", n, error / n,
+              hard_error / n, image_sum / n, model_sum / n);
+  EXPECT_LT(error / n, 0.25 * hard_error / n);
+  EXPECT_NEAR(image_sum / n, model_sum / n, 0.01);
+}
+
 TEST(RotorBlur, TheDrawnDiscIsTheBladesCoverageAndTurnsWithTime) {
   TopDown scene;
   const physics::RotorSpec& rotor = scene.uh60.spec.rotors[0];

@@ -82,7 +82,8 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   // The own aircraft of a cockpit view casts its shadow too (a pilot judges
   // height by it), drawn or not.
   std::vector<AircraftPose> casting(aircraft.begin(), aircraft.end());
-  if (cockpit && std::none_of(casting.begin(), casting.end(), [&](const AircraftPose& a) { return a.id == cockpit->id; }))
+  if (cockpit && settings.cockpit_shadow &&
+      std::none_of(casting.begin(), casting.end(), [&](const AircraftPose& a) { return a.id == cockpit->id; }))
     casting.push_back(*cockpit);
   draw_aircraft_shadow_map(settings, casting);
   lap(times_.aircraft_shadow, true);

@@ -71,7 +71,8 @@ class FrameRenderer {
   // frame (Airframe::cockpit) is drawn in lit frames (unless
   // settings.cockpit_frame is false); none when null. It casts its
   // airframe's and blades' shadow on the ground and the dust whether or
-  // not `aircraft` draws it (the pilot sees the own shadow).
+  // not `aircraft` draws it (the pilot sees the own shadow), unless
+  // settings.cockpit_shadow is false.
   Image render(const Camera& camera, const RenderSettings& settings,
                std::span<const physics::Cluster> clusters, std::span<const AircraftPose> aircraft = {},
                const AircraftPose* cockpit = nullptr);

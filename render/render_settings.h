@@ -34,6 +34,7 @@ struct RenderSettings {
   // 100 degrees) the H spans 30 pixels: a pilot picks it out on short final.
   bool pad_marking = false;
   bool cockpit_frame = true;  // with a cockpit pose (FrameRenderer::render): draw its frame in lit frames
+  bool cockpit_shadow = true;  // ... and the own aircraft casts its shadow (false: a frame without it)
   Eigen::Vector2f pad_centre = Eigen::Vector2f::Zero();     // world x, y of its centre, m
   Eigen::Vector2f pad_forward = Eigen::Vector2f(0.0f, 1.0f);  // unit, the approach direction
   // How long the shutter stays open, s: the rotor blades turn through

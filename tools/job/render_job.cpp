@@ -182,6 +182,7 @@ std::vector<render::Image> RenderJob::render_views(int k, const std::vector<bool
       // From the own cockpit: its frame (if the view keeps it) and its shadow.
       const bool in_cockpit = view.kind == ViewKind::kCockpit && own.id >= 0;
       settings.cockpit_frame = view.cockpit_frame;
+      settings.cockpit_shadow = view.own_shadow;
       panels.push_back(renderer_->render(camera, settings, clusters[i], poses, in_cockpit ? &own : nullptr));
       if (scene_.overlay) {
         const auto t = Clock::now();

@@ -102,6 +102,7 @@ struct ViewSpec {
   Eigen::Vector3d observer = Eigen::Vector3d::Zero();  // observer: where it stands, m
   bool show_aircraft = true;        // draw the aircraft (never from its own cockpit by default)
   bool cockpit_frame = false;       // cockpit view: draw the aircraft's cockpit frame (its default)
+  bool own_shadow = true;           // cockpit view: the own aircraft casts its shadow (drawn or not)
 };
 
 // One side of a comparison: an aircraft, its weight, its label.

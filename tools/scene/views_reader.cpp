@@ -64,6 +64,10 @@ ViewSpec read_view(YamlMap& cam, const Scene& scene) {
   view.cockpit_frame = cam.boolean("cockpit_frame", view.kind == ViewKind::kCockpit);
   if (view.cockpit_frame && view.kind != ViewKind::kCockpit)
     cam.fail("cockpit_frame", "only a cockpit view (attach: cockpit) has a cockpit frame");
+  // Another view's aircraft casts its shadow when drawn (show_aircraft).
+  if (cam.has("own_shadow") && view.kind != ViewKind::kCockpit)
+    cam.fail("own_shadow", "only a cockpit view (attach: cockpit) has an own shadow; elsewhere show_aircraft says it");
+  view.own_shadow = cam.boolean("own_shadow", true);
   c.width = scene.camera.width;
   c.height = scene.camera.height;
   // Default 100 degrees across in the cockpit (an over-nose view), else 50 up and down.

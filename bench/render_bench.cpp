@@ -22,6 +22,7 @@
 #include "render/gl_context.h"
 #include "render/sky_pass.h"
 #include "render/terrain_pass.h"
+#include "render/terrain_sun_shadow.h"
 
 namespace {
 
@@ -139,6 +140,19 @@ void BM_WholeFrame(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(renderer.render(f.camera, f.settings, f.clusters));
 }
 
+// The terrain's shadow map (render/terrain_sun_shadow.h) baked for the
+// default 2 km terrain at the default 1024 cells, with the sun at
+// state.range(0) degrees (from the west-south-west, across the dunes): the
+// march from each cell lengthens as 1 / tan(elevation).
+void BM_TerrainShadowBake(benchmark::State& state) {
+  Fixture& f = fixture();
+  static const physics::TerrainRaycast relief(f.terrain.positions, f.terrain.indices);
+  const double e = double(state.range(0)) * std::numbers::pi / 180, az = 250.0 * std::numbers::pi / 180;
+  const Eigen::Vector3d sun(std::sin(az) * std::cos(e), std::cos(az) * std::cos(e), std::sin(e));
+  for (auto _ : state) benchmark::DoNotOptimize(render::bake_terrain_sun_shadow(relief, sun));
+}
+
+BENCHMARK(BM_TerrainShadowBake)->Arg(60)->Arg(35)->Arg(10)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_DustPass)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_FillBoundConstantShader)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_WholeFrame)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);

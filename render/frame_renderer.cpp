@@ -30,7 +30,15 @@ FrameRenderer::FrameRenderer(const GlContext& context, const std::filesystem::pa
       aircraft_shadow_(std::make_unique<AircraftShadowMap>(gl_, shader_dir)),
       resolve_(gl_, shader_dir) {}
 
+void FrameRenderer::ensure_terrain_shadow(const RenderSettings& settings) {
+  if (!settings.lit || !relief_ || settings.sun_direction == terrain_shadow_sun_) return;
+  terrain_shadow_ = bake_terrain_sun_shadow(*relief_, settings.sun_direction.cast<double>());
+  terrain_shadow_sun_ = settings.sun_direction;
+  sun_shadow_.upload_terrain(terrain_shadow_);
+}
+
 void FrameRenderer::prepare(const RenderSettings& settings) {
+  ensure_terrain_shadow(settings);
   if (!settings.lit || settings.samples <= 1 || (multisampled_ && multisampled_asked_ == settings.samples)) return;
   const int most = max_texture_samples(gl_);
   if (settings.samples > most)
@@ -103,11 +111,7 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   std::vector<ClusterLight> light;
   SunShadow shadow;
   lap(times_.surfaces, true);
-  if (settings.lit && relief_ && settings.sun_direction != terrain_shadow_sun_) {
-    terrain_shadow_ = bake_terrain_sun_shadow(*relief_, settings.sun_direction.cast<double>());
-    terrain_shadow_sun_ = settings.sun_direction;
-    sun_shadow_.upload_terrain(terrain_shadow_);
-  }
+  ensure_terrain_shadow(settings);
   if (settings.lit) {
     light = light_clusters(clusters, settings.sun_direction.cast<double>(), camera.position,
                            LightingGrid{settings.lighting_cells, settings.epsilon}, &shadow);

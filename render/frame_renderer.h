@@ -57,7 +57,8 @@ class FrameRenderer {
   const TerrainSunShadow& terrain_sun_shadow() const { return terrain_shadow_; }
 
   // Makes now what frames drawn with `settings` need (the multisampled
-  // surfaces), so that a GL that cannot give them fails before any work:
+  // surfaces; the terrain's shadow map, so that a host's first frame does
+  // not wait for it), so that a GL that cannot give them fails before any work:
   // SystemError naming image.samples and the GL's limit. render() makes
   // them too when first asked.
   void prepare(const RenderSettings& settings);
@@ -86,6 +87,8 @@ class FrameRenderer {
   const FrameStageTimes& stage_times() const { return times_; }
 
  private:
+  // Bakes the terrain's shadow map for a lit frame's sun, if not yet.
+  void ensure_terrain_shadow(const RenderSettings& settings);
   // The airframes' depth from the sun (lit frames with aircraft), or none.
   void draw_aircraft_shadow_map(const RenderSettings& settings, std::span<const AircraftPose> aircraft);
   // The frame's dust pass, exact or multi-resolution as the settings say,

@@ -159,8 +159,12 @@ struct RidgeView {
 
 TEST(TerrainSunShadow, TheGroundBehindTheRidgeKeepsTheSkysLightOnly) {
   RidgeView v;
-  // From above the plain behind the ridge, looking down and sunward.
-  // Near, so that the haze adds little of the horizon's colour.
+  // The map is made by prepare (a host's first frame does not wait for it).
+  EXPECT_TRUE(v.renderer.terrain_sun_shadow().empty());
+  v.renderer.prepare(v.s);
+  EXPECT_FALSE(v.renderer.terrain_sun_shadow().empty());
+  // From above the plain behind the ridge, looking down and sunward; near,
+  // so that the haze adds little of the horizon's colour.
   const Camera camera = testing::framed_camera({0, 64, 12}, {0, 50, 0}, 320, 180, 60.0);
   const Image shaded = v.renderer.render(camera, v.s, {});
   v.renderer.set_terrain_relief(nullptr);

@@ -123,6 +123,16 @@ TerrainSunShadow bake_terrain_sun_shadow(const physics::TerrainRaycast& terrain,
       m.horizon[k] = float(best);
       m.horizon[k + 1] = float(best_t);
     }
+  // Nothing drawn lies below the ground, so where even the penumbra's top
+  // lies below the ground at every cell nothing is shaded: no map (and no
+  // lookup for the shaders). A cell's line is below its ground when the
+  // terrain there faces the sun; above it, or past it toward the sun, it
+  // casts.
+  bool casts = false;
+  for (size_t c = 0; c < n && !casts; ++c)
+    casts = height[c] != kNothing &&
+            m.horizon[2 * c] + penumbra_half_height(m.horizon[2 * c + 1], m.cos2_elevation) >= height[c];
+  if (!casts) return TerrainSunShadow{};
   m.ground = std::move(height);
   // Texel (i + 0.5) / nx holds cell i's centre, lo + i cell.
   m.texture_from_world << float(1.0 / (m.cell * m.nx)), 0.0f, float((0.5 - lo.x() / m.cell) / m.nx), 0.0f,

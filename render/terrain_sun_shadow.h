@@ -60,7 +60,9 @@ double sun_disc_above(double d);
 
 // The map for `terrain` and unit `sun` (toward the sun). Empty with the
 // sun at or below the horizon (then the Lambert term and the aircraft's
-// own light hold, as without a terrain) or straight overhead.
+// own light hold, as without a terrain) or straight overhead, and where
+// no hill casts a shadow on anything above the ground (flat ground; the
+// default dunes under a sun higher than their lee faces).
 TerrainSunShadow bake_terrain_sun_shadow(const physics::TerrainRaycast& terrain, const Eigen::Vector3d& sun,
                                          int cells = kTerrainShadowCells);
 

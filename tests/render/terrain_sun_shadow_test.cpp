@@ -18,7 +18,7 @@ namespace brownout::render {
 namespace {
 
 // A smooth ridge along x across a flat plain at z = 0, a Gaussian of height
-// kRidgeHeight and width kRidgeWidth in y (a 30 m hill, its flanks 40
+// kRidgeHeight and width kRidgeWidth in y (a 30 m hill, its flanks 50.5
 // degrees at the steepest), in strips 0.25 m wide, each with its own
 // vertices and normal.
 constexpr double kRidgeHeight = 30.0, kRidgeWidth = 15.0;
@@ -115,10 +115,16 @@ TEST(TerrainSunShadow, ARidgeShadesThePlainBehindItAsItsCrestAndTheSunsDiscSay) 
 TEST(TerrainSunShadow, FlatGroundCastsNothingAndALowOrOverheadSunNoMap) {
   const TriangleMesh flat = testing::flat_ground(200, 3.0, Eigen::Vector3f::Ones());
   const auto relief = relief_of(flat);
+  // Nothing casts: no map, every point lit.
   const TerrainSunShadow m = bake_terrain_sun_shadow(*relief, kSun);
-  ASSERT_FALSE(m.empty());
+  EXPECT_TRUE(m.empty());
   for (double x = -190; x <= 190; x += 17.3)
     for (double y = -190; y <= 190; y += 13.1) EXPECT_EQ(m.visibility({x, y, 3.0}), 1.0) << x << " " << y;
+  // The ridge under a sun higher than its steepest flank (50.5 degrees):
+  // nothing either.
+  const TriangleMesh hill = ridge();
+  EXPECT_TRUE(bake_terrain_sun_shadow(*relief_of(hill), Eigen::Vector3d(0, -std::cos(0.9), std::sin(0.9))).empty());
+  EXPECT_FALSE(bake_terrain_sun_shadow(*relief_of(hill), Eigen::Vector3d(0, -std::cos(0.6), std::sin(0.6))).empty());
   EXPECT_TRUE(bake_terrain_sun_shadow(*relief, Eigen::Vector3d(0, -1, 0)).empty());
   EXPECT_TRUE(bake_terrain_sun_shadow(*relief, Eigen::Vector3d(0, 0.3, -1)).empty());
   EXPECT_TRUE(bake_terrain_sun_shadow(*relief, Eigen::Vector3d(0, 0, 1)).empty());

@@ -271,6 +271,7 @@ void AircraftPass::set_uniforms(const Camera& camera, const RenderSettings& s, c
   program_.set("u_model", model);
   set_surface_lighting_uniforms(program_, s);
   program_.set("u_sun_depth", SunShadowTexture::kUnit);  // its own unit, shadow or not
+  program_.set("u_terrain_horizon", SunShadowTexture::kTerrainUnit);
   program_.set("u_no_distance", 0);
   program_.set("u_blades", 0);
   program_.set("u_hub_body", Eigen::Vector3f(0, 0, 0));

@@ -33,6 +33,9 @@ struct RenderSettings {
   // radius. At 100 m from the cockpit's 0.08 degrees a pixel (1280 px over
   // 100 degrees) the H spans 30 pixels: a pilot picks it out on short final.
   bool pad_marking = false;
+  // Lit frames: the terrain's albedo varied at metre scale (terrain.frag,
+  // docs/model.md, Rendering: the ground's texture); false: the mesh's own.
+  bool terrain_texture = true;
   bool cockpit_frame = true;  // with a cockpit pose (FrameRenderer::render): draw its frame in lit frames
   bool cockpit_shadow = true;  // ... and the own aircraft casts its shadow (false: a frame without it)
   Eigen::Vector2f pad_centre = Eigen::Vector2f::Zero();     // world x, y of its centre, m

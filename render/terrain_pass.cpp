@@ -50,6 +50,8 @@ void TerrainPass::draw(const Camera& camera, const RenderSettings& s, const SunS
   // one unit (both default to 0) make the draw an error.
   program_.set("u_sun_depth", SunShadowTexture::kUnit);
   program_.set("u_pad_marking", s.pad_marking ? 1 : 0);
+  program_.set("u_texture", s.terrain_texture ? 1 : 0);
+  program_.set("u_terrain_horizon", SunShadowTexture::kTerrainUnit);
   program_.set("u_pad_centre", s.pad_centre);
   program_.set("u_pad_forward", s.pad_forward);
   if (shadow)

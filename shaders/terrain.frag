@@ -19,10 +19,12 @@ layout(location = 0) out vec4 o_color;
 #include "sun_shadow.glsl"
 #include "aircraft_shadow.glsl"
 
-// Ground detail for lit frames: the mesh's vertices are metres apart, but a
-// pilot reads height and drift from texture at the metre scale. Value noise
-// in world coordinates, faded out where a pixel covers more than a cell so
+// Ground detail for lit frames (u_texture; docs/model.md, Rendering: the
+// ground's texture): the mesh's vertices are metres apart, but a pilot
+// reads height and drift from texture at the metre scale. Value noise in
+// world coordinates, faded out where a pixel covers more than a cell so
 // it never aliases.
+uniform int u_texture;
 float hash(vec2 p) { return fract(sin(dot(p, vec2(127.1, 311.7))) * 43758.5453); }
 float value_noise(vec2 p) {
   vec2 i = floor(p), f = fract(p);
@@ -74,7 +76,7 @@ void main() {
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
   float footprint = length(fwidth(v_world.xy));
-  vec3 albedo = v_color * (1.0 + 0.22 * detail(v_world.xy, footprint));
+  vec3 albedo = u_texture != 0 ? v_color * (1.0 + 0.22 * detail(v_world.xy, footprint)) : v_color;
   if (u_pad_marking != 0) albedo = mix(albedo, vec3(0.85), pad_paint(v_world.xy, footprint));
   vec3 lit = albedo * (u_ambient + u_sun_color * sun_transmittance(v_world) * aircraft_sun(v_world) *
                                max(dot(n, u_sun_direction), 0.0));

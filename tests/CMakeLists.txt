@@ -46,6 +46,7 @@ brownout_test(render_tests
   render/ground_objects_test.cpp
   render/aircraft_shadow_test.cpp
   render/terrain_sun_shadow_test.cpp
+  render/terrain_texture_test.cpp
   render/airframe_test.cpp
   render/dither_test.cpp
   render/pad_marking_test.cpp

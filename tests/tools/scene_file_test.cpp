@@ -171,6 +171,12 @@ TEST(SceneFile, TheLandingMarkingLiesAtTheLandingPointAlongTheFinalHeading) {
   EXPECT_FALSE(parse_scene("terrain: {mesh: quad.obj}\n", "s.yaml", kData).settings.pad_marking);
 }
 
+TEST(SceneFile, TheGroundsTextureIsOnUnlessTheTerrainSaysOff) {
+  EXPECT_TRUE(parse_scene("terrain: {mesh: quad.obj}\n", "s.yaml", kData).settings.terrain_texture);
+  EXPECT_FALSE(parse_scene("terrain: {mesh: quad.obj, texture: false}\n", "s.yaml", kData).settings.terrain_texture);
+  EXPECT_THROW(parse_scene("terrain: {mesh: quad.obj, texture: 3}\n", "s.yaml", kData), InputError);
+}
+
 // yaml-cpp 0.7's LoadAll never returned on these (each read of the "next
 // document" consumed nothing); each must end in an error naming its line.
 TEST(SceneFile, AStrayCommaAtTheTopOfADocumentIsAnErrorNotAHang) {

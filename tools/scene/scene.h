@@ -34,6 +34,7 @@ struct TerrainSpec {
   render::MeshLoadOptions options;
   std::shared_ptr<const render::TriangleMesh> loaded;  // read once by the parser
   bool pad_marking = true;  // paint the landing marking at the dust section's landing point
+  bool texture = true;      // lit frames: the ground's metre-scale texture (render::RenderSettings::terrain_texture)
   // Rocks and scrub around the landing point (render/ground_objects.h),
   // drawn only (tools/scene/drawn_terrain.h): the physics casts its rays
   // against `loaded` alone.

@@ -41,6 +41,8 @@ void read_terrain(YamlMap& root, Scene& scene, const std::filesystem::path& dir)
   spec.options.up_axis = read_up_axis(t, "up_axis", spec.mesh);
   spec.options.default_color = t.color("color", spec.options.default_color);
   spec.pad_marking = t.boolean("pad_marking", spec.pad_marking);
+  spec.texture = t.boolean("texture", spec.texture);
+  scene.settings.terrain_texture = spec.texture;
   // Ground objects: `objects: false`, or a mapping of their settings.
   if (t.has("objects")) {
     render::GroundObjectOptions& o = spec.objects;

@@ -275,10 +275,12 @@ void AircraftPass::set_uniforms(const Camera& camera, const RenderSettings& s, c
   program_.set("u_no_distance", 0);
   program_.set("u_blades", 0);
   program_.set("u_hub_body", Eigen::Vector3f(0, 0, 0));
-  if (shadow)
+  if (shadow) {
     shadow->use(program_);
-  else
+  } else {
     program_.set("u_shadowed", 0);
+    program_.set("u_terrain_shadowed", 0);
+  }
   AircraftShadowMap::use_or_none(s.lit ? aircraft_shadow : nullptr, program_);
 }
 

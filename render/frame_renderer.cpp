@@ -88,11 +88,13 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
     mark = now;
   };
   // The own aircraft of a cockpit view casts its shadow too (a pilot judges
-  // height by it), drawn or not.
+  // height by it), drawn or not; with settings.cockpit_shadow false it
+  // casts none, drawn or not.
   std::vector<AircraftPose> casting(aircraft.begin(), aircraft.end());
-  if (cockpit && settings.cockpit_shadow &&
-      std::none_of(casting.begin(), casting.end(), [&](const AircraftPose& a) { return a.id == cockpit->id; }))
-    casting.push_back(*cockpit);
+  if (cockpit) {
+    std::erase_if(casting, [&](const AircraftPose& a) { return a.id == cockpit->id; });
+    if (settings.cockpit_shadow) casting.push_back(*cockpit);
+  }
   draw_aircraft_shadow_map(settings, casting);
   lap(times_.aircraft_shadow, true);
   dust_.set_aircraft_shadow(aircraft_shadow_.get());

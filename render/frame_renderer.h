@@ -51,7 +51,7 @@ class FrameRenderer {
   // the dust from the sun (terrain_sun_shadow.h): the physics' ground, the
   // mesh without its drawn ground objects (a rock's shadow is finer than
   // the map's cells). Null: none (flat ground casts no shadow). The map is
-  // baked on the first lit frame and again when the sun moves.
+  // baked by prepare() or the first lit frame, and again when the sun moves.
   void set_terrain_relief(std::shared_ptr<const physics::TerrainRaycast> relief);
   // The map the last lit frame used (empty without relief).
   const TerrainSunShadow& terrain_sun_shadow() const { return terrain_shadow_; }

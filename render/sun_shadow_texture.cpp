@@ -38,7 +38,7 @@ void SunShadowTexture::upload_terrain(const TerrainSunShadow& terrain) {
   terrain_shadowed_ = !terrain.empty();
   if (!terrain_shadowed_) return;
   terrain_from_world_ = terrain.texture_from_world;
-  cos2_elevation_ = float(terrain.cos2_elevation);
+  terrain_sun_ = Eigen::Vector3f(float(0.5 * kSunAngularDiameter), float(terrain.elevation), float(terrain.tan_elevation));
   gl_.BindTexture(GL_TEXTURE_2D, terrain_texture_);
   gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
   // RGB: h_s, its crest's distance, the ground.
@@ -74,7 +74,7 @@ void SunShadowTexture::use(const ShaderProgram& program) const {
   program.set("u_terrain_shadowed", terrain_shadowed_ ? 1 : 0);
   program.set("u_terrain_shadow_from_world", terrain_from_world_);
   program.set("u_terrain_horizon", kTerrainUnit);
-  program.set("u_terrain_penumbra", Eigen::Vector2f(float(kSunAngularDiameter), cos2_elevation_));
+  program.set("u_terrain_sun", terrain_sun_);
   gl_.ActiveTexture(GL_TEXTURE0 + kTerrainUnit);
   gl_.BindTexture(GL_TEXTURE_2D, terrain_texture_);
   gl_.ActiveTexture(GL_TEXTURE0);

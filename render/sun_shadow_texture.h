@@ -40,7 +40,7 @@ class SunShadowTexture {
   GLuint terrain_texture_ = 0;
   bool terrain_shadowed_ = false;
   Eigen::Matrix3f terrain_from_world_ = Eigen::Matrix3f::Identity();
-  float cos2_elevation_ = 1.0f;
+  Eigen::Vector3f terrain_sun_ = Eigen::Vector3f::Zero();  // the sun's angular radius, elevation (rad), its tangent
 };
 
 }  // namespace brownout::render

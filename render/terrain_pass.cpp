@@ -54,10 +54,12 @@ void TerrainPass::draw(const Camera& camera, const RenderSettings& s, const SunS
   program_.set("u_terrain_horizon", SunShadowTexture::kTerrainUnit);
   program_.set("u_pad_centre", s.pad_centre);
   program_.set("u_pad_forward", s.pad_forward);
-  if (shadow)
+  if (shadow) {
     shadow->use(program_);
-  else
+  } else {
     program_.set("u_shadowed", 0);
+    program_.set("u_terrain_shadowed", 0);
+  }
   AircraftShadowMap::use_or_none(aircraft_shadow, program_);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);

@@ -10,16 +10,19 @@ namespace {
 
 constexpr float kNothing = -1e30f;  // h_s where no terrain lies toward the sun
 
-// The penumbra's half-height at distance t from the crest (the header).
-double penumbra_half_height(double t, double cos2_elevation) {
-  return 0.5 * kSunAngularDiameter * t / cos2_elevation;
-}
-
 }  // namespace
 
 double sun_disc_above(double d) {
   d = std::clamp(d, -1.0, 1.0);
   return (std::acos(-d) + d * std::sqrt(1.0 - d * d)) / std::numbers::pi;
+}
+
+double TerrainSunShadow::disc_share(double z, double h, double t) const {
+  // The crest, t toward the sun at h + t tan e, stands at angle alpha above
+  // the point's horizontal: the disc's centre is e - alpha above it.
+  const double crest = h + t * tan_elevation;
+  const double alpha = std::atan2(crest - z, std::max(t, 1e-3));
+  return sun_disc_above((elevation - alpha) / (0.5 * kSunAngularDiameter));
 }
 
 double TerrainSunShadow::visibility(const Eigen::Vector3d& world, double spread) const {
@@ -43,18 +46,32 @@ double TerrainSunShadow::visibility(const Eigen::Vector3d& world, double spread)
       on_ground = on_ground && ground[c] != kNothing;
       g += w * ground[c];
     }
-  const double dz = world.z() - h;
-  const double half = std::max(penumbra_half_height(t, cos2_elevation), 1e-6);
-  if (spread <= 0.0) return sun_disc_above(dz / half);
-  // Spread over heights: the normal's CDF, its variance the point's spread
-  // plus the disc's (a uniform disc of radius r projects onto a line with
-  // variance r^2 / 4).
-  const double s = std::sqrt(spread * spread + 0.25 * half * half);
-  auto above = [&](double level) { return 0.5 * std::erfc((level - world.z()) / (s * std::sqrt(2.0))); };
-  if (!on_ground) return above(h);
-  if (h <= g) return 1.0;  // every particle above the ground is above the line
-  const double seen = above(g);
-  return seen > 1e-12 ? above(h) / seen : 0.0;
+  if (spread <= 0.0) return disc_share(world.z(), h, t);
+  // A cluster: its particles' heights a normal N(z, spread^2) cut off at
+  // the ground (the part below is never seen, and a Gaussian's tail there
+  // is no shadow), the share of the disc averaged over them. The share is
+  // 1 above z1 (the crest below the disc's lower edge), 0 below z0 (above
+  // its upper edge; none when that edge is past the zenith); between, it
+  // is smooth and taken at 32 midpoints.
+  const double zc = world.z(), inv = 1.0 / spread;
+  const double floor_z = on_ground ? std::max(g, zc - 8.0 * spread) : zc - 8.0 * spread;
+  auto upper_mass = [&](double z) { return 0.5 * std::erfc((z - zc) * inv / std::sqrt(2.0)); };
+  const double seen = upper_mass(floor_z);
+  if (!(seen > 1e-12)) return disc_share(floor_z, h, t);  // all of it below the ground: its top's light
+  const double r = 0.5 * kSunAngularDiameter, crest = h + t * tan_elevation;
+  const double z1 = crest - t * std::tan(elevation - r);
+  const double z0 = elevation + r < 0.5 * std::numbers::pi ? crest - t * std::tan(elevation + r) : floor_z;
+  const double a = std::clamp(z0, floor_z, zc + 8.0 * spread), b = std::clamp(z1, floor_z, zc + 8.0 * spread);
+  double lit = upper_mass(b);
+  if (b > a) {
+    constexpr int kNodes = 32;
+    const double dz = (b - a) / kNodes;
+    for (int k = 0; k < kNodes; ++k) {
+      const double z = a + (k + 0.5) * dz, u = (z - zc) * inv;
+      lit += std::exp(-0.5 * u * u) * inv / std::sqrt(2.0 * std::numbers::pi) * disc_share(z, h, t) * dz;
+    }
+  }
+  return std::clamp(lit / seen, 0.0, 1.0);
 }
 
 TerrainSunShadow bake_terrain_sun_shadow(const physics::TerrainRaycast& terrain, const Eigen::Vector3d& sun,
@@ -67,11 +84,13 @@ TerrainSunShadow bake_terrain_sun_shadow(const physics::TerrainRaycast& terrain,
   const Eigen::Vector2d lo = terrain.min_xy(), hi = terrain.max_xy();
   const Eigen::Vector2d extent = hi - lo;
   m.cell = std::max(extent.maxCoeff() / double(cells - 1), 1e-3);
-  m.nx = std::max(2, int(std::floor(extent.x() / m.cell)) + 1);
-  m.ny = std::max(2, int(std::floor(extent.y() / m.cell)) + 1);
+  // (The longer side's count is `cells` exactly: a rounding down would
+  // leave its last half cell off the map.)
+  m.nx = std::max(2, int(std::floor(extent.x() / m.cell + 1e-6)) + 1);
+  m.ny = std::max(2, int(std::floor(extent.y() / m.cell + 1e-6)) + 1);
   m.origin = lo;
   m.tan_elevation = s.z() / horizontal;
-  m.cos2_elevation = horizontal * horizontal;
+  m.elevation = std::atan2(s.z(), horizontal);
   const Eigen::Vector2d toward = s.head<2>() / horizontal;
 
   // The terrain's height at every cell centre (the highest surface there).
@@ -130,8 +149,8 @@ TerrainSunShadow bake_terrain_sun_shadow(const physics::TerrainRaycast& terrain,
   // casts.
   bool casts = false;
   for (size_t c = 0; c < n && !casts; ++c)
-    casts = height[c] != kNothing &&
-            m.horizon[2 * c] + penumbra_half_height(m.horizon[2 * c + 1], m.cos2_elevation) >= height[c];
+    casts = height[c] != kNothing && m.horizon[2 * c] != kNothing &&
+            m.disc_share(height[c], m.horizon[2 * c], m.horizon[2 * c + 1]) < 1.0;
   if (!casts) return TerrainSunShadow{};
   m.ground = std::move(height);
   // Texel (i + 0.5) / nx holds cell i's centre, lo + i cell.

@@ -11,11 +11,12 @@
 // Baked once per terrain and sun on the CPU; no GL here.
 //
 // The sun's disc (0.53 degrees across) makes the edge a penumbra: from a
-// point dz above the line, the crest at horizontal distance t stands
-// dz cos^2(e) / t below the sun's centre (d h_s / d e = -t / cos^2 e), so
-// the disc rises from behind it over a height band of t theta / cos^2(e),
-// the share seen that of a disc above a straight horizon (the crest is
-// straight across the disc's half-degree).
+// point at height z the crest, t toward the sun at h_s + t tan e, stands
+// at alpha = atan((h_s + t tan e - z) / t) above the horizontal, e - alpha
+// below the disc's centre, and the share of the disc seen is that of a
+// disc above a straight horizon (the crest is straight across the disc's
+// half-degree). Near the point's own height this is a band of about
+// t theta / cos^2(e).
 
 #include <memory>
 #include <vector>
@@ -38,7 +39,7 @@ struct TerrainSunShadow {
   Eigen::Vector2d origin{0, 0};  // the first cell's centre, m
   double cell = 1.0;            // m
   double tan_elevation = 0;     // the sun's
-  double cos2_elevation = 1;
+  double elevation = 0;         // rad
   // Per cell: h_s (m; -1e30 where nothing lies toward the sun: off the
   // mesh) and the distance to the point that sets it (m), x fastest.
   std::vector<float> horizon;   // RG pairs
@@ -52,6 +53,9 @@ struct TerrainSunShadow {
   // normal in height, and the share is over its part above the ground (the
   // part below is never seen, and a Gaussian's tail there is no shadow).
   double visibility(const Eigen::Vector3d& world, double spread = 0.0) const;
+  // The share of the sun's disc seen from height z where the map holds
+  // h_s = h and the crest's distance t (the GPU's arithmetic).
+  double disc_share(double z, double h, double t) const;
 };
 
 // The share of a disc above a straight line, its centre d radii above it

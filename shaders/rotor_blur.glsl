@@ -38,8 +38,11 @@ float blade_coverage() {
 // reaches past it (aircraft_pass.cpp), and the rim is a straight edge
 // across a pixel, covered by the distance to it over the radius's change
 // along the screen (a box filter across the edge). 0: discard the fragment.
+// The fade is held within the polygon's 5% margin: a disc so small or so
+// edge-on that a pixel spans more than a tenth of its radius gets a rim
+// sharper than its pixels, not a shrunken one.
 float disc_rim() {
   float r = length(vec2(dot(v_from_hub, u_azimuth_x), dot(v_from_hub, u_azimuth_y)));
-  float per_pixel = max(length(vec2(dFdx(r), dFdy(r))), 1e-6);
+  float per_pixel = clamp(length(vec2(dFdx(r), dFdy(r))), 1e-6, 0.1 * u_rotor_radius);
   return clamp(0.5 + (u_rotor_radius - r) / per_pixel, 0.0, 1.0);
 }

@@ -11,7 +11,7 @@ uniform sampler3D u_sun_depth;
 uniform int u_terrain_shadowed;
 uniform mat3 u_terrain_shadow_from_world;  // (x, y, 1) to the map's texture coordinates
 uniform sampler2D u_terrain_horizon;       // RGB: the sun's horizon height h_s, the distance to its crest, the ground (m)
-uniform vec2 u_terrain_penumbra;           // the sun's angular diameter, cos^2 of its elevation
+uniform vec3 u_terrain_sun;                // the sun's angular radius, elevation (rad), tan(elevation)
 
 // render/terrain_sun_shadow.cpp, TerrainSunShadow::visibility at spread 0.
 float terrain_sun(vec3 world) {
@@ -19,7 +19,6 @@ float terrain_sun(vec3 world) {
   vec2 t = (u_terrain_shadow_from_world * vec3(world.xy, 1.0)).xy;
   if (any(lessThan(t, vec2(0.0))) || any(greaterThan(t, vec2(1.0)))) return 1.0;  // off the map: nothing casts
   vec3 h = texture(u_terrain_horizon, t).rgb;
-  float half_height = max(0.5 * u_terrain_penumbra.x * h.y / u_terrain_penumbra.y, 1e-6);
   float z = world.z;
 #ifdef TERRAIN_SURFACE
   // The terrain's own surface is the map's ground where the mesh dips
@@ -29,8 +28,10 @@ float terrain_sun(vec3 world) {
   // less the slope's own). Ground objects stand above it.
   z = max(z, h.z);
 #endif
-  // The share of the sun's disc above the crest (sun_disc_above).
-  float d = clamp((z - h.x) / half_height, -1.0, 1.0);
+  // The crest's angle above the point's horizontal, and the share of the
+  // sun's disc above it (TerrainSunShadow::disc_share, sun_disc_above).
+  float alpha = atan(h.x + h.y * u_terrain_sun.z - z, max(h.y, 1e-3));
+  float d = clamp((u_terrain_sun.y - alpha) / u_terrain_sun.x, -1.0, 1.0);
   return (acos(-d) + d * sqrt(1.0 - d * d)) * 0.31830988618;
 }
 

@@ -66,11 +66,15 @@ TEST(AircraftShadow, TheGroundTheAirframeHidesFromTheSunKeepsTheSkysLightOnly) {
       row_brightness(renderer.render(camera, no_frame, {}, {}, &own), camera, under) / row_brightness(clear, camera, under);
   std::printf("from the own cockpit, the ground in its shadow %.3f as bright as in the sun\n", own_shadow);
   EXPECT_NEAR(own_shadow, in_shadow, 0.005);
-  // Unless the view leaves it out (camera.own_shadow: false).
+  // Unless the view leaves it out (camera.own_shadow: false), the own
+  // aircraft drawn or not.
   no_frame.cockpit_shadow = false;
   const double left_out =
       row_brightness(renderer.render(camera, no_frame, {}, {}, &own), camera, under) / row_brightness(clear, camera, under);
   EXPECT_NEAR(left_out, 1.0, 0.005);
+  const double drawn_left_out = row_brightness(renderer.render(camera, no_frame, {}, poses, &own), camera, under) /
+                                row_brightness(clear, camera, under);
+  EXPECT_NEAR(drawn_left_out, 1.0, 0.005);
 
   // Unlit frames (the measurement mode) have no shadow.
   const RenderSettings unlit = testing::unlit_settings();

@@ -192,7 +192,11 @@ TEST(RotorBlur, TheDiscsRimCoversItsPixelsInProportion) {
       for (int b = 0; b < 8; ++b)
         for (int a = 0; a < 8; ++a)
           if (radius_of(i + (a + 0.5) / 8, j + (b + 0.5) / 8) <= rotor.radius) model += 1.0 / 64;
-      if (model == 0.0 || model == 1.0) continue;  // not on the rim
+      // On the rim: within 2 pixels of the tip circle (a fade spread past
+      // it, or short of 1 inside, counts against the image).
+      const double per_pixel = std::abs(radius_of(i + 1.5, j + 0.5) - radius_of(i + 0.5, j + 0.5)) +
+                               std::abs(radius_of(i + 0.5, j + 1.5) - radius_of(i + 0.5, j + 0.5));
+      if (std::abs(radius_of(i + 0.5, j + 0.5) - rotor.radius) > 2.0 * per_pixel) continue;
       const double hard = radius_of(i + 0.5, j + 0.5) <= rotor.radius ? 1.0 : 0.0;
       const double level = im.rgba[(size_t(j) * TopDown::kSize + size_t(i)) * 4] / 255.0;
       const double image = (TopDown::kGround - level) / (TopDown::kGround - 0.03);

@@ -20,12 +20,13 @@ namespace {
 // A smooth ridge along x across a flat plain at z = 0, a Gaussian of height
 // kRidgeHeight and width kRidgeWidth in y (a 30 m hill, its flanks 50.5
 // degrees at the steepest), in strips 0.25 m wide, each with its own
-// vertices and normal.
+// vertices and normal (or `strip` wide: a mesh as coarse as a terrain's,
+// its creases between the map's cell centres).
 constexpr double kRidgeHeight = 30.0, kRidgeWidth = 15.0;
 double ridge_height(double y) { return kRidgeHeight * std::exp(-0.5 * y * y / (kRidgeWidth * kRidgeWidth)); }
-TriangleMesh ridge(double half = 200.0) {
+TriangleMesh ridge(double half = 200.0, double strip = 0.25) {
   std::vector<double> ys = {-half};
-  for (double y = -60.0; y <= 60.0 + 1e-9; y += 0.25) ys.push_back(y);
+  for (double y = -60.0; y <= 60.0 + 1e-9; y += strip) ys.push_back(y);
   ys.push_back(half);
   TriangleMesh m;
   for (size_t k = 0; k + 1 < ys.size(); ++k) {
@@ -79,6 +80,22 @@ double reference_crossing(double level) {
   return crossing([](double y) { return reference_visibility(y, ridge_height(y)); }, level);
 }
 
+TEST(TerrainSunShadow, TheShareOfADiscAboveALineIsItsArea) {
+  // Against a count of a unit disc's points on a 2000 x 2000 grid above
+  // the line y = -d (the disc's centre d radii above it).
+  for (const double d : {-1.0, -0.5, 0.0, 0.3, 0.5, 0.9, 1.0}) {
+    long in = 0, above = 0;
+    for (int j = 0; j < 2000; ++j)
+      for (int i = 0; i < 2000; ++i) {
+        const double x = -1 + (i + 0.5) / 1000, y = -1 + (j + 0.5) / 1000;
+        if (x * x + y * y > 1) continue;
+        ++in;
+        if (y > -d) ++above;
+      }
+    EXPECT_NEAR(sun_disc_above(d), double(above) / double(in), 2e-4) << d;
+  }
+}
+
 TEST(TerrainSunShadow, ARidgeShadesThePlainBehindItAsItsCrestAndTheSunsDiscSay) {
   const TriangleMesh mesh = ridge();
   const auto relief = relief_of(mesh);
@@ -108,6 +125,21 @@ TEST(TerrainSunShadow, ARidgeShadesThePlainBehindItAsItsCrestAndTheSunsDiscSay) 
   // A cluster on the line: half its particles in the sun; well above, all.
   EXPECT_NEAR(m.visibility({0, 30, line}, 2.0), 0.5, 0.1);
   EXPECT_NEAR(m.visibility({0, 30, line + 8.0}, 2.0), 1.0, 0.001);
+  // Clusters on the ground near the shadow's end, where the crest is 50 m
+  // off and the penumbra (0.3 m of height) is comparable with their sigma:
+  // the share of the sun over their particles above the ground, against
+  // the ridge's horizon averaged over the same particles (2 cm steps).
+  for (const double sigma : {0.3, 1.0, 2.0})
+    for (const double y : {50.0, 52.0, 54.0}) {
+      const double g = ridge_height(y), zc = g + 0.5 * sigma;
+      double sum = 0, mass = 0;
+      for (double z = g + 0.01; z < zc + 6 * sigma; z += 0.02) {
+        const double w = std::exp(-0.5 * std::pow((z - zc) / sigma, 2));
+        sum += w * reference_visibility(y, z);
+        mass += w;
+      }
+      EXPECT_NEAR(m.visibility({0, y, zc}, sigma), sum / mass, 0.02) << "sigma " << sigma << ", y " << y;
+    }
   // Off the map nothing casts.
   EXPECT_EQ(m.visibility({0, 500, -50}), 1.0);
 }
@@ -128,6 +160,11 @@ TEST(TerrainSunShadow, FlatGroundCastsNothingAndALowOrOverheadSunNoMap) {
   EXPECT_TRUE(bake_terrain_sun_shadow(*relief, Eigen::Vector3d(0, -1, 0)).empty());
   EXPECT_TRUE(bake_terrain_sun_shadow(*relief, Eigen::Vector3d(0, 0.3, -1)).empty());
   EXPECT_TRUE(bake_terrain_sun_shadow(*relief, Eigen::Vector3d(0, 0, 1)).empty());
+  // A sun a tenth of a degree from the zenith: its disc's edge is past the
+  // zenith, yet nothing on flat ground or the ridge is in shadow.
+  const double high = (90.0 - 0.1) * M_PI / 180;
+  EXPECT_TRUE(bake_terrain_sun_shadow(*relief, Eigen::Vector3d(0, -std::cos(high), std::sin(high))).empty());
+  EXPECT_TRUE(bake_terrain_sun_shadow(*relief_of(ridge()), Eigen::Vector3d(0, -std::cos(high), std::sin(high))).empty());
 }
 
 TEST(TerrainSunShadow, TheShadowsEdgeConvergesWithTheMapsCells) {
@@ -144,11 +181,14 @@ TEST(TerrainSunShadow, TheShadowsEdgeConvergesWithTheMapsCells) {
     std::printf("  %4d cells (%.2f m): the shadow's end errs by %.3f m of its %.1f\n", cells, m.cell, errors.back(),
                 expected);
   }
-  // Within 1% of the shadow's length at the default (1024), and refining
-  // once more changes it by less than that.
+  // At every size within a quarter cell (the march samples the crest
+  // within half a step, a quarter cell; beyond that the map is wrong); at
+  // the default within 1% of the shadow's length, and refining once more
+  // moves the end by less than that.
+  const double cells_m[4] = {2000.0 / 255, 2000.0 / 511, 2000.0 / 1023, 2000.0 / 2047};
+  for (int k = 0; k < 4; ++k) EXPECT_LT(errors[size_t(k)], 0.25 * cells_m[k]) << k;
   EXPECT_LT(errors[2], 0.01 * expected);
-  EXPECT_LT(errors[3], 0.01 * expected);
-  EXPECT_LT(errors[2], errors[0]);
+  EXPECT_LT(std::abs(errors[2] - errors[3]), 0.01 * expected);
 }
 
 // Lit frames over the ridge: the ground, an aircraft and a cluster in the
@@ -175,22 +215,26 @@ TEST(TerrainSunShadow, TheGroundBehindTheRidgeKeepsTheSkysLightOnly) {
   const Image shaded = v.renderer.render(camera, v.s, {});
   v.renderer.set_terrain_relief(nullptr);
   const Image clear = v.renderer.render(camera, v.s, {});
-  const double expected = v.s.ambient.mean() / (v.s.ambient.mean() + v.s.sun_color.mean() * kSun.z());
-  const Eigen::Vector3d in_shadow(0, 46, 0), beyond(0, 58, 0);
+  const Eigen::Vector3d in_shadow(0, 46, ridge_height(46)), beyond(0, 58, ridge_height(58));
+  // The sky's share of the light there, on the ridge's foot (its slope
+  // turns it 3 degrees from the sun).
+  const double slope = -46.0 / (kRidgeWidth * kRidgeWidth) * ridge_height(46);
+  const double cosine = Eigen::Vector3d(0, -slope, 1).normalized().dot(kSun);
+  const double expected = v.s.ambient.mean() / (v.s.ambient.mean() + v.s.sun_color.mean() * cosine);
   const double ratio = testing::row_brightness(shaded, camera, in_shadow) /
                        testing::row_brightness(clear, camera, in_shadow);
   const double outside = testing::row_brightness(shaded, camera, beyond) /
                          testing::row_brightness(clear, camera, beyond);
   std::printf("the plain behind the ridge %.3f as bright as in the sun (expected %.3f), beyond its shadow %.3f\n",
               ratio, expected, outside);
-  EXPECT_NEAR(ratio, expected, 0.03);
+  EXPECT_NEAR(ratio, expected, 0.01);
   EXPECT_NEAR(outside, 1.0, 0.01);
   // The shadow's end where the ridge's horizon puts it: the frame's
   // brightness along the plain crosses halfway within half a metre of it.
   const double expected_edge = reference_crossing(0.5);
   double edge = 0;
   for (double y = 46.0; y < 58.0; y += 0.05) {
-    const Eigen::Vector3d p(0, y, 0);
+    const Eigen::Vector3d p(0, y, ridge_height(y));
     const double r = testing::row_brightness(shaded, camera, p) / testing::row_brightness(clear, camera, p);
     if (r > 0.5 * (1.0 + expected)) {
       edge = y;
@@ -199,6 +243,27 @@ TEST(TerrainSunShadow, TheGroundBehindTheRidgeKeepsTheSkysLightOnly) {
   }
   std::printf("in the frame the shadow ends at y = %.2f m (the ridge's horizon: %.2f)\n", edge, expected_edge);
   EXPECT_NEAR(edge, expected_edge, 0.5);
+
+  // The sunward side, lit whole, keeps all its light: no pixel darker than
+  // without the map, on a ridge built of 7.3 m strips (a terrain's mesh,
+  // its creases between the map's cell centres). (Acne where the ground
+  // rises toward a low sun nearly as steeply as its rays, the case the
+  // terrain's own comparison with the map's ground is for, is held by the
+  // golden dune_shadows: without that comparison it differs by up to 19
+  // levels on 1.7% of its pixels.)
+  const TriangleMesh coarse = ridge(200.0, 7.3);
+  FrameRenderer coarse_renderer(testing::shared_context(), testing::shader_dir(), 320, 180, &coarse);
+  const Camera sunward = testing::framed_camera({0, -75, 20}, {0, -20, 8}, 320, 180, 60.0);
+  coarse_renderer.set_terrain_relief(relief_of(coarse));
+  const Image flank = coarse_renderer.render(sunward, v.s, {});
+  coarse_renderer.set_terrain_relief(nullptr);
+  const Image flank_clear = coarse_renderer.render(sunward, v.s, {});
+  double darkest = 1.0;
+  for (size_t i = 0; i < flank.rgba.size(); i += 4)
+    if (flank_clear.rgba[i] > 0)
+      darkest = std::min(darkest, double(flank.rgba[i]) / double(flank_clear.rgba[i]));
+  std::printf("the sunward side: darkest pixel %.4f of its level without the map\n", darkest);
+  EXPECT_GT(darkest, 0.995);
 }
 
 TEST(TerrainSunShadow, AnAircraftAndTheDustInTheShadowLoseTheSun) {

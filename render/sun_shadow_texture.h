@@ -27,6 +27,7 @@ class SunShadowTexture {
   void upload(const SunShadow& shadow);
   // The terrain's shadow, kept until the next; an empty map casts none.
   void upload_terrain(const TerrainSunShadow& terrain);
+  bool terrain_shadowed() const { return terrain_shadowed_; }
   // Binds the textures to kUnit and kTerrainUnit and sets their uniforms
   // (u_shadowed, u_shadow_from_world, u_sun_depth, u_terrain_*) on the
   // bound program.

@@ -9,7 +9,9 @@ namespace brownout::render {
 
 TerrainPass::TerrainPass(const Gl& gl, const std::filesystem::path& shader_dir,
                          const TriangleMesh& mesh)
-    : gl_(gl), program_(gl, shader_dir, "terrain.vert", "terrain.frag") {
+    : gl_(gl),
+      program_(gl, shader_dir, "terrain.vert", "terrain.frag"),
+      shadowed_program_(gl, shader_dir, "terrain.vert", "terrain.frag", {"TERRAIN_SHADOWED"}) {
   // Interleave position, normal, colour: 9 floats a vertex.
   std::vector<float> vertices;
   vertices.reserve(mesh.positions.size() * 9);
@@ -43,24 +45,26 @@ TerrainPass::~TerrainPass() {
 
 void TerrainPass::draw(const Camera& camera, const RenderSettings& s, const SunShadowTexture* shadow,
                        const AircraftShadowMap* aircraft_shadow) const {
-  program_.use();
-  set_camera_uniforms(program_, camera);
-  set_surface_lighting_uniforms(program_, s);
+  // The terrain's shadow map's lookup only in the program that has one.
+  const ShaderProgram& program = shadow && shadow->terrain_shadowed() ? shadowed_program_ : program_;
+  program.use();
+  set_camera_uniforms(program, camera);
+  set_surface_lighting_uniforms(program, s);
   // Every sampler on its own unit, shadows or not: two sampler types on
   // one unit (both default to 0) make the draw an error.
-  program_.set("u_sun_depth", SunShadowTexture::kUnit);
-  program_.set("u_pad_marking", s.pad_marking ? 1 : 0);
-  program_.set("u_texture", s.terrain_texture ? 1 : 0);
-  program_.set("u_terrain_horizon", SunShadowTexture::kTerrainUnit);
-  program_.set("u_pad_centre", s.pad_centre);
-  program_.set("u_pad_forward", s.pad_forward);
+  program.set("u_sun_depth", SunShadowTexture::kUnit);
+  program.set("u_pad_marking", s.pad_marking ? 1 : 0);
+  program.set("u_texture", s.terrain_texture ? 1 : 0);
+  program.set("u_terrain_horizon", SunShadowTexture::kTerrainUnit);
+  program.set("u_pad_centre", s.pad_centre);
+  program.set("u_pad_forward", s.pad_forward);
   if (shadow) {
-    shadow->use(program_);
+    shadow->use(program);
   } else {
-    program_.set("u_shadowed", 0);
-    program_.set("u_terrain_shadowed", 0);
+    program.set("u_shadowed", 0);
+    program.set("u_terrain_shadowed", 0);
   }
-  AircraftShadowMap::use_or_none(aircraft_shadow, program_);
+  AircraftShadowMap::use_or_none(aircraft_shadow, program);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
   gl_.BindVertexArray(vao_);

@@ -24,7 +24,8 @@ class TerrainPass {
 
  private:
   const Gl& gl_;
-  ShaderProgram program_;
+  ShaderProgram program_;           // without the terrain's shadow map
+  ShaderProgram shadowed_program_;  // with it (TERRAIN_SHADOWED)
   GLuint vao_ = 0;
   GLuint buffers_[2] = {0, 0};
   GLsizei index_count_ = 0;

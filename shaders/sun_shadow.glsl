@@ -15,6 +15,12 @@ uniform vec3 u_terrain_sun;                // the sun's angular radius, elevatio
 
 // render/terrain_sun_shadow.cpp, TerrainSunShadow::visibility at spread 0.
 float terrain_sun(vec3 world) {
+#if defined(TERRAIN_SURFACE) && !defined(TERRAIN_SHADOWED)
+  // The terrain's program for frames without a map (terrain_pass.cpp): no
+  // lookup at all (llvmpipe would fetch the texture behind a uniform
+  // branch: about 10 ms of the demo's frame).
+  return 1.0;
+#endif
   if (u_terrain_shadowed == 0) return 1.0;
   vec2 t = (u_terrain_shadow_from_world * vec3(world.xy, 1.0)).xy;
   if (any(lessThan(t, vec2(0.0))) || any(greaterThan(t, vec2(1.0)))) return 1.0;  // off the map: nothing casts

@@ -23,7 +23,7 @@ SunShadowTexture::SunShadowTexture(const Gl& gl) : gl_(gl) {
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T}) gl_.TexParameteri(GL_TEXTURE_2D, wrap, GL_CLAMP_TO_EDGE);
-  const float nothing[3] = {-1e30f, 0.0f, -1e30f};
+  const float nothing[3] = {kNoTerrain, 0.0f, kNoTerrain};
   gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, 1, 1, 0, GL_RGB, GL_FLOAT, nothing);
   gl_.BindTexture(GL_TEXTURE_2D, 0);
   check_gl(gl_, "sun shadow texture");
@@ -37,7 +37,7 @@ SunShadowTexture::~SunShadowTexture() {
 void SunShadowTexture::upload_terrain(const TerrainSunShadow& terrain) {
   terrain_shadowed_ = !terrain.empty();
   if (!terrain_shadowed_) return;
-  terrain_from_world_ = terrain.texture_from_world;
+  terrain_from_world_ = terrain.texture_from_world();
   terrain_sun_ = Eigen::Vector3f(float(0.5 * kSunAngularDiameter), float(terrain.elevation), float(terrain.tan_elevation));
   gl_.BindTexture(GL_TEXTURE_2D, terrain_texture_);
   gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 4);

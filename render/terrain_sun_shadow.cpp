@@ -2,15 +2,38 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 namespace brownout::render {
 namespace {
 
-constexpr float kNothing = -1e30f;  // h_s where no terrain lies toward the sun
+constexpr float kNothing = kNoTerrain;
+
+// The four cell centres about (fx, fy), in cells from the first centre,
+// and their bilinear weights, as GL_LINEAR takes them with clamped edges
+// (the caller has put the point within half a cell of the map).
+struct Corners {
+  size_t cell[4];
+  double weight[4];
+};
+Corners corners_at(double fx, double fy, int nx, int ny) {
+  const int x0 = std::clamp(int(std::floor(fx)), 0, std::max(nx - 2, 0));
+  const int y0 = std::clamp(int(std::floor(fy)), 0, std::max(ny - 2, 0));
+  const int x1 = std::min(x0 + 1, nx - 1), y1 = std::min(y0 + 1, ny - 1);
+  const double ax = std::clamp(fx - x0, 0.0, 1.0), ay = std::clamp(fy - y0, 0.0, 1.0);
+  auto at = [&](int x, int y) { return size_t(y) * size_t(nx) + size_t(x); };
+  return {{at(x0, y0), at(x1, y0), at(x0, y1), at(x1, y1)},
+          {(1 - ax) * (1 - ay), ax * (1 - ay), (1 - ax) * ay, ax * ay}};
+}
 
 }  // namespace
+
+Eigen::Matrix3f TerrainSunShadow::texture_from_world() const {
+  Eigen::Matrix3f m;
+  m << float(1.0 / (cell * nx)), 0.0f, float((0.5 - origin.x() / cell) / nx), 0.0f, float(1.0 / (cell * ny)),
+      float((0.5 - origin.y() / cell) / ny), 0.0f, 0.0f, 1.0f;
+  return m;
+}
 
 double sun_disc_above(double d) {
   d = std::clamp(d, -1.0, 1.0);
@@ -30,22 +53,15 @@ double TerrainSunShadow::visibility(const Eigen::Vector3d& world, double spread)
   // Texel centres at integer + 0.5 of the texture, as GL_LINEAR reads them.
   const double fx = (world.x() - origin.x()) / cell, fy = (world.y() - origin.y()) / cell;
   if (!(fx >= -0.5 && fy >= -0.5 && fx <= nx - 0.5 && fy <= ny - 0.5)) return 1.0;  // off the map: nothing casts
-  const int x0 = std::clamp(int(std::floor(fx)), 0, std::max(nx - 2, 0));
-  const int y0 = std::clamp(int(std::floor(fy)), 0, std::max(ny - 2, 0));
-  const int x1 = std::min(x0 + 1, nx - 1), y1 = std::min(y0 + 1, ny - 1);
-  const double ax = std::clamp(fx - x0, 0.0, 1.0), ay = std::clamp(fy - y0, 0.0, 1.0);
+  const Corners k = corners_at(fx, fy, nx, ny);
   double h = 0, t = 0, g = 0;
   bool on_ground = true;
-  const int xs[2] = {x0, x1}, ys[2] = {y0, y1};
-  for (int j = 0; j < 2; ++j)
-    for (int i = 0; i < 2; ++i) {
-      const double w = (i ? ax : 1 - ax) * (j ? ay : 1 - ay);
-      const size_t c = size_t(ys[j]) * size_t(nx) + size_t(xs[i]);
-      h += w * horizon[2 * c];
-      t += w * horizon[2 * c + 1];
-      on_ground = on_ground && ground[c] != kNothing;
-      g += w * ground[c];
-    }
+  for (int i = 0; i < 4; ++i) {
+    h += k.weight[i] * horizon[2 * k.cell[i]];
+    t += k.weight[i] * horizon[2 * k.cell[i] + 1];
+    on_ground = on_ground && ground[k.cell[i]] != kNothing;
+    g += k.weight[i] * ground[k.cell[i]];
+  }
   if (spread <= 0.0) return disc_share(world.z(), h, t);
   // A cluster: its particles' heights a normal N(z, spread^2) cut off at
   // the ground (the part below is never seen, and a Gaussian's tail there
@@ -108,13 +124,13 @@ TerrainSunShadow bake_terrain_sun_shadow(const physics::TerrainRaycast& terrain,
   auto height_near = [&](double px, double py) -> double {
     const double fx = (px - lo.x()) / m.cell, fy = (py - lo.y()) / m.cell;
     if (!(fx >= 0.0 && fy >= 0.0 && fx <= m.nx - 1 && fy <= m.ny - 1)) return kNothing;
-    const int x0 = std::min(int(fx), m.nx - 2), y0 = std::min(int(fy), m.ny - 2);
-    const double ax = fx - x0, ay = fy - y0;
-    const size_t k = size_t(y0) * size_t(m.nx) + size_t(x0);
-    const float c[4] = {height[k], height[k + 1], height[k + size_t(m.nx)], height[k + size_t(m.nx) + 1]};
-    for (float v : c)
-      if (v == kNothing) return kNothing;
-    return (1 - ay) * ((1 - ax) * c[0] + ax * c[1]) + ay * ((1 - ax) * c[2] + ax * c[3]);
+    const Corners k = corners_at(fx, fy, m.nx, m.ny);
+    double h = 0;
+    for (int i = 0; i < 4; ++i) {
+      if (height[k.cell[i]] == kNothing) return kNothing;
+      h += k.weight[i] * height[k.cell[i]];
+    }
+    return h;
   };
 
   // March from each cell centre toward the sun in half-cell steps (a crest
@@ -153,9 +169,6 @@ TerrainSunShadow bake_terrain_sun_shadow(const physics::TerrainRaycast& terrain,
             m.disc_share(height[c], m.horizon[2 * c], m.horizon[2 * c + 1]) < 1.0;
   if (!casts) return TerrainSunShadow{};
   m.ground = std::move(height);
-  // Texel (i + 0.5) / nx holds cell i's centre, lo + i cell.
-  m.texture_from_world << float(1.0 / (m.cell * m.nx)), 0.0f, float((0.5 - lo.x() / m.cell) / m.nx), 0.0f,
-      float(1.0 / (m.cell * m.ny)), float((0.5 - lo.y() / m.cell) / m.ny), 0.0f, 0.0f, 1.0f;
   return m;
 }
 

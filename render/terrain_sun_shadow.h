@@ -34,19 +34,25 @@ inline constexpr double kSunAngularDiameter = 0.0093;
 // terrain_sun_shadow_test.cpp): 2 m on the 2 km default terrain.
 inline constexpr int kTerrainShadowCells = 1024;
 
+// A cell's h_s where no terrain lies toward the sun, and its ground off the
+// mesh: far below anything, so that the share of the sun there is whole.
+inline constexpr float kNoTerrain = -1e30f;
+
 struct TerrainSunShadow {
   int nx = 0, ny = 0;           // cells; empty: no terrain relief to cast (every point lit)
   Eigen::Vector2d origin{0, 0};  // the first cell's centre, m
   double cell = 1.0;            // m
   double tan_elevation = 0;     // the sun's
   double elevation = 0;         // rad
-  // Per cell: h_s (m; -1e30 where nothing lies toward the sun: off the
-  // mesh) and the distance to the point that sets it (m), x fastest.
+  // Per cell: h_s (m; kNoTerrain where nothing lies toward the sun) and
+  // the distance to the point that sets it (m), x fastest.
   std::vector<float> horizon;   // RG pairs
-  std::vector<float> ground;    // the terrain's height at each cell centre (m; -1e30 off the mesh), CPU only
-  Eigen::Matrix3f texture_from_world = Eigen::Matrix3f::Identity();  // (x, y, 1) to texture coordinates
+  std::vector<float> ground;    // the terrain's height at each cell centre (m; kNoTerrain off the mesh)
 
   bool empty() const { return horizon.empty(); }
+  // (x, y, 1) to the map's texture coordinates: texel (i + 0.5) / nx holds
+  // cell i's centre, origin + i cell.
+  Eigen::Matrix3f texture_from_world() const;
   // The share of the sun's disc a point sees past the terrain, 0..1,
   // bilinear in h_s and t as the GPU samples them (shaders/sun_shadow.glsl,
   // terrain_sun). With `spread` > 0 (m; a cluster's sigma) the point is a

@@ -126,26 +126,8 @@ std::vector<Cluster> dense_cloud(double age, const Eigen::Vector3d& drift = Eige
   return out;
 }
 
-// Median over the frame of the grey levels' standard deviation in 16 x 16
-// blocks (the measure of structure).
-double median_block_deviation(const Image& im) {
-  std::vector<double> deviations;
-  for (int by = 0; by + 16 <= im.height; by += 16)
-    for (int bx = 0; bx + 16 <= im.width; bx += 16) {
-      double sum = 0, square = 0;
-      for (int y = by; y < by + 16; ++y)
-        for (int x = bx; x < bx + 16; ++x) {
-          const std::uint8_t* p = im.pixel(x, y);
-          const double grey = (double(p[0]) + p[1] + p[2]) / 3.0;
-          sum += grey;
-          square += grey * grey;
-        }
-      const double mean = sum / 256.0;
-      deviations.push_back(std::sqrt(std::max(0.0, square / 256.0 - mean * mean)));
-    }
-  std::nth_element(deviations.begin(), deviations.begin() + long(deviations.size() / 2), deviations.end());
-  return deviations[deviations.size() / 2];
-}
+// The measure of structure: the median 16 x 16 block deviation.
+double median_block_deviation(const Image& im) { return testing::block_stats(im).median_deviation; }
 
 struct DenseCloudView {
   TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.45f, 0.38f, 0.3f));

@@ -2,6 +2,7 @@
 // Helpers for render tests: one OSMesa context per test binary, a flat
 // ground mesh, and reading transmittance back from unlit pixels.
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -137,6 +138,35 @@ inline double without_single_scattered_sun(const std::vector<physics::Cluster>& 
     g *= render::kOctaveEccentricity;
   }
   return 1.0 - s.sun_color.x() * direct / (s.ambient.x() * light[k].sky + s.sun_color.x() * total_sun);
+}
+
+// Over the 16 x 16 blocks from row `first_row` down: the mean grey level
+// and the median of the blocks' grey-level standard deviations (the
+// measure of structure #11 asks for).
+struct BlockStats {
+  double mean = 0, median_deviation = 0;
+};
+inline BlockStats block_stats(const render::Image& im, int first_row = 0) {
+  std::vector<double> deviations;
+  double sum = 0;
+  long n = 0;
+  for (int by = first_row; by + 16 <= im.height; by += 16)
+    for (int bx = 0; bx + 16 <= im.width; bx += 16) {
+      double s = 0, s2 = 0;
+      for (int y = by; y < by + 16; ++y)
+        for (int x = bx; x < bx + 16; ++x) {
+          const std::uint8_t* p = im.pixel(x, y);
+          const double grey = (double(p[0]) + p[1] + p[2]) / 3.0;
+          s += grey;
+          s2 += grey * grey;
+        }
+      sum += s;
+      n += 256;
+      const double m = s / 256.0;
+      deviations.push_back(std::sqrt(std::max(0.0, s2 / 256.0 - m * m)));
+    }
+  std::nth_element(deviations.begin(), deviations.begin() + long(deviations.size() / 2), deviations.end());
+  return {sum / double(n), deviations[deviations.size() / 2]};
 }
 
 }  // namespace brownout::testing

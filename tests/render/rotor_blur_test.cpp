@@ -128,6 +128,11 @@ struct TopDown {
     const double t = (hub - camera.position).dot(axis) / ray.dot(axis);
     return camera.position + t * ray - hub;
   }
+  // That point's distance from the shaft.
+  double radius_at(double i, double j) const {
+    const Eigen::Vector3d d = on_disc(i, j);
+    return (d - d.dot(axis) * axis).norm();
+  }
   // The model at `model_time_s` (the frame's time when negative), of a
   // rotor turning in `model_direction` (the drawn one's when 0).
   Match match(double time_s, double shutter_s, double model_time_s = -1, int model_direction = 0) {
@@ -180,10 +185,6 @@ TEST(RotorBlur, TheDiscsRimCoversItsPixelsInProportion) {
   const int id = scene.renderer.add_aircraft(solid, scene.uh60.airframe, &scene.speck);
   const AircraftPose poses[] = {{id, scene.pose, 0.3}};
   const Image im = scene.renderer.render(scene.camera, testing::unlit_settings(), {}, poses);
-  auto radius_of = [&](double i, double j) {
-    const Eigen::Vector3d d = scene.on_disc(i, j);
-    return (d - d.dot(scene.axis) * scene.axis).norm();
-  };
   double error = 0, hard_error = 0, image_sum = 0, model_sum = 0;
   int n = 0;
   for (int j = 0; j < TopDown::kSize; ++j)
@@ -191,13 +192,13 @@ TEST(RotorBlur, TheDiscsRimCoversItsPixelsInProportion) {
       double model = 0;
       for (int b = 0; b < 8; ++b)
         for (int a = 0; a < 8; ++a)
-          if (radius_of(i + (a + 0.5) / 8, j + (b + 0.5) / 8) <= rotor.radius) model += 1.0 / 64;
+          if (scene.radius_at(i + (a + 0.5) / 8, j + (b + 0.5) / 8) <= rotor.radius) model += 1.0 / 64;
       // On the rim: within 2 pixels of the tip circle (a fade spread past
       // it, or short of 1 inside, counts against the image).
-      const double per_pixel = std::abs(radius_of(i + 1.5, j + 0.5) - radius_of(i + 0.5, j + 0.5)) +
-                               std::abs(radius_of(i + 0.5, j + 1.5) - radius_of(i + 0.5, j + 0.5));
-      if (std::abs(radius_of(i + 0.5, j + 0.5) - rotor.radius) > 2.0 * per_pixel) continue;
-      const double hard = radius_of(i + 0.5, j + 0.5) <= rotor.radius ? 1.0 : 0.0;
+      const double per_pixel = std::abs(scene.radius_at(i + 1.5, j + 0.5) - scene.radius_at(i + 0.5, j + 0.5)) +
+                               std::abs(scene.radius_at(i + 0.5, j + 1.5) - scene.radius_at(i + 0.5, j + 0.5));
+      if (std::abs(scene.radius_at(i + 0.5, j + 0.5) - rotor.radius) > 2.0 * per_pixel) continue;
+      const double hard = scene.radius_at(i + 0.5, j + 0.5) <= rotor.radius ? 1.0 : 0.0;
       const double level = im.rgba[(size_t(j) * TopDown::kSize + size_t(i)) * 4] / 255.0;
       const double image = (TopDown::kGround - level) / (TopDown::kGround - 0.03);
       error += std::abs(image - model);

@@ -4,43 +4,16 @@
 // off, the ground is the mesh's own colour.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <vector>
 
 #include "render_test_support.h"
 
 namespace brownout::render {
 namespace {
 
-// Over the lower half of the frame (the ground near the eye): the mean grey
-// level and the median of the 16 x 16 blocks' standard deviations.
-struct GroundLook {
-  double mean = 0, block_deviation = 0;
-};
-GroundLook look_of(const Image& im) {
-  std::vector<double> deviations;
-  double sum = 0;
-  int n = 0;
-  for (int by = im.height / 2; by + 16 <= im.height; by += 16)
-    for (int bx = 0; bx + 16 <= im.width; bx += 16) {
-      double s = 0, s2 = 0;
-      for (int y = by; y < by + 16; ++y)
-        for (int x = bx; x < bx + 16; ++x) {
-          const std::uint8_t* p = im.pixel(x, y);
-          const double grey = (double(p[0]) + p[1] + p[2]) / 3.0;
-          s += grey;
-          s2 += grey * grey;
-        }
-      sum += s;
-      n += 256;
-      const double m = s / 256.0;
-      deviations.push_back(std::sqrt(std::max(0.0, s2 / 256.0 - m * m)));
-    }
-  std::nth_element(deviations.begin(), deviations.begin() + long(deviations.size() / 2), deviations.end());
-  return {sum / n, deviations[deviations.size() / 2]};
-}
+// Over the lower half of the frame (the ground near the eye).
+testing::BlockStats look_of(const Image& im) { return testing::block_stats(im, im.height / 2); }
 
 TEST(TerrainTexture, NearTheEyeFlatGroundGainsStructureAndKeepsItsMeanBrightness) {
   const TriangleMesh ground = testing::flat_ground(400, 0.0, Eigen::Vector3f(0.55f, 0.45f, 0.33f));
@@ -49,13 +22,13 @@ TEST(TerrainTexture, NearTheEyeFlatGroundGainsStructureAndKeepsItsMeanBrightness
   const Camera camera = testing::framed_camera({0, 0, 3}, {0, 5.2, 0}, 320, 180, 60.0);
   RenderSettings s;
   s.dither = false;
-  const GroundLook on = look_of(renderer.render(camera, s, {}));
+  const testing::BlockStats on = look_of(renderer.render(camera, s, {}));
   s.terrain_texture = false;
-  const GroundLook off = look_of(renderer.render(camera, s, {}));
+  const testing::BlockStats off = look_of(renderer.render(camera, s, {}));
   std::printf("ground near the eye: mean %.2f / %.2f levels, median 16-pixel block deviation %.2f / %.2f (texture "
-              "on / off)\n", on.mean, off.mean, on.block_deviation, off.block_deviation);
-  EXPECT_LT(off.block_deviation, 0.5);  // the mesh's one colour, lit evenly
-  EXPECT_GT(on.block_deviation, 2.0);   // several levels within a block: texture
+              "on / off)\n", on.mean, off.mean, on.median_deviation, off.median_deviation);
+  EXPECT_LT(off.median_deviation, 0.5);  // the mesh's one colour, lit evenly
+  EXPECT_GT(on.median_deviation, 2.0);   // several levels within a block: texture
   // The noise is centred, so over many of its coarsest cells (8 m) the
   // ground keeps the mesh's brightness: from 200 m up, straight down, the
   // frame's lower half is 230 x 115 m, 400 of those cells (near the eye a
@@ -65,9 +38,9 @@ TEST(TerrainTexture, NearTheEyeFlatGroundGainsStructureAndKeepsItsMeanBrightness
   above.forward = -Eigen::Vector3d::UnitZ();
   above.up = Eigen::Vector3d::UnitY();
   s.terrain_texture = true;
-  const GroundLook wide_on = look_of(renderer.render(above, s, {}));
+  const testing::BlockStats wide_on = look_of(renderer.render(above, s, {}));
   s.terrain_texture = false;
-  const GroundLook wide_off = look_of(renderer.render(above, s, {}));
+  const testing::BlockStats wide_off = look_of(renderer.render(above, s, {}));
   std::printf("from 200 m: mean %.2f / %.2f levels\n", wide_on.mean, wide_off.mean);
   EXPECT_NEAR(wide_on.mean, wide_off.mean, 0.01 * wide_off.mean);
 }

@@ -148,6 +148,7 @@ DustPass::DustPass(const Gl& gl, const std::filesystem::path& shader_dir,
       coarse_eye_near_(gl, shader_dir, vertex_file, "dust.frag", {"COARSE"}),
       depth_range_(gl, shader_dir, "fullscreen.vert", "dust_depth_range.frag"),
       upsample_(gl, shader_dir, "fullscreen.vert", "dust_upsample.frag"),
+      upsample_detail_(gl, shader_dir, "fullscreen.vert", "dust_upsample.frag", {"DETAIL"}),
       detail_(gl) {
   gl_.GenVertexArrays(1, &vao_);
   gl_.GenVertexArrays(1, &empty_vao_);
@@ -340,7 +341,8 @@ void DustPass::ensure_levels(int width, int height, int top) {
     const int w = level.cells_x + 2, h = level.cells_y + 2;
     level.range = std::make_unique<Framebuffer>(gl_, w, h, std::vector<ColorFormat>{ColorFormat::kRg32f}, false);
     level.accumulation = std::make_unique<Framebuffer>(
-        gl_, w, h, std::vector<ColorFormat>{ColorFormat::kRgba32f, ColorFormat::kRgba32f}, false);
+        gl_, w, h, std::vector<ColorFormat>{ColorFormat::kRgba32f, ColorFormat::kRgba32f, ColorFormat::kRgba32f},
+        false);
   }
 }
 
@@ -350,6 +352,7 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
                                              bool count_fragments, std::span<const ClusterLight> light,
                                              const std::array<int, 4>* region) {
   DustDrawStats stats = upload(camera, s, clusters, true, light, nullptr);
+  const bool detail = detail_enabled(s);
   // The target is cleared here, after the coarse levels and right before
   // its own draws (see the header).
   const float zero[4] = {0, 0, 0, 0};
@@ -410,11 +413,15 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
     if (region) gl_.Disable(GL_SCISSOR_TEST);
     gl_.ClearBufferfv(GL_COLOR, 0, zero);
     gl_.ClearBufferfv(GL_COLOR, 1, zero);
+    gl_.ClearBufferfv(GL_COLOR, 2, zero);
     if (region) gl_.Enable(GL_SCISSOR_TEST);
     scissor(l);
     gl_.ActiveTexture(GL_TEXTURE0);
     gl_.BindTexture(GL_TEXTURE_2D, level.range->color_texture(0));
+    // The sums without detail serve only the detail's factors.
+    if (!detail) gl_.ColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     stats.fragments += draw_level(l, camera, s, count_fragments);
+    if (!detail) gl_.ColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   }
   target.bind();
   if (region) gl_.Disable(GL_SCISSOR_TEST);
@@ -435,12 +442,14 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
   gl_.Enable(GL_BLEND);
   gl_.BlendEquation(GL_FUNC_ADD);
   gl_.BlendFunc(GL_ONE, GL_ONE);
-  upsample_.use();
-  upsample_.set("u_near", 0);
-  upsample_.set("u_far", 1);
-  upsample_.set("u_range", 2);
-  upsample_.set("u_target_range", 3);
-  upsample_.set("u_depth_slack", kDepthSlack);
+  const ShaderProgram& upsample = detail ? upsample_detail_ : upsample_;
+  upsample.use();
+  upsample.set("u_near", 0);
+  upsample.set("u_far", 1);
+  upsample.set("u_range", 2);
+  upsample.set("u_target_range", 3);
+  if (detail) upsample.set("u_plain", 4);
+  upsample.set("u_depth_slack", kDepthSlack);
   gl_.BindVertexArray(empty_vao_);
   for (int l = top; l >= 1;) {
     int into = l - 1;
@@ -452,13 +461,14 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
     else
       levels_[size_t(into)].accumulation->bind();
     scissor(into);
-    upsample_.set("u_coarse_target", to_frame ? 0 : 1);
-    upsample_.set("u_target_cell", float(std::ldexp(1.0, into)));
-    upsample_.set("u_source_cell", float(std::ldexp(1.0, l)));
-    const GLuint textures[4] = {source.accumulation->color_texture(0), source.accumulation->color_texture(1),
+    upsample.set("u_coarse_target", to_frame ? 0 : 1);
+    upsample.set("u_target_cell", float(std::ldexp(1.0, into)));
+    upsample.set("u_source_cell", float(std::ldexp(1.0, l)));
+    const GLuint textures[5] = {source.accumulation->color_texture(0), source.accumulation->color_texture(1),
                                 source.range->color_texture(0),
-                                to_frame ? distance_texture : levels_[size_t(into)].range->color_texture(0)};
-    for (int t = 0; t < 4; ++t) {
+                                to_frame ? distance_texture : levels_[size_t(into)].range->color_texture(0),
+                                source.accumulation->color_texture(2)};
+    for (int t = 0; t < 5; ++t) {
       gl_.ActiveTexture(GLenum(GL_TEXTURE0 + t));
       gl_.BindTexture(GL_TEXTURE_2D, textures[t]);
     }

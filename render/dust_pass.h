@@ -151,6 +151,7 @@ class DustPass {
   ShaderProgram coarse_eye_near_;
   ShaderProgram depth_range_;
   ShaderProgram upsample_;
+  ShaderProgram upsample_detail_;  // with the detail's factors (dust_upsample.frag)
   DustDetailTexture detail_;
   const AircraftShadowMap* aircraft_shadow_ = nullptr;
   GLuint vao_ = 0;
@@ -167,7 +168,7 @@ class DustPass {
   struct Level {
     int cells_x = 0, cells_y = 0;  // on-screen cells; the targets have a border cell more each side
     std::unique_ptr<Framebuffer> range;         // RG32F: nearest, farthest terrain distance
-    std::unique_ptr<Framebuffer> accumulation;  // two RGBA32F: sums to nearest and farthest
+    std::unique_ptr<Framebuffer> accumulation;  // three RGBA32F: sums to nearest and farthest, and without detail
   };
   std::array<Level, kDustLevels> levels_;
   int level_width_ = 0, level_height_ = 0;

@@ -153,7 +153,7 @@ TEST(DustDetail, InsideTheCloudBlocksGainStructureConvergingOnTheExactPass) {
   // grows toward the exact pass's as the cells shrink, never past it
   // (within 2%), each doubling adding less once the lumps' octaves are
   // held (from 8 on), and at 16 within 5% of the reference. The default, 2,
-  // keeps 53% of it (docs/model.md says what more would cost).
+  // keeps 45% of it (docs/model.md says what more would cost).
   s.exact_dust = false;
   std::vector<double> fast;
   for (const double cells : {2.0, 4.0, 8.0, 16.0}) {
@@ -165,6 +165,62 @@ TEST(DustDetail, InsideTheCloudBlocksGainStructureConvergingOnTheExactPass) {
   }
   EXPECT_LT(fast[3] - fast[2], fast[2] - fast[1]);
   EXPECT_GE(fast[3], 0.95 * exact);
+}
+
+// How much more a frame's colour changes across the rows where every
+// coarse level's cells meet (GL rows 16k - 1 and 16k, counted from the
+// bottom) than across rows where none do (2k and 2k + 1): 1 where the frame
+// shows no grid, more where rows of cells show as bands. Only over the
+// image rows from `first_row` down.
+double row_seam_ratio(const Image& im, int first_row) {
+  // Mean |colour(y) - colour(y - 1)| per channel, y a GL row; Image rows
+  // run from the top, so GL row y is image row height - 1 - y.
+  auto step = [&](int y) {
+    const int upper = im.height - 1 - y, lower = upper + 1;
+    double sum = 0;
+    for (int x = 0; x < im.width; ++x)
+      for (int c = 0; c < 3; ++c) sum += std::abs(double(im.pixel(x, upper)[c]) - im.pixel(x, lower)[c]);
+    return sum / (3.0 * im.width);
+  };
+  double seams = 0, inside = 0;
+  int n_seams = 0, n_inside = 0;
+  for (int y = 1; y < im.height; ++y) {
+    if (im.height - 1 - y < first_row) continue;
+    if (y % 16 == 0) {
+      seams += step(y);
+      ++n_seams;
+    } else if (y % 2 == 1) {
+      inside += step(y);
+      ++n_inside;
+    }
+  }
+  return (seams / n_seams) / (inside / n_inside);
+}
+
+TEST(DustDetail, TheFastPassShowsNoRowsOfCellsBelowTheHorizon) {
+  // Ground seen at a grazing angle: the cells of a row see the ground over
+  // a range of distances that only abuts the next row's, so the upsampling
+  // cannot take that row's sums; were the lumps' factors taken with them,
+  // each row of cells would show its own lumps, cut off at its edges.
+  DenseCloudView v;
+  const std::vector<Cluster> cloud = dense_cloud(5.0);
+  RenderSettings s;
+  // The camera looks 4.4 degrees down (50 degrees over 180 rows): the
+  // horizon is at row 74 and the ground's far edge, 200 m out, at 77.
+  const int ground = 84;
+  s.exact_dust = true;
+  const double exact = row_seam_ratio(v.renderer.render(v.camera, s, cloud), ground);
+  s.exact_dust = false;
+  const double fast = row_seam_ratio(v.renderer.render(v.camera, s, cloud), ground);
+  s.detail = DustDetail::kOff;
+  const double smooth = row_seam_ratio(v.renderer.render(v.camera, s, cloud), ground);
+  std::cout << "steps across cell rows over steps within them: exact " << exact << ", fast " << fast
+            << ", fast without detail " << smooth << "\n";
+  // Measured: 1.07 exact, 1.02 smooth, 1.22 fast (bilinear's creases at
+  // the cells' centres); 2.27 fast when the factors went with the sums.
+  EXPECT_LT(exact, 1.3);  // no grid: the measure's own spread
+  EXPECT_LT(fast, 1.3);
+  EXPECT_LT(smooth, 1.3);
 }
 
 TEST(DustDetail, KeepsTheFramesMeanTransmittance) {

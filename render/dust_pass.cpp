@@ -472,8 +472,16 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
       gl_.ActiveTexture(GLenum(GL_TEXTURE0 + t));
       gl_.BindTexture(GL_TEXTURE_2D, textures[t]);
     }
+    if (!detail && !to_frame) gl_.ColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    if (!detail && !to_frame) gl_.ColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     l = into;
+  }
+  // The levels' textures leave the units: the next frame draws into them,
+  // and unit 4 is the airframes' shadow map's (a depth texture).
+  for (int t = 1; t < 5; ++t) {
+    gl_.ActiveTexture(GLenum(GL_TEXTURE0 + t));
+    gl_.BindTexture(GL_TEXTURE_2D, 0);
   }
   target.bind();
   if (region) gl_.Disable(GL_SCISSOR_TEST);

@@ -17,9 +17,9 @@
 // the sums with the detail to those without it, u_plain), are interpolated
 // over every neighbour with a surface, each taken at the target distance
 // clamped into its range, and replace the factors of the sums interpolated
-// as above. A neighbour across a silhouette then errs in the factors only,
-// by the detail's amplitude and a cell's shift of its lumps, never by the
-// far side's dust. Without detail the sums are exactly the test's. Built
+// as above. A neighbour across a silhouette then errs in the factors only:
+// the far side's lumps, within the detail's amplitude, and never the far
+// side's amount of dust. Without detail the sums are exactly the test's. Built
 // twice: with DETAIL for frames that draw it; without, u_plain is not read
 // (llvmpipe fetches textures behind a uniform branch: the frame's pass
 // 6% slower with one).
@@ -80,11 +80,12 @@ Sample sample_at(vec2 f, float d) {
   vec3 strict_radiance = s.sum.rgb;
   float strict_channels = strict_radiance.r + strict_radiance.g + strict_radiance.b;
 #ifdef DETAIL
-  if (with_detail.x != without.x && without.x > 0.0 && without.y > 0.0 && s.sum.a > 0.0 &&
-      strict_channels > 0.0) {
-    float tau = s.plain.x * (with_detail.x / without.x);
-    float channels = s.plain.y * (with_detail.y / without.y);
-    s.sum = vec4(strict_radiance * (channels / strict_channels), tau);
+  // The factor on tau L keeps the colour of the sums the test took: the
+  // detail's radiance factor is grey.
+  if (with_detail.x != without.x) {
+    if (without.x > 0.0) s.sum.a = s.plain.x * (with_detail.x / without.x);
+    if (without.y > 0.0 && strict_channels > 0.0)
+      s.sum.rgb = strict_radiance * (s.plain.y * (with_detail.y / without.y) / strict_channels);
   }
 #endif
   return s;

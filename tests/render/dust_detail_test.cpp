@@ -216,8 +216,10 @@ TEST(DustDetail, TheFastPassShowsNoRowsOfCellsBelowTheHorizon) {
   const double smooth = row_seam_ratio(v.renderer.render(v.camera, s, cloud), ground);
   std::cout << "steps across cell rows over steps within them: exact " << exact << ", fast " << fast
             << ", fast without detail " << smooth << "\n";
-  // Measured: 1.07 exact, 1.02 smooth, 1.22 fast (bilinear's creases at
-  // the cells' centres); 2.27 fast when the factors went with the sums.
+  // Measured: 1.07 exact, 1.02 smooth, 1.22 fast, falling to 1.10 and
+  // 1.08 at 8 and 16 cells a lump (the coarse cells' sampling of the
+  // lumps, no band to be seen); 2.27 fast when the factors went with the
+  // sums.
   EXPECT_LT(exact, 1.3);  // no grid: the measure's own spread
   EXPECT_LT(fast, 1.3);
   EXPECT_LT(smooth, 1.3);

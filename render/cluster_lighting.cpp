@@ -168,10 +168,9 @@ class ExtinctionGrid {
   }
   double extinction(const Eigen::Vector3d& world) const { return at(k_, world); }
 
-  // Optical depth from `from` along unit `d` (world) for up to `length`
-  // or to the grid's edge, midpoint rule at one cell.
-  double march(const Eigen::Vector3d& from, const Eigen::Vector3d& d, double length) const {
-    if (empty()) return 0.0;
+  // How far from `from` along unit `d` (world) the grid ends, at most
+  // `length`; 0 from outside it.
+  double exit_distance(const Eigen::Vector3d& from, const Eigen::Vector3d& d, double length) const {
     const Eigen::Vector3d p = to_grid_ * from, dg = to_grid_ * d;
     double t_hi = length;
     for (int a = 0; a < 3; ++a) {
@@ -182,6 +181,14 @@ class ExtinctionGrid {
       }
       t_hi = std::min(t_hi, std::max((lo - p[a]) / dg[a], (hi - p[a]) / dg[a]));
     }
+    return std::max(t_hi, 0.0);
+  }
+
+  // Optical depth from `from` along unit `d` (world) for up to `length`
+  // or to the grid's edge, midpoint rule at one cell.
+  double march(const Eigen::Vector3d& from, const Eigen::Vector3d& d, double length) const {
+    if (empty()) return 0.0;
+    const double t_hi = exit_distance(from, d, length);
     if (!(t_hi > 0)) return 0.0;
     const int steps = std::max(1, int(std::ceil(t_hi / h_)));
     const double ds = t_hi / steps;
@@ -227,6 +234,8 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
   for (int a = 0; a < 3; ++a)
     for (int sign : {-1, 1}) axis_depth[size_t(2 * a + (sign > 0))] = grid.depth_along(a, sign);
   const std::vector<double>& to_sun = axis_depth[5];
+  double lowest_centre = std::numeric_limits<double>::infinity();
+  for (const physics::Cluster& c : clusters) lowest_centre = std::min(lowest_centre, c.position.z());
   std::array<double, 6> up_component{};
   for (int a = 0; a < 3; ++a)
     for (int sign : {-1, 1}) up_component[size_t(2 * a + (sign > 0))] = sign * grid.axis(a).z();
@@ -260,6 +269,15 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
         seen = c.position + walked * d;
       }
       const double tau_sun = grid.at(to_sun, seen);
+      // The ground under the cluster, and the sun it sees through the
+      // cloud: from the grid's prefix sums where it lies in the grid,
+      // marched in from below it otherwise.
+      double ground_z = options.ground_height ? options.ground_height(seen.x(), seen.y())
+                                              : std::numeric_limits<double>::quiet_NaN();
+      if (!std::isfinite(ground_z)) ground_z = lowest_centre;
+      const Eigen::Vector3d under(seen.x(), seen.y(), std::min(ground_z, seen.z()));
+      double tau_sun_ground = grid.at(to_sun, under, -1.0);
+      if (tau_sun_ground < 0) tau_sun_ground = grid.march(under, sun, 1e9);
       // The chance that light scattered here meets dust again before it
       // leaves the cloud: one minus the mean escape transmittance over six
       // orthogonal directions (isotropic scattering).
@@ -270,22 +288,40 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
       // point up, weighted by their cosine with the zenith.
       std::array<double, 6> tau_axis{};
       for (size_t k = 0; k < 6; ++k) tau_axis[k] = grid.at(axis_depth[k], seen);
+      // Down to the ground only: the grid's depth along an axis pointing
+      // down, less its depth from where that axis meets the ground (the
+      // Gaussians' tails below the ground lie behind it).
+      std::array<double, 6> tau_to_ground = tau_axis;
+      for (size_t k = 0; k < 6; ++k) {
+        if (up_component[k] >= 0) continue;
+        const Eigen::Vector3d d = (k % 2 ? 1.0 : -1.0) * grid.axis(int(k / 2));
+        const Eigen::Vector3d hit = seen + (std::max(seen.z() - under.z(), 0.0) / -d.z()) * d;
+        tau_to_ground[k] = std::max(0.0, tau_axis[k] - grid.at(axis_depth[k], hit));
+      }
       ClusterLight& l = out[i];
       l.sun = {};
       l.sky = 0;
+      l.ground = 0;
+      l.ground_sun = float(std::exp(-tau_sun_ground));
       l.extinction = float(grid.extinction(seen));
       for (int o = 0; o < kScatteringOrders; ++o) {
         // Order o needs o more scatterings: (b P)^o.
         const double a = std::pow(kOctaveAttenuation, o), w = std::pow(kOctaveContribution * p_again, o);
         l.sun[size_t(std::min(o, kPhaseSlots - 1))] += float(w * std::exp(-a * tau_sun));
-        double sky = 0, cosines = 0;
+        // The ground's light: the same over the axes that point down.
+        double sky = 0, cosines = 0, ground = 0, ground_cosines = 0;
         for (size_t k = 0; k < 6; ++k) {
           const double up = up_component[k];
-          if (up <= 0) continue;
-          sky += up * std::exp(-a * tau_axis[k]);
-          cosines += up;
+          if (up > 0) {
+            sky += up * std::exp(-a * tau_axis[k]);
+            cosines += up;
+          } else if (up < 0) {
+            ground -= up * std::exp(-a * tau_to_ground[k]);
+            ground_cosines -= up;
+          }
         }
         l.sky += float(w * sky / cosines);
+        if (ground_cosines > 0) l.ground += float(w * ground / ground_cosines);
       }
     }
   };

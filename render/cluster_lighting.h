@@ -28,6 +28,7 @@
 // frames use does not depend on any of this.
 
 #include <array>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -54,6 +55,13 @@ struct ClusterLight {
   std::array<float, kPhaseSlots> sun{1, 0, 0, 0};
   // Sky weight: sum_i w_i b^i exp(-a^i tau_up).
   float sky = 1;
+  // The ground's light reflected up into the cluster (docs/model.md,
+  // Rendering, step 4: the ground's light): its weight, the sky's mirror
+  // image over the lower hemisphere, sum_i w_i b^i exp(-a^i tau_down), and
+  // the sun's transmittance to the ground under the cloud there,
+  // exp(-tau_sun). Without a grid (single scattering) no ground light.
+  float ground = 0;
+  float ground_sun = 1;
   // The cloud's extinction coefficient where the cluster is seen, 1/m
   // (all clusters, from the grid): how deep the lumps of its detail are
   // (dust_detail.h), so how dark their far sides.
@@ -79,6 +87,10 @@ struct SunShadow {
 struct LightingGrid {
   int cells = 32;          // cells along the cloud's longest side (convergence: tests/render); 0: single scattering, unshadowed
   double epsilon = 1e-3;   // clusters with tau(0) below this are left out of the grid
+  // The ground's height at (x, y) (m; NaN where unknown), for the ground's
+  // light; none: the lowest cluster's centre stands for it (the dust rose
+  // from the ground, about a sigma under its lowest centres).
+  std::function<double(double x, double y)> ground_height = {};
 };
 
 // The light at each cluster (same order as `clusters`) seen from `eye`;

@@ -174,10 +174,11 @@ DustPass::~DustPass() {
 
 void DustPass::point_attributes(size_t first) const {
   // Per instance: centre and sigma, colour and tau(0), the sun's weights
-  // per scattering order, the sky's weight and the extinction where the
-  // cluster is seen (cluster_lighting.h), the detail's two samples
-  // (dust_detail.h).
-  const int sizes[6] = {4, 4, 4, 2, 4, 4}, offsets[6] = {0, 4, 8, 12, 14, 18};
+  // per scattering order, the sky's weight, the extinction where the
+  // cluster is seen, the ground's light's weight and the sun's
+  // transmittance to the ground (cluster_lighting.h), the detail's two
+  // samples (dust_detail.h).
+  const int sizes[6] = {4, 4, 4, 4, 4, 4}, offsets[6] = {0, 4, 8, 12, 16, 20};
   for (GLuint a = 0; a < 6; ++a)
     gl_.VertexAttribPointer(a, sizes[a], GL_FLOAT, GL_FALSE, kInstanceFloats * sizeof(float),
                             reinterpret_cast<const void*>((first * kInstanceFloats + size_t(offsets[a])) * sizeof(float)));
@@ -244,7 +245,8 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
                                       float(c.sigma),        c.color.x(),           c.color.y(),
                                       c.color.z(),           float(tau0),           l.sun[0],
                                       l.sun[1],              l.sun[2],              l.sun[3],
-                                      l.sky,                 l.extinction,          d.first[0],            d.first[1],
+                                      l.sky,                 l.extinction,          l.ground,              l.ground_sun,
+                                      d.first[0],            d.first[1],
                                       d.first[2],            d.first[3],            d.second[0],
                                       d.second[1],           d.second[2],           d.second[3]};
     auto& target = scratch_[size_t(3 * level + kind)];

@@ -129,7 +129,7 @@ class DustPass {
                                 bool count_fragments);
   // Points the instance attributes at instance `first` of the bound buffer.
   void point_attributes(size_t first) const;
-  static constexpr size_t kInstanceFloats = 22;
+  static constexpr size_t kInstanceFloats = 24;
   // Coarse targets for a frame size (made on first use, remade on a change).
   void ensure_levels(int width, int height, int top);
 

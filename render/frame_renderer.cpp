@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <limits>
 #include <string>
 
 #include "common/error.h"
@@ -115,16 +116,23 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   lap(times_.surfaces, true);
   ensure_terrain_shadow(settings);
   if (settings.lit) {
-    light = light_clusters(clusters, settings.sun_direction.cast<double>(), camera.position,
-                           LightingGrid{settings.lighting_cells, settings.epsilon}, &shadow);
+    LightingGrid grid{settings.lighting_cells, settings.epsilon};
+    if (relief_)
+      grid.ground_height = [relief = relief_.get()](double x, double y) {
+        return relief->height_at(x, y).value_or(std::numeric_limits<double>::quiet_NaN());
+      };
+    light = light_clusters(clusters, settings.sun_direction.cast<double>(), camera.position, grid, &shadow);
     // A hill between a cluster and the sun takes the sun from it, every
     // order of its scattering (the light enters the cloud from the sun's
     // side): by the share of the cluster's particles, spread over sigma in
-    // height, that lie above the sun's horizon.
+    // height, that lie above the sun's horizon. From the ground under it
+    // too, which lights it from below.
     if (!terrain_shadow_.empty())
       for (size_t i = 0; i < clusters.size(); ++i) {
-        const float v = float(terrain_shadow_.visibility(clusters[i].position, clusters[i].sigma));
+        const physics::Cluster& c = clusters[i];
+        const float v = float(terrain_shadow_.visibility(c.position, c.sigma));
         for (float& w : light[i].sun) w *= v;
+        light[i].ground_sun *= float(terrain_shadow_.ground_visibility(c.position.x(), c.position.y()));
       }
   }
   sun_shadow_.upload(shadow);

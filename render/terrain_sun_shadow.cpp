@@ -48,6 +48,21 @@ double TerrainSunShadow::disc_share(double z, double h, double t) const {
   return sun_disc_above((elevation - alpha) / (0.5 * kSunAngularDiameter));
 }
 
+double TerrainSunShadow::ground_visibility(double x, double y) const {
+  if (empty()) return 1.0;
+  const double fx = (x - origin.x()) / cell, fy = (y - origin.y()) / cell;
+  if (!(fx >= -0.5 && fy >= -0.5 && fx <= nx - 0.5 && fy <= ny - 0.5)) return 1.0;
+  const Corners k = corners_at(fx, fy, nx, ny);
+  double h = 0, t = 0, g = 0;
+  for (int i = 0; i < 4; ++i) {
+    if (ground[k.cell[i]] == kNothing) return 1.0;
+    h += k.weight[i] * horizon[2 * k.cell[i]];
+    t += k.weight[i] * horizon[2 * k.cell[i] + 1];
+    g += k.weight[i] * ground[k.cell[i]];
+  }
+  return disc_share(g, h, t);
+}
+
 double TerrainSunShadow::visibility(const Eigen::Vector3d& world, double spread) const {
   if (empty()) return 1.0;
   // Texel centres at integer + 0.5 of the texture, as GL_LINEAR reads them.

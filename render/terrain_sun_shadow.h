@@ -59,6 +59,8 @@ struct TerrainSunShadow {
   // normal in height, and the share is over its part above the ground (the
   // part below is never seen, and a Gaussian's tail there is no shadow).
   double visibility(const Eigen::Vector3d& world, double spread = 0.0) const;
+  // The share the ground itself sees at (x, y) (1 off the map or its mesh).
+  double ground_visibility(double x, double y) const;
   // The share of the sun's disc seen from height z where the map holds
   // h_s = h and the crest's distance t (the GPU's arithmetic).
   double disc_share(double z, double h, double t) const;

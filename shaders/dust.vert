@@ -9,8 +9,9 @@
 layout(location = 0) in vec4 a_center_sigma;  // centroid (m, world), sigma (m)
 layout(location = 1) in vec4 a_color_tau;     // albedo or dust colour, tau(0)
 layout(location = 2) in vec4 a_sun;           // the sun's weight per scattering order 0-3
-layout(location = 3) in vec2 a_sky;           // the sky's weight, the cloud's extinction there, 1/m
-                                              // (render/cluster_lighting.h)
+layout(location = 3) in vec4 a_sky;           // the sky's weight, the cloud's extinction there (1/m),
+                                              // the ground's light's weight, the sun's transmittance
+                                              // to the ground there (render/cluster_lighting.h)
 layout(location = 4) in vec4 a_detail0;       // detail: first tile offset, amplitude (render/dust_detail.h)
 layout(location = 5) in vec4 a_detail1;       // detail: second tile offset, tile units per metre
 
@@ -91,7 +92,12 @@ void main() {
       if (i == 0) direct = phase4pi * a_sun[0];
       g *= u_octave_eccentricity;
     }
-    radiance = albedo * (u_ambient * a_sky.x + u_sun_color * sun);
+    // The ground's light: the ground under the cloud, of the dust's own
+    // bulk colour (the cover it rose from), lit as terrain.frag lights
+    // level ground (the sky, and the sun through the cloud's shadow),
+    // seen over the lower hemisphere as the sky is over the upper.
+    vec3 ground = bulk * (u_ambient + u_sun_color * max(u_sun_direction.z, 0.0) * a_sky.w);
+    radiance = albedo * (u_ambient * a_sky.x + ground * a_sky.z + u_sun_color * sun);
     v_sun_direct = albedo * u_sun_color * direct;
   } else {
     v_sun_direct = vec3(0.0);

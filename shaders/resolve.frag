@@ -29,6 +29,20 @@ vec3 srgb_encode(vec3 c) {
   return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
 }
 
+// Lit frames: a film's shoulder above the knee instead of a clip at 1.
+// Sunlit dust over bright ground, lit by the sun, the sky and the ground
+// (dust.vert), passes 1 where the clip took its structure and its edge
+// (the chase golden: 12% of its red channel at the top level, 6% before
+// the ground's light). Below the knee a frame is untouched: the knee
+// lies above the sky's horizon (0.76), the sunlit ground (about 0.45) and
+// the pad's paint (0.74), so only dust and the sun's disc reach it; the
+// curve keeps the slope there (1) and tends to 1.
+const float KNEE = 0.8;
+vec3 shoulder(vec3 c) {
+  vec3 over = max(c - KNEE, 0.0);
+  return mix(c, KNEE + (1.0 - KNEE) * (1.0 - exp(-over / (1.0 - KNEE))), step(KNEE, c));
+}
+
 vec3 dust_radiance(vec4 acc) { return acc.a > 0.0 ? acc.rgb / acc.a : vec3(0.0); }
 
 void main() {
@@ -43,7 +57,7 @@ void main() {
     float T_front = exp(-front.a);
     c = (1.0 - disc.a) * c + disc.a * dust_radiance(front) * (1.0 - T_front) + T_front * disc.rgb;
   }
-  vec3 encoded = u_encode_srgb != 0 ? srgb_encode(c) : clamp(c, 0.0, 1.0);
+  vec3 encoded = u_encode_srgb != 0 ? srgb_encode(shoulder(c)) : clamp(c, 0.0, 1.0);
   if (u_dither != 0) encoded = clamp(encoded + bayer4(p) / 255.0, 0.0, 1.0);
   o_color = vec4(encoded, 1.0);
 }

@@ -49,6 +49,7 @@ brownout_test(render_tests
   render/terrain_texture_test.cpp
   render/airframe_test.cpp
   render/dither_test.cpp
+  render/highlight_shoulder_test.cpp
   render/pad_marking_test.cpp
   render/shader_program_test.cpp
   render/triangle_mesh_test.cpp)

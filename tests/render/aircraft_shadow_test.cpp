@@ -155,6 +155,10 @@ TEST(AircraftShadow, DustInTheAirframesShadowLosesTheSunScatteredOnce) {
   // a pixel is then the dust's own L (1 - T).
   s.sky_zenith = s.sky_horizon = Eigen::Vector3f::Zero();
   s.sun_disc = false;
+  // Dimmed: in full sun the cluster's red radiance passes the 8-bit white
+  // (the ground's light lifts it) and the ratio would measure the clipping.
+  s.sun_color *= 0.6f;
+  s.ambient *= 0.6f;
   const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();
   // A small cluster 8 m down the sun's ray through the cabin (in its
   // shadow), another 12 m beside it (in the sun), seen from the side with
@@ -178,7 +182,9 @@ TEST(AircraftShadow, DustInTheAirframesShadowLosesTheSunScatteredOnce) {
   const double beside_ratio = dust(shaded, beside) / dust(sunlit, beside);
   std::printf("dust in the airframe's shadow %.3f as bright as in the sun (expected %.3f), beside it %.3f\n",
               in_ratio, expected, beside_ratio);
-  ASSERT_LT(expected, 0.8) << "the single-scattered sun must be a good share of the light";
+  // The loss must stand well clear of the tolerance (0.15 with the
+  // ground's light, 0.25 without it).
+  ASSERT_LT(expected, 1.0 - 4 * 0.03) << "the single-scattered sun must be a good share of the light";
   EXPECT_NEAR(in_ratio, expected, 0.03);
   EXPECT_NEAR(beside_ratio, 1.0, 0.01);
 }

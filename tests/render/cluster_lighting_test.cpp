@@ -4,6 +4,7 @@
 // and shadowed underneath; and the picture it makes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -68,6 +69,54 @@ TEST(ClusterLighting, ThinDustIsSingleScatteringInFullSun) {
   EXPECT_NEAR(l.sun[0], 1.0, 0.01);
   for (int o = 1; o < kPhaseSlots; ++o) EXPECT_LT(l.sun[size_t(o)], 0.01);
   EXPECT_NEAR(l.sky, 1.0, 0.01);
+  // The ground below sees the whole sky and sun, and the cluster all of it.
+  EXPECT_NEAR(l.ground, 1.0, 0.01);
+  EXPECT_NEAR(l.ground_sun, 1.0, 0.01);
+  // No grid: single scattering, no ground light.
+  const ClusterLight single = light_clusters(one, kSun, {0, -50, 20}, LightingGrid{0})[0];
+  EXPECT_EQ(single.ground, 0.0f);
+}
+
+TEST(ClusterLighting, TheGroundUnderAThickLayerIsInItsShadowAndLightsItsUnderside) {
+  // The ground's light (docs/model.md, Rendering, step 4): the ground under
+  // the layer sees the sun through the whole column of dust above it, the
+  // layer's bottom sees the ground close by, its top through the layer.
+  // A slab 40 m across and 8 m deep, of clusters small beside its depth.
+  std::vector<Cluster> dust;
+  std::mt19937 g(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 1500; ++i)
+    dust.push_back(testing::cluster_with_depth({40 * u(g) - 20, 40 * u(g) - 20, 1.0 + 8.0 * u(g)}, 1.0, 0.4, kDust));
+  const std::vector<ClusterLight> light = light_clusters(dust, kSun, {0, 0, 60});
+  // No terrain given: the ground stands at the lowest centre.
+  double lowest = 1e9;
+  for (const Cluster& c : dust) lowest = std::min(lowest, c.position.z());
+  double top = 0, bottom = 0, error = 0, worst_column = 1;
+  int n_top = 0, n_bottom = 0, n = 0;
+  for (size_t i = 0; i < dust.size(); ++i) {
+    const Eigen::Vector3d p = dust[i].position;
+    if (p.head<2>().norm() > 8) continue;  // the slab's middle
+    // The reference: the exact column's transmittance from that ground
+    // toward the sun.
+    const double column = std::exp(-exact_optical_depth(dust, {p.x(), p.y(), lowest}, kSun));
+    error += std::abs(light[i].ground_sun - column);
+    worst_column = std::min(worst_column, column);
+    ++n;
+    if (p.z() > 7.0) {
+      top += light[i].ground;
+      ++n_top;
+    } else if (p.z() < 2.0) {
+      bottom += light[i].ground;
+      ++n_bottom;
+    }
+  }
+  top /= n_top, bottom /= n_bottom, error /= n;
+  std::printf("ground light's weight: the layer's bottom %.3f, its top %.3f; the ground's sun against the exact "
+              "column: mean error %.4f (column transmittance down to %.4f)\n",
+              bottom, top, error, worst_column);
+  EXPECT_LT(worst_column, 0.05);  // the layer is thick along the sun
+  EXPECT_LT(error, 0.02);
+  EXPECT_GT(bottom, 1.5 * top);
 }
 
 TEST(ClusterLighting, ThickLayerIsLitOnTopAndDarkBelow) {

@@ -153,7 +153,7 @@ TEST(DustDetail, InsideTheCloudBlocksGainStructureConvergingOnTheExactPass) {
   // grows toward the exact pass's as the cells shrink, never past it
   // (within 2%), each doubling adding less once the lumps' octaves are
   // held (from 8 on), and at 16 within 5% of the reference. The default, 2,
-  // keeps 45% of it (docs/model.md says what more would cost).
+  // keeps 42% of it (docs/model.md says what more would cost).
   s.exact_dust = false;
   std::vector<double> fast;
   for (const double cells : {2.0, 4.0, 8.0, 16.0}) {
@@ -169,10 +169,10 @@ TEST(DustDetail, InsideTheCloudBlocksGainStructureConvergingOnTheExactPass) {
 
 // How much more a frame's colour changes across the rows where every
 // coarse level's cells meet (GL rows 16k - 1 and 16k, counted from the
-// bottom) than across rows where none do (2k and 2k + 1): 1 where the frame
-// shows no grid, more where rows of cells show as bands. Only over the
-// image rows from `first_row` down.
-double row_seam_ratio(const Image& im, int first_row) {
+// bottom) than across rows where none do (2k and 2k + 1), in 8-bit levels
+// per pixel and channel: 0 where the frame shows no grid, more where rows
+// of cells show as bands. Only over the image rows from `first_row` down.
+double row_seam_excess(const Image& im, int first_row) {
   // Mean |colour(y) - colour(y - 1)| per channel, y a GL row; Image rows
   // run from the top, so GL row y is image row height - 1 - y.
   auto step = [&](int y) {
@@ -194,7 +194,7 @@ double row_seam_ratio(const Image& im, int first_row) {
       ++n_inside;
     }
   }
-  return (seams / n_seams) / (inside / n_inside);
+  return seams / n_seams - inside / n_inside;
 }
 
 TEST(DustDetail, TheFastPassShowsNoRowsOfCellsBelowTheHorizon) {
@@ -205,24 +205,26 @@ TEST(DustDetail, TheFastPassShowsNoRowsOfCellsBelowTheHorizon) {
   DenseCloudView v;
   const std::vector<Cluster> cloud = dense_cloud(5.0);
   RenderSettings s;
+  // The dithering's pattern repeats every few rows: it would be measured
+  // with the seams.
+  s.dither = false;
   // The camera looks 4.4 degrees down (50 degrees over 180 rows): the
   // horizon is at row 74 and the ground's far edge, 200 m out, at 77.
   const int ground = 84;
   s.exact_dust = true;
-  const double exact = row_seam_ratio(v.renderer.render(v.camera, s, cloud), ground);
+  const double exact = row_seam_excess(v.renderer.render(v.camera, s, cloud), ground);
   s.exact_dust = false;
-  const double fast = row_seam_ratio(v.renderer.render(v.camera, s, cloud), ground);
+  const double fast = row_seam_excess(v.renderer.render(v.camera, s, cloud), ground);
   s.detail = DustDetail::kOff;
-  const double smooth = row_seam_ratio(v.renderer.render(v.camera, s, cloud), ground);
-  std::cout << "steps across cell rows over steps within them: exact " << exact << ", fast " << fast
+  const double smooth = row_seam_excess(v.renderer.render(v.camera, s, cloud), ground);
+  std::cout << "steps across cell rows less those within them, levels: exact " << exact << ", fast " << fast
             << ", fast without detail " << smooth << "\n";
-  // Measured: 1.07 exact, 1.02 smooth, 1.22 fast, falling to 1.10 and
-  // 1.08 at 8 and 16 cells a lump (the coarse cells' sampling of the
-  // lumps, no band to be seen); 2.27 fast when the factors went with the
-  // sums.
-  EXPECT_LT(exact, 1.3);  // no grid: the measure's own spread
-  EXPECT_LT(fast, 1.3);
-  EXPECT_LT(smooth, 1.3);
+  // Measured: -0.01 exact, -0.01 smooth, 0.06 fast; 0.95 fast when the
+  // factors went with the sums, the bands there to be seen. A third of a
+  // level is below the output's own step.
+  EXPECT_LT(exact, 0.33);
+  EXPECT_LT(fast, 0.33);
+  EXPECT_LT(smooth, 0.33);
 }
 
 TEST(DustDetail, KeepsTheFramesMeanTransmittance) {

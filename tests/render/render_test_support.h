@@ -122,8 +122,9 @@ inline double dust_light(const render::Image& im, const render::Image& sky, cons
 }
 
 // What cluster k's red radiance keeps without its single-scattered sun, as
-// a fraction (dust.vert's terms: the sky's light and the sun's scattering
-// orders, from the cluster's light through the others).
+// a fraction (dust.vert's terms: the sky's light, the ground's light and
+// the sun's scattering orders, from the cluster's light through the
+// others).
 inline double without_single_scattered_sun(const std::vector<physics::Cluster>& clusters, size_t k,
                                            const render::Camera& camera, const render::RenderSettings& s) {
   const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();
@@ -137,7 +138,13 @@ inline double without_single_scattered_sun(const std::vector<physics::Cluster>& 
     if (i == 0) direct = p * light[k].sun[0];
     g *= render::kOctaveEccentricity;
   }
-  return 1.0 - s.sun_color.x() * direct / (s.ambient.x() * light[k].sky + s.sun_color.x() * total_sun);
+  const double bulk = std::clamp(double(clusters[k].color.x()), 0.0, 1.0);
+  const double ground = bulk *
+                        (s.ambient.x() + s.sun_color.x() * std::max(double(s.sun_direction.z()), 0.0) *
+                                             light[k].ground_sun) *
+                        light[k].ground;
+  return 1.0 - s.sun_color.x() * direct /
+                   (s.ambient.x() * light[k].sky + ground + s.sun_color.x() * total_sun);
 }
 
 // Over the 16 x 16 blocks from row `first_row` down: the mean grey level

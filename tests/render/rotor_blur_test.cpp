@@ -395,6 +395,11 @@ TEST(RotorBlur, DustUnderAFrozenBladeLosesTheSunScatteredOnce) {
   s.shutter_s = 0.0;
   s.sky_zenith = s.sky_horizon = Eigen::Vector3f::Zero();
   s.sun_disc = false;
+  // Dimmed: in full sun the thick cluster's red radiance passes the 8-bit
+  // white (the ground's light lifts it to 1.25) and the ratio would
+  // measure the clipping.
+  s.sun_color *= 0.6f;
+  s.ambient *= 0.6f;
   const double time = 0.3;
   const BladeSweep sweep = blade_sweep(rotor, time, 0.0);
   // A blade abeam (to the side of the cabin, clear of the airframe's

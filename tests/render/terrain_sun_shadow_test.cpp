@@ -283,10 +283,12 @@ TEST(TerrainSunShadow, AnAircraftAndTheDustInTheShadowLoseTheSun) {
   const Camera camera = testing::framed_camera({6, 62, 8}, {6, 40, 3}, 320, 180, 60.0);
   const Image shaded = v.renderer.render(camera, v.s, dust, poses);
   const Image plain = v.renderer.render(camera, v.s, {});
-  v.renderer.set_terrain_relief(nullptr);
+  // The relief kept without the sun: it also sets the ground under the
+  // dust, whose light (the sky's, here) reaches the cluster from below.
   RenderSettings no_sun = v.s;
   no_sun.sun_color = Eigen::Vector3f::Zero();
   const Image sunless = v.renderer.render(camera, no_sun, dust, poses);
+  v.renderer.set_terrain_relief(nullptr);
   const Image sunlit = v.renderer.render(camera, v.s, dust, poses);
   // Over the pixels the aircraft or the dust changes (against the frame
   // without them, in the shadow): the shaded frame against the sunless

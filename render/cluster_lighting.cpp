@@ -168,8 +168,9 @@ class ExtinctionGrid {
   }
   double extinction(const Eigen::Vector3d& world) const { return at(k_, world); }
 
-  // How far from `from` along unit `d` (world) the grid ends, at most
-  // `length`; 0 from outside it.
+  // How far from `from` along unit `d` (world) the grid's far face is, at
+  // most `length` (from outside the grid too: the march from below it
+  // reads zero extinction until it enters); 0 where the line misses it.
   double exit_distance(const Eigen::Vector3d& from, const Eigen::Vector3d& d, double length) const {
     const Eigen::Vector3d p = to_grid_ * from, dg = to_grid_ * d;
     double t_hi = length;
@@ -234,8 +235,6 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
   for (int a = 0; a < 3; ++a)
     for (int sign : {-1, 1}) axis_depth[size_t(2 * a + (sign > 0))] = grid.depth_along(a, sign);
   const std::vector<double>& to_sun = axis_depth[5];
-  double lowest_centre = std::numeric_limits<double>::infinity();
-  for (const physics::Cluster& c : clusters) lowest_centre = std::min(lowest_centre, c.position.z());
   std::array<double, 6> up_component{};
   for (int a = 0; a < 3; ++a)
     for (int sign : {-1, 1}) up_component[size_t(2 * a + (sign > 0))] = sign * grid.axis(a).z();
@@ -269,15 +268,20 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
         seen = c.position + walked * d;
       }
       const double tau_sun = grid.at(to_sun, seen);
-      // The ground under the cluster, and the sun it sees through the
-      // cloud: from the grid's prefix sums where it lies in the grid,
-      // marched in from below it otherwise.
-      double ground_z = options.ground_height ? options.ground_height(seen.x(), seen.y())
-                                              : std::numeric_limits<double>::quiet_NaN();
-      if (!std::isfinite(ground_z)) ground_z = lowest_centre;
-      const Eigen::Vector3d under(seen.x(), seen.y(), std::min(ground_z, seen.z()));
-      double tau_sun_ground = grid.at(to_sun, under, -1.0);
-      if (tau_sun_ground < 0) tau_sun_ground = grid.march(under, sun, 1e9);
+      // The ground straight under the cluster, and the sun it sees through
+      // the cloud: from the grid's prefix sums where it lies in the grid,
+      // marched in from below it otherwise. One point stands for all the
+      // ground the cluster sees below it (under a small cloud aloft its
+      // shadow lies off to the side, and the ground under it is sunlit).
+      const double ground_z = options.ground_height ? options.ground_height(c.position.x(), c.position.y())
+                                                    : std::numeric_limits<double>::quiet_NaN();
+      const bool has_ground = std::isfinite(ground_z);
+      const Eigen::Vector3d under(c.position.x(), c.position.y(), has_ground ? std::min(ground_z, seen.z()) : 0.0);
+      double tau_sun_ground = 0;
+      if (has_ground) {
+        tau_sun_ground = grid.at(to_sun, under, -1.0);
+        if (tau_sun_ground < 0) tau_sun_ground = grid.march(under, sun, 1e9);
+      }
       // The chance that light scattered here meets dust again before it
       // leaves the cloud: one minus the mean escape transmittance over six
       // orthogonal directions (isotropic scattering).
@@ -321,7 +325,7 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
           }
         }
         l.sky += float(w * sky / cosines);
-        if (ground_cosines > 0) l.ground += float(w * ground / ground_cosines);
+        if (has_ground && ground_cosines > 0) l.ground += float(w * ground / ground_cosines);
       }
     }
   };

@@ -87,9 +87,8 @@ struct SunShadow {
 struct LightingGrid {
   int cells = 32;          // cells along the cloud's longest side (convergence: tests/render); 0: single scattering, unshadowed
   double epsilon = 1e-3;   // clusters with tau(0) below this are left out of the grid
-  // The ground's height at (x, y) (m; NaN where unknown), for the ground's
-  // light; none: the lowest cluster's centre stands for it (the dust rose
-  // from the ground, about a sigma under its lowest centres).
+  // The ground's height at (x, y) (m), for the ground's light; none (or
+  // NaN at a point): no ground under the dust there, no ground's light.
   std::function<double(double x, double y)> ground_height = {};
 };
 

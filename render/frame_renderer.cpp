@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -29,7 +30,11 @@ FrameRenderer::FrameRenderer(const GlContext& context, const std::filesystem::pa
       dust_(gl_, shader_dir),
       sun_shadow_(gl_),
       aircraft_shadow_(std::make_unique<AircraftShadowMap>(gl_, shader_dir)),
-      resolve_(gl_, shader_dir) {}
+      resolve_(gl_, shader_dir) {
+  if (terrain)
+    for (const Eigen::Vector3f& p : terrain->positions)
+      terrain_floor_ = std::isnan(terrain_floor_) ? double(p.z()) : std::min(terrain_floor_, double(p.z()));
+}
 
 void FrameRenderer::ensure_terrain_shadow(const RenderSettings& settings) {
   if (!settings.lit || !relief_ || settings.sun_direction == terrain_shadow_sun_) return;
@@ -116,11 +121,15 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   lap(times_.surfaces, true);
   ensure_terrain_shadow(settings);
   if (settings.lit) {
+    // The ground under the dust, for its light: the relief where given
+    // (render and the C API give it), else the mesh's lowest point.
     LightingGrid grid{settings.lighting_cells, settings.epsilon};
     if (relief_)
-      grid.ground_height = [relief = relief_.get()](double x, double y) {
-        return relief->height_at(x, y).value_or(std::numeric_limits<double>::quiet_NaN());
+      grid.ground_height = [relief = relief_.get(), floor = terrain_floor_](double x, double y) {
+        return relief->height_at(x, y).value_or(floor);
       };
+    else if (!std::isnan(terrain_floor_))
+      grid.ground_height = [floor = terrain_floor_](double, double) { return floor; };
     light = light_clusters(clusters, settings.sun_direction.cast<double>(), camera.position, grid, &shadow);
     // A hill between a cluster and the sun takes the sun from it, every
     // order of its scattering (the light enters the cloud from the sun's

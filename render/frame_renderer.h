@@ -4,6 +4,7 @@
 
 #include <array>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <span>
 
@@ -119,6 +120,9 @@ class FrameRenderer {
   DustPass dust_;
   SunShadowTexture sun_shadow_;
   std::shared_ptr<const physics::TerrainRaycast> relief_;
+  // The terrain mesh's lowest point (NaN without one): the ground under the
+  // dust, for its light, where no relief is given (flat ground).
+  double terrain_floor_ = std::numeric_limits<double>::quiet_NaN();
   TerrainSunShadow terrain_shadow_;
   Eigen::Vector3f terrain_shadow_sun_ = Eigen::Vector3f::Zero();  // the sun it was baked for
   std::unique_ptr<AircraftShadowMap> aircraft_shadow_;

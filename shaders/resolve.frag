@@ -34,9 +34,10 @@ vec3 srgb_encode(vec3 c) {
 // (dust.vert), passes 1 where the clip took its structure and its edge
 // (the chase golden: 12% of its red channel at the top level, 6% before
 // the ground's light). Below the knee a frame is untouched: the knee
-// lies above the sky's horizon (0.76), the sunlit ground (about 0.45) and
-// the pad's paint (0.74), so only dust and the sun's disc reach it; the
-// curve keeps the slope there (1) and tends to 1.
+// lies above the sky's horizon (0.76) and sunlit soil (about 0.45). Dust,
+// the sun's disc and its halo, sunlit snow and the pad's paint under a
+// high sun reach it and are compressed alike; the curve keeps the slope
+// there (1) and tends to 1.
 const float KNEE = 0.8;
 vec3 shoulder(vec3 c) {
   vec3 over = max(c - KNEE, 0.0);

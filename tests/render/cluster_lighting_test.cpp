@@ -69,12 +69,18 @@ TEST(ClusterLighting, ThinDustIsSingleScatteringInFullSun) {
   EXPECT_NEAR(l.sun[0], 1.0, 0.01);
   for (int o = 1; o < kPhaseSlots; ++o) EXPECT_LT(l.sun[size_t(o)], 0.01);
   EXPECT_NEAR(l.sky, 1.0, 0.01);
-  // The ground below sees the whole sky and sun, and the cluster all of it.
-  EXPECT_NEAR(l.ground, 1.0, 0.01);
-  EXPECT_NEAR(l.ground_sun, 1.0, 0.01);
-  // No grid: single scattering, no ground light.
-  const ClusterLight single = light_clusters(one, kSun, {0, -50, 20}, LightingGrid{0})[0];
-  EXPECT_EQ(single.ground, 0.0f);
+  // No ground given: none under the dust, no ground's light.
+  EXPECT_EQ(l.ground, 0.0f);
+  // The ground 10 m below sees the whole sky and sun, and the cluster all
+  // of it.
+  LightingGrid grid;
+  grid.ground_height = [](double, double) { return 0.0; };
+  const ClusterLight over_ground = light_clusters(one, kSun, {0, -50, 20}, grid)[0];
+  EXPECT_NEAR(over_ground.ground, 1.0, 0.01);
+  EXPECT_NEAR(over_ground.ground_sun, 1.0, 0.01);
+  // No grid: single scattering, no ground's light.
+  grid.cells = 0;
+  EXPECT_EQ(light_clusters(one, kSun, {0, -50, 20}, grid)[0].ground, 0.0f);
 }
 
 TEST(ClusterLighting, TheGroundUnderAThickLayerIsInItsShadowAndLightsItsUnderside) {
@@ -87,19 +93,23 @@ TEST(ClusterLighting, TheGroundUnderAThickLayerIsInItsShadowAndLightsItsUndersid
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int i = 0; i < 1500; ++i)
     dust.push_back(testing::cluster_with_depth({40 * u(g) - 20, 40 * u(g) - 20, 1.0 + 8.0 * u(g)}, 1.0, 0.4, kDust));
-  const std::vector<ClusterLight> light = light_clusters(dust, kSun, {0, 0, 60});
-  // No terrain given: the ground stands at the lowest centre.
-  double lowest = 1e9;
-  for (const Cluster& c : dust) lowest = std::min(lowest, c.position.z());
-  double top = 0, bottom = 0, error = 0, worst_column = 1;
+  LightingGrid grid;
+  grid.ground_height = [](double, double) { return 0.0; };
+  const std::vector<ClusterLight> light = light_clusters(dust, kSun, {0, 0, 60}, grid);
+  // And ground farther down, under the grid's floor (the Gaussians' tails
+  // reach 3.5 sigma, to z = -2.5): the sun marched in from below it.
+  grid.ground_height = [](double, double) { return -6.0; };
+  const std::vector<ClusterLight> deep = light_clusters(dust, kSun, {0, 0, 60}, grid);
+  double top = 0, bottom = 0, error = 0, deep_error = 0, worst_column = 1;
   int n_top = 0, n_bottom = 0, n = 0;
   for (size_t i = 0; i < dust.size(); ++i) {
     const Eigen::Vector3d p = dust[i].position;
     if (p.head<2>().norm() > 8) continue;  // the slab's middle
     // The reference: the exact column's transmittance from that ground
     // toward the sun.
-    const double column = std::exp(-exact_optical_depth(dust, {p.x(), p.y(), lowest}, kSun));
+    const double column = std::exp(-exact_optical_depth(dust, {p.x(), p.y(), 0.0}, kSun));
     error += std::abs(light[i].ground_sun - column);
+    deep_error += std::abs(deep[i].ground_sun - std::exp(-exact_optical_depth(dust, {p.x(), p.y(), -6.0}, kSun)));
     worst_column = std::min(worst_column, column);
     ++n;
     if (p.z() > 7.0) {
@@ -110,12 +120,13 @@ TEST(ClusterLighting, TheGroundUnderAThickLayerIsInItsShadowAndLightsItsUndersid
       ++n_bottom;
     }
   }
-  top /= n_top, bottom /= n_bottom, error /= n;
-  std::printf("ground light's weight: the layer's bottom %.3f, its top %.3f; the ground's sun against the exact "
-              "column: mean error %.4f (column transmittance down to %.4f)\n",
-              bottom, top, error, worst_column);
-  EXPECT_LT(worst_column, 0.05);  // the layer is thick along the sun
+  top /= n_top, bottom /= n_bottom, error /= n, deep_error /= n;
+  std::printf("ground light's weight: the slab's bottom %.3f, its top %.3f; the ground's sun against the exact "
+              "column: mean error %.4f (column transmittance down to %.4f), %.4f from 6 m down\n",
+              bottom, top, error, worst_column, deep_error);
+  EXPECT_LT(worst_column, 0.05);  // the slab is thick along the sun
   EXPECT_LT(error, 0.02);
+  EXPECT_LT(deep_error, 0.02);
   EXPECT_GT(bottom, 1.5 * top);
 }
 

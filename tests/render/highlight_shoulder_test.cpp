@@ -41,7 +41,9 @@ TEST(HighlightShoulder, BelowTheKneeNothingChangesAboveItBrightnessIsKeptBelowWh
     std::printf("radiance %.2f: level %.0f (the model %.2f, a clip %.2f)\n", c, level, srgb_level(shoulder(c)),
                 srgb_level(c));
     EXPECT_NEAR(level, srgb_level(shoulder(c)), 0.6) << c;
-    if (c < 0.8) EXPECT_NEAR(level, srgb_level(c), 0.6) << c;  // untouched
+    if (c < 0.8) {
+      EXPECT_NEAR(level, srgb_level(c), 0.6) << c;  // untouched
+    }
     EXPECT_GT(level, previous) << c;                             // brighter stays brighter
     EXPECT_LT(level, 255.0) << c;                                // no white up to 1.5 (a clip: 1)
     previous = level;

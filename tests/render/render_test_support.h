@@ -128,8 +128,11 @@ inline double dust_light(const render::Image& im, const render::Image& sky, cons
 inline double without_single_scattered_sun(const std::vector<physics::Cluster>& clusters, size_t k,
                                            const render::Camera& camera, const render::RenderSettings& s) {
   const Eigen::Vector3d sun = s.sun_direction.cast<double>().normalized();
-  const std::vector<render::ClusterLight> light =
-      render::light_clusters(clusters, sun, camera.position, render::LightingGrid{s.lighting_cells, s.epsilon});
+  // The ground at z = 0, as the renderer takes it from the tests' flat
+  // meshes (their lowest point).
+  render::LightingGrid grid{s.lighting_cells, s.epsilon};
+  grid.ground_height = [](double, double) { return 0.0; };
+  const std::vector<render::ClusterLight> light = render::light_clusters(clusters, sun, camera.position, grid);
   const double cos_theta = (clusters[k].position - camera.position).normalized().dot(sun);
   double g = s.phase_g, total_sun = 0, direct = 0;
   for (int i = 0; i < 4; ++i) {

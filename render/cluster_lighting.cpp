@@ -296,7 +296,7 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
       // down, less its depth from where that axis meets the ground (the
       // Gaussians' tails below the ground lie behind it).
       std::array<double, 6> tau_to_ground = tau_axis;
-      for (size_t k = 0; k < 6; ++k) {
+      for (size_t k = 0; has_ground && k < 6; ++k) {
         if (up_component[k] >= 0) continue;
         const Eigen::Vector3d d = (k % 2 ? 1.0 : -1.0) * grid.axis(int(k / 2));
         const Eigen::Vector3d hit = seen + (std::max(seen.z() - under.z(), 0.0) / -d.z()) * d;

@@ -48,35 +48,33 @@ double TerrainSunShadow::disc_share(double z, double h, double t) const {
   return sun_disc_above((elevation - alpha) / (0.5 * kSunAngularDiameter));
 }
 
-double TerrainSunShadow::ground_visibility(double x, double y) const {
-  if (empty()) return 1.0;
+bool TerrainSunShadow::sample(double x, double y, Sample& out) const {
+  if (empty()) return false;
+  // Texel centres at integer + 0.5 of the texture, as GL_LINEAR reads them.
   const double fx = (x - origin.x()) / cell, fy = (y - origin.y()) / cell;
-  if (!(fx >= -0.5 && fy >= -0.5 && fx <= nx - 0.5 && fy <= ny - 0.5)) return 1.0;
+  if (!(fx >= -0.5 && fy >= -0.5 && fx <= nx - 0.5 && fy <= ny - 0.5)) return false;
   const Corners k = corners_at(fx, fy, nx, ny);
-  double h = 0, t = 0, g = 0;
+  out = Sample{};
   for (int i = 0; i < 4; ++i) {
-    if (ground[k.cell[i]] == kNothing) return 1.0;
-    h += k.weight[i] * horizon[2 * k.cell[i]];
-    t += k.weight[i] * horizon[2 * k.cell[i] + 1];
-    g += k.weight[i] * ground[k.cell[i]];
+    out.h += k.weight[i] * horizon[2 * k.cell[i]];
+    out.t += k.weight[i] * horizon[2 * k.cell[i] + 1];
+    out.on_ground = out.on_ground && ground[k.cell[i]] != kNothing;
+    out.ground += k.weight[i] * ground[k.cell[i]];
   }
-  return disc_share(g, h, t);
+  return true;
+}
+
+double TerrainSunShadow::ground_visibility(double x, double y) const {
+  Sample m;
+  if (!sample(x, y, m) || !m.on_ground) return 1.0;  // off the map or the mesh: nothing casts
+  return disc_share(m.ground, m.h, m.t);
 }
 
 double TerrainSunShadow::visibility(const Eigen::Vector3d& world, double spread) const {
-  if (empty()) return 1.0;
-  // Texel centres at integer + 0.5 of the texture, as GL_LINEAR reads them.
-  const double fx = (world.x() - origin.x()) / cell, fy = (world.y() - origin.y()) / cell;
-  if (!(fx >= -0.5 && fy >= -0.5 && fx <= nx - 0.5 && fy <= ny - 0.5)) return 1.0;  // off the map: nothing casts
-  const Corners k = corners_at(fx, fy, nx, ny);
-  double h = 0, t = 0, g = 0;
-  bool on_ground = true;
-  for (int i = 0; i < 4; ++i) {
-    h += k.weight[i] * horizon[2 * k.cell[i]];
-    t += k.weight[i] * horizon[2 * k.cell[i] + 1];
-    on_ground = on_ground && ground[k.cell[i]] != kNothing;
-    g += k.weight[i] * ground[k.cell[i]];
-  }
+  Sample m;
+  if (!sample(world.x(), world.y(), m)) return 1.0;  // off the map: nothing casts
+  const double h = m.h, t = m.t, g = m.ground;
+  const bool on_ground = m.on_ground;
   if (spread <= 0.0) return disc_share(world.z(), h, t);
   // A cluster: its particles' heights a normal N(z, spread^2) cut off at
   // the ground (the part below is never seen, and a Gaussian's tail there

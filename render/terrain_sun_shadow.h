@@ -64,6 +64,15 @@ struct TerrainSunShadow {
   // The share of the sun's disc seen from height z where the map holds
   // h_s = h and the crest's distance t (the GPU's arithmetic).
   double disc_share(double z, double h, double t) const;
+
+ private:
+  // The map at (x, y), bilinear as the GPU samples it: h_s, t and the
+  // ground, and whether all four cells lie on the mesh; false off the map.
+  struct Sample {
+    double h = 0, t = 0, ground = 0;
+    bool on_ground = true;
+  };
+  bool sample(double x, double y, Sample& out) const;
 };
 
 // The share of a disc above a straight line, its centre d radii above it

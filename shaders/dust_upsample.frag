@@ -75,13 +75,12 @@ Sample sample_at(vec2 f, float d) {
   if (!(weight > 0.0)) return s;
   s.sum = sum / weight;
   s.plain = plain / weight;
-  // Without detail (or where no cluster's lumps reach) the tau terms are
-  // the same numbers: nothing to replace.
+#ifdef DETAIL
+  // Where no cluster's lumps reach, the tau terms are the same numbers:
+  // nothing to replace. The factor on tau L keeps the colour of the sums
+  // the test took: the detail's radiance factor is grey.
   vec3 strict_radiance = s.sum.rgb;
   float strict_channels = strict_radiance.r + strict_radiance.g + strict_radiance.b;
-#ifdef DETAIL
-  // The factor on tau L keeps the colour of the sums the test took: the
-  // detail's radiance factor is grey.
   if (with_detail.x != without.x) {
     if (without.x > 0.0) s.sum.a = s.plain.x * (with_detail.x / without.x);
     if (without.y > 0.0 && strict_channels > 0.0)

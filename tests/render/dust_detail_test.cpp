@@ -153,7 +153,7 @@ TEST(DustDetail, InsideTheCloudBlocksGainStructureConvergingOnTheExactPass) {
   // grows toward the exact pass's as the cells shrink, never past it
   // (within 2%), each doubling adding less once the lumps' octaves are
   // held (from 8 on), and at 16 within 5% of the reference. The default, 2,
-  // keeps 42% of it (docs/model.md says what more would cost).
+  // keeps 43% of it (docs/model.md says what more would cost).
   s.exact_dust = false;
   std::vector<double> fast;
   for (const double cells : {2.0, 4.0, 8.0, 16.0}) {
@@ -219,7 +219,7 @@ TEST(DustDetail, TheFastPassShowsNoRowsOfCellsBelowTheHorizon) {
   const double smooth = row_seam_excess(v.renderer.render(v.camera, s, cloud), ground);
   std::cout << "steps across cell rows less those within them, levels: exact " << exact << ", fast " << fast
             << ", fast without detail " << smooth << "\n";
-  // Measured: -0.01 exact, -0.01 smooth, 0.06 fast; 0.95 fast when the
+  // Measured: -0.00 exact, -0.02 smooth, 0.05 fast; 0.91 fast when the
   // factors went with the sums, the bands there to be seen. A third of a
   // level is below the output's own step.
   EXPECT_LT(exact, 0.33);

@@ -127,6 +127,31 @@ TEST(ClusterLighting, TheGroundUnderAThickLayerIsInItsShadowAndLightsItsUndersid
   EXPECT_LT(worst_column, 0.05);  // the slab is thick along the sun
   EXPECT_LT(error, 0.02);
   EXPECT_LT(deep_error, 0.02);
+  // The grid's cells, the numerical parameter: the ground's sun converges
+  // on the exact column as they are refined, and refining the default (32)
+  // moves it by less than the 0.02 tolerance.
+  auto ground_sun_error = [&](int cells) {
+    LightingGrid refined;
+    refined.cells = cells;
+    refined.ground_height = [](double, double) { return 0.0; };
+    const std::vector<ClusterLight> l = light_clusters(dust, kSun, {0, 0, 60}, refined);
+    double e = 0, moved = 0;
+    int m = 0;
+    for (size_t i = 0; i < dust.size(); ++i) {
+      const Eigen::Vector3d p = dust[i].position;
+      if (p.head<2>().norm() > 8) continue;
+      e += std::abs(l[i].ground_sun - std::exp(-exact_optical_depth(dust, {p.x(), p.y(), 0.0}, kSun)));
+      moved += std::abs(l[i].ground_sun - light[i].ground_sun);
+      ++m;
+    }
+    return std::array<double, 2>{e / m, moved / m};
+  };
+  const auto e16 = ground_sun_error(16), e64 = ground_sun_error(64);
+  std::printf("the ground's sun, mean error at 16 / 32 / 64 cells: %.4f / %.4f / %.4f; 64 moves the default's by %.4f\n",
+              e16[0], error, e64[0], e64[1]);
+  EXPECT_LT(e64[0], error);
+  EXPECT_LT(error, e16[0]);
+  EXPECT_LT(e64[1], 0.02);
   EXPECT_GT(bottom, 1.5 * top);
 }
 

@@ -6,9 +6,11 @@ add_library(brownout_render
   atomic_file.cpp
   camera.cpp
   cluster_lighting.cpp
+  cluster_radiance.cpp
   dust_detail.cpp
   dust_detail_texture.cpp
   dust_pass.cpp
+  display_transfer.cpp
   frame_renderer.cpp
   frame_stage_times.cpp
   ground_objects.cpp

@@ -250,6 +250,7 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
       // sunlit top of a dense layer is then bright seen from above and its
       // underside dark seen from below, as one radiance per cluster can show.
       Eigen::Vector3d seen = c.position;
+      double eye_depth = 0;
       const Eigen::Vector3d to_eye = eye - c.position;
       const double distance = to_eye.norm();
       if (distance > 1e-9) {
@@ -266,6 +267,12 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
           if (depth < 1.0) walked -= step;
         }
         seen = c.position + walked * d;
+        // What hides it: the cloud between the eye and a sigma in front of
+        // its centre, where the near half of its particles lie. Continuous
+        // in the clusters' positions (the walk above is not), so the colour
+        // does not jump between frames.
+        const double front = std::min(c.sigma, distance);
+        eye_depth = grid.march(c.position + front * d, d, distance - front);
       }
       const double tau_sun = grid.at(to_sun, seen);
       // The ground straight under the cluster, and the sun it sees through
@@ -308,6 +315,7 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
       l.ground = 0;
       l.ground_sun = float(std::exp(-tau_sun_ground));
       l.extinction = float(grid.extinction(seen));
+      l.eye_depth = float(eye_depth);
       for (int o = 0; o < kScatteringOrders; ++o) {
         // Order o needs o more scatterings: (b P)^o.
         const double a = std::pow(kOctaveAttenuation, o), w = std::pow(kOctaveContribution * p_again, o);

@@ -1,6 +1,7 @@
 #include "render/dust_detail.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "common/splitmix64.h"
@@ -167,6 +168,49 @@ DetailInstance detail_instance(const physics::Cluster& c) {
   d.first[3] = float(a);
   d.second[3] = float(per_metre);
   return d;
+}
+
+namespace {
+
+// The noise's octaves, coarsest first: (lattice cell over the largest
+// lump's, variance). The first sample's three on lattices of 16, 8 and 4
+// texels, the second's at kDetailSecondScale the frequency and
+// kDetailSecondWeight the amplitude (dust_detail.glsl adds them).
+struct Octave {
+  double scale, variance;
+};
+std::array<Octave, 6> detail_octaves() {
+  std::array<Octave, 6> o{};
+  for (int s = 0; s < 2; ++s)
+    for (int i = 0; i < 3; ++i) {
+      const double amplitude = (s == 0 ? 1.0 : kDetailSecondWeight) * std::pow(kDetailOctaveGain, i);
+      o[size_t(3 * s + i)] = {std::ldexp(1.0, -i) / (s == 0 ? 1.0 : kDetailSecondScale), amplitude * amplitude};
+    }
+  std::sort(o.begin(), o.end(), [](const Octave& a, const Octave& b) { return a.scale > b.scale; });
+  return o;
+}
+
+}  // namespace
+
+double detail_lost_share(double cells_per_lump) {
+  double lost = 0, total = 0;
+  for (const Octave& o : detail_octaves()) {
+    total += o.variance;
+    if (cells_per_lump * o.scale < kDetailCellsPerLattice * (1.0 - 1e-9)) lost += o.variance;
+  }
+  return std::sqrt(lost / total);
+}
+
+double detail_cells_per_lump(double visible, double tolerance) {
+  if (!(visible > tolerance)) return 0.0;
+  // The fewest octaves held, coarsest first, that bring the loss within
+  // the tolerance: cells enough for the finest of them.
+  const std::array<Octave, 6> octaves = detail_octaves();
+  for (const Octave& o : octaves) {
+    const double cells = kDetailCellsPerLattice / o.scale;
+    if (visible * detail_lost_share(cells) <= tolerance) return cells;
+  }
+  return kDetailCellsPerLattice / octaves.back().scale;
 }
 
 }  // namespace brownout::render

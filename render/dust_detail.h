@@ -67,4 +67,20 @@ struct DetailInstance {
 };
 DetailInstance detail_instance(const physics::Cluster& c);
 
+// The fast pass's cells across a cluster's largest lump (its coarsest
+// lattice cell) so that its lumps lose at most `tolerance` of the
+// `visible` 8-bit levels they could move a pixel by (dust_pass.cpp). An
+// octave's lumps are held when kDetailCellsPerLattice cells span its
+// lattice cell, and lost otherwise; the share of the noise's rms in the
+// octaves lost is what it loses (the six octaves of the two samples, each
+// kDetailOctaveGain of the next coarser). 0 when none need holding
+// (visible <= tolerance): the cluster's own size sets its cells, and the
+// texture's mip levels filter its lumps.
+inline constexpr double kDetailCellsPerLattice = 4.0;
+double detail_cells_per_lump(double visible, double tolerance);
+
+// The share of the noise's rms in octaves finer than `cells_per_lump`
+// cells across the largest lump hold (the model above): 1 at 0.
+double detail_lost_share(double cells_per_lump);
+
 }  // namespace brownout::render

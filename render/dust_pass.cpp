@@ -8,6 +8,8 @@
 #include "physics/obscuration.h"
 #include "render/camera_uniforms.h"
 #include "render/cluster_lighting.h"
+#include "render/cluster_radiance.h"
+#include "render/display_transfer.h"
 #include "render/dust_detail.h"
 
 namespace brownout::render {
@@ -104,6 +106,12 @@ bool in_front_of_terrain(const TerrainNearest* nearest, const Eigen::Matrix4d& v
 
 }  // namespace
 
+void clear_accumulation(const Gl& gl) {
+  const float zero[4] = {0, 0, 0, 0};
+  gl.ClearBufferfv(GL_COLOR, 0, zero);
+  gl.ClearBufferfv(GL_COLOR, 1, zero);  // the colour's weights (none in a target without them)
+}
+
 bool detail_enabled(const RenderSettings& s) {
   return s.detail == DustDetail::kAll || (s.detail == DustDetail::kLit && s.lit);
 }
@@ -132,7 +140,7 @@ int dust_level(double sigma, double tau0, double distance, double pixels_per_rad
   // a cell are filtered by the texture's mip levels, not aliased). The
   // nearest point of the cluster is within a sigma of its centroid: lumps
   // there look bigger.
-  if (lump > 0.0)
+  if (lump > 0.0 && cells_per_lump > 0.0)
     cells = std::min(cells, lump / std::max(distance - sigma, sigma) * pixels_per_radian / cells_per_lump);
   if (!(cells >= 2.0)) return 0;
   return std::min(int(std::floor(std::log2(cells))), kDustLevels - 1);
@@ -155,7 +163,7 @@ DustPass::DustPass(const Gl& gl, const std::filesystem::path& shader_dir,
   gl_.BindVertexArray(vao_);
   gl_.GenBuffers(1, &instance_buffer_);
   gl_.BindBuffer(GL_ARRAY_BUFFER, instance_buffer_);
-  for (GLuint a = 0; a < 6; ++a) {
+  for (GLuint a = 0; a < kInstanceAttributes; ++a) {
     gl_.EnableVertexAttribArray(a);
     gl_.VertexAttribDivisor(a, 1);
   }
@@ -177,9 +185,11 @@ void DustPass::point_attributes(size_t first) const {
   // per scattering order, the sky's weight, the extinction where the
   // cluster is seen, the ground's light's weight and the sun's
   // transmittance to the ground (cluster_lighting.h), the detail's two
-  // samples (dust_detail.h).
-  const int sizes[6] = {4, 4, 4, 4, 4, 4}, offsets[6] = {0, 4, 8, 12, 16, 20};
-  for (GLuint a = 0; a < 6; ++a)
+  // samples (dust_detail.h), the weight of its light in the frame's
+  // colour (its transmittance from the eye, dust.frag).
+  const int sizes[kInstanceAttributes] = {4, 4, 4, 4, 4, 4, 4},
+            offsets[kInstanceAttributes] = {0, 4, 8, 12, 16, 20, 24};
+  for (GLuint a = 0; a < kInstanceAttributes; ++a)
     gl_.VertexAttribPointer(a, sizes[a], GL_FLOAT, GL_FALSE, kInstanceFloats * sizeof(float),
                             reinterpret_cast<const void*>((first * kInstanceFloats + size_t(offsets[a])) * sizeof(float)));
 }
@@ -233,27 +243,77 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
                     cone2 > std::pow(kTailSigmas * c.sigma, 2);
     }
     const DetailInstance d = detail ? detail_instance(c) : DetailInstance{};
-    const double lump = d.first[3] > 0.0f ? double(c.detail_scale) : 0.0;
-    const int level =
-        levels ? dust_level(c.sigma, tau0, std::sqrt(L2), pixels_per_radian, lump, s.detail_cells_per_lump) : 0;
+    // The share of its light that reaches the eye past the dust in front
+    // of it (docs/model.md, Rendering: the colour's weights): 1 without a
+    // lighting grid, and in unlit frames, which weigh every cluster alike.
+    const double weight = s.lit ? std::exp(-double(l.eye_depth)) : 1.0;
+    // The lumps: a lump of amplitude a changes the cluster's optical depth,
+    // and its light, by a share of at most a; the cluster's share of a
+    // pixel's light is at most its weight times min(tau, 1) (an opaque
+    // cluster's light does not grow with its depth); the display turns a
+    // relative change of light L into L d(level)/dL levels
+    // (display_transfer.h), small for bright dust under the film's
+    // shoulder, large for dark dust under sRGB. The cells across its
+    // largest lump then hold all but `detail_tolerance_levels` of that
+    // (dust_detail.h).
+    double visible = 0.0;
+    if (d.first[3] > 0.0f) {
+      const Eigen::Vector3d radiance = cluster_radiance(c, l, s, camera.position);
+      const double contrast = std::max({display_contrast(radiance.x()), display_contrast(radiance.y()),
+                                        display_contrast(radiance.z())});
+      visible = double(d.first[3]) * weight * std::min(tau0, 1.0) * contrast;
+    }
+    const double tolerance = s.detail_tolerance_levels;
+    const double cells_per_lump = levels ? detail_cells_per_lump(visible, tolerance) : 0.0;
+    const double L = std::sqrt(L2);
+    const int level = levels ? dust_level(c.sigma, tau0, L, pixels_per_radian) : 0;
+    // No finer than `detail_finest_level` (nor than the cluster's own).
+    const int fine = cells_per_lump > 0.0
+                         ? std::max(dust_level(c.sigma, tau0, L, pixels_per_radian, double(c.detail_scale),
+                                               cells_per_lump),
+                                    std::min(s.detail_finest_level, level))
+                         : level;
     // 0: unclipped, 1: eye outside, 2: eye near.
-    const int kind = !eye_outside ? 2
-                     : level == 0 && in_front_of_terrain(nearest, view_projection, camera, c.position, to_centre, c.sigma, b_max)
-                         ? 0
-                         : 1;
-    const float v[kInstanceFloats] = {float(c.position.x()), float(c.position.y()), float(c.position.z()),
-                                      float(c.sigma),        c.color.x(),           c.color.y(),
-                                      c.color.z(),           float(tau0),           l.sun[0],
-                                      l.sun[1],              l.sun[2],              l.sun[3],
-                                      l.sky,                 l.extinction,          l.ground,              l.ground_sun,
-                                      d.first[0],            d.first[1],
-                                      d.first[2],            d.first[3],            d.second[0],
-                                      d.second[1],           d.second[2],           d.second[3]};
-    auto& target = scratch_[size_t(3 * level + kind)];
-    target.insert(target.end(), v, v + kInstanceFloats);
+    auto kind_at = [&](int at) {
+      return !eye_outside ? 2
+             : at == 0 && in_front_of_terrain(nearest, view_projection, camera, c.position, to_centre, c.sigma, b_max)
+                 ? 0
+                 : 1;
+    };
+    // Lumps that need finer cells than the cluster's size does: the
+    // cluster smooth at its own level, and what its lumps add drawn at the
+    // finer one, where tau(b) is large enough for them to show (dust.frag:
+    // the increments). The window: whole where they can move a pixel by
+    // the tolerance, tau(b) >= tolerance min(tau0, 1) / visible, faded out
+    // by half that (the lumps left out there move it by less than half the
+    // tolerance).
+    const bool split = fine < level;
+    const float window_whole =
+        split ? float(std::max(tolerance * std::min(tau0, 1.0) / visible, double(s.epsilon))) : 0.0f;
+    auto add = [&](int at, bool lumps, bool increment) {
+      const float whole = increment ? window_whole : 0.0f;
+      const float amplitude = lumps ? d.first[3] : 0.0f;
+      const float v[kInstanceFloats] = {float(c.position.x()), float(c.position.y()), float(c.position.z()),
+                                        float(c.sigma),        c.color.x(),           c.color.y(),
+                                        c.color.z(),           float(tau0),           l.sun[0],
+                                        l.sun[1],              l.sun[2],              l.sun[3],
+                                        l.sky,                 l.extinction,          l.ground,              l.ground_sun,
+                                        d.first[0],            d.first[1],
+                                        d.first[2],            amplitude,             d.second[0],
+                                        d.second[1],           d.second[2],           d.second[3],
+                                        float(weight),         0.5f * whole,          whole,                 increment ? 1.0f : 0.0f};
+      const int kind = kind_at(at);
+      auto& target = scratch_[size_t(3 * at + kind)];
+      target.insert(target.end(), v, v + kInstanceFloats);
+      ++stats.per_level[size_t(at)];
+      if (kind == 0) ++stats.unclipped;
+    };
+    add(level, !split, false);
+    if (split) {
+      add(fine, true, true);
+      ++stats.detail_increments;
+    }
     ++stats.drawn;
-    ++stats.per_level[size_t(level)];
-    if (kind == 0) ++stats.unclipped;
   }
   instances_.clear();
   for (int l = 0; l < kDustLevels; ++l) {
@@ -343,7 +403,9 @@ void DustPass::ensure_levels(int width, int height, int top) {
     const int w = level.cells_x + 2, h = level.cells_y + 2;
     level.range = std::make_unique<Framebuffer>(gl_, w, h, std::vector<ColorFormat>{ColorFormat::kRg32f}, false);
     level.accumulation = std::make_unique<Framebuffer>(
-        gl_, w, h, std::vector<ColorFormat>{ColorFormat::kRgba32f, ColorFormat::kRgba32f, ColorFormat::kRgba32f},
+        gl_, w, h,
+        std::vector<ColorFormat>{ColorFormat::kRgba32f, ColorFormat::kRgba32f, ColorFormat::kRgba32f,
+                                 ColorFormat::kRgba32f},
         false);
   }
 }
@@ -360,7 +422,7 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
   const float zero[4] = {0, 0, 0, 0};
   if (stats.drawn == 0) {
     target.bind();
-    gl_.ClearBufferfv(GL_COLOR, 0, zero);
+    clear_accumulation(gl_);
     return stats;
   }
   int top = 0;
@@ -413,9 +475,7 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
     level.accumulation->bind();
     // Cleared whole: no cell keeps another frame's dust.
     if (region) gl_.Disable(GL_SCISSOR_TEST);
-    gl_.ClearBufferfv(GL_COLOR, 0, zero);
-    gl_.ClearBufferfv(GL_COLOR, 1, zero);
-    gl_.ClearBufferfv(GL_COLOR, 2, zero);
+    for (int a = 0; a < 4; ++a) gl_.ClearBufferfv(GL_COLOR, a, zero);
     if (region) gl_.Enable(GL_SCISSOR_TEST);
     scissor(l);
     gl_.ActiveTexture(GL_TEXTURE0);
@@ -427,7 +487,7 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
   }
   target.bind();
   if (region) gl_.Disable(GL_SCISSOR_TEST);
-  gl_.ClearBufferfv(GL_COLOR, 0, zero);
+  clear_accumulation(gl_);
   if (region) gl_.Enable(GL_SCISSOR_TEST);
   scissor(0);
   gl_.ActiveTexture(GL_TEXTURE0);
@@ -451,6 +511,7 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
   upsample.set("u_range", 2);
   upsample.set("u_target_range", 3);
   if (detail) upsample.set("u_plain", 4);
+  upsample.set("u_weight", 5);
   upsample.set("u_depth_slack", kDepthSlack);
   gl_.BindVertexArray(empty_vao_);
   for (int l = top; l >= 1;) {
@@ -466,11 +527,11 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
     upsample.set("u_coarse_target", to_frame ? 0 : 1);
     upsample.set("u_target_cell", float(std::ldexp(1.0, into)));
     upsample.set("u_source_cell", float(std::ldexp(1.0, l)));
-    const GLuint textures[5] = {source.accumulation->color_texture(0), source.accumulation->color_texture(1),
+    const GLuint textures[6] = {source.accumulation->color_texture(0), source.accumulation->color_texture(1),
                                 source.range->color_texture(0),
                                 to_frame ? distance_texture : levels_[size_t(into)].range->color_texture(0),
-                                source.accumulation->color_texture(2)};
-    for (int t = 0; t < 5; ++t) {
+                                source.accumulation->color_texture(2), source.accumulation->color_texture(3)};
+    for (int t = 0; t < 6; ++t) {
       gl_.ActiveTexture(GLenum(GL_TEXTURE0 + t));
       gl_.BindTexture(GL_TEXTURE_2D, textures[t]);
     }
@@ -481,7 +542,7 @@ DustDrawStats DustPass::draw_multiresolution(const Camera& camera, const RenderS
   }
   // The levels' textures leave the units: the next frame draws into them,
   // and unit 4 is the airframes' shadow map's (a depth texture).
-  for (int t = 1; t < 5; ++t) {
+  for (int t = 1; t < 6; ++t) {
     gl_.ActiveTexture(GLenum(GL_TEXTURE0 + t));
     gl_.BindTexture(GL_TEXTURE_2D, 0);
   }

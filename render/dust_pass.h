@@ -1,9 +1,11 @@
 #pragma once
 // Dust: optical-depth accumulation through instanced billboards, order
-// independent (docs/model.md, Rendering). Adds (tau L, tau) per pixel into an
-// RGBA32F target, exactly at every pixel, or each cluster at the resolution
-// its footprint needs and upsampled along the terrain distance
-// (docs/model.md, Rendering).
+// independent (docs/model.md, Rendering). Adds (w tau L, tau) per pixel into
+// an RGBA32F target and w tau into an R32F one (w each cluster's
+// transmittance from the eye: the colour's weights), exactly at every
+// pixel, or each cluster at the resolution its footprint needs and
+// upsampled along the terrain distance, its lumps again at finer cells
+// where they can show (docs/model.md, Rendering).
 
 #include <array>
 #include <filesystem>
@@ -36,15 +38,21 @@ inline constexpr double kSamplesPerSigma = 4.0;
 // Whether the settings draw the dust's sub-cluster detail.
 bool detail_enabled(const RenderSettings& settings);
 
+// Clears the bound dust target: its sums (tau L weighted, tau) and, where
+// it has them, the colour's weights (a second attachment, R32F: the sum of
+// w tau, dust.frag).
+void clear_accumulation(const Gl& gl);
+
 // Samples per sigma for a cluster of central optical depth tau0.
 double dust_samples_per_sigma(double tau0);
 // The level a cluster of spread `sigma` (m) and central optical depth
 // `tau0`, its centroid `distance` (m) from the eye, is shaded at, for
 // `pixels_per_radian` at the screen's centre. `lump` (m, > 0 with detail
 // on: the cluster's largest lumps, dust_detail.h) also needs
-// `cells_per_lump` cells across each lump (RenderSettings).
+// `cells_per_lump` cells across each lump (detail_cells_per_lump in
+// dust_detail.h).
 int dust_level(double sigma, double tau0, double distance, double pixels_per_radian, double lump = 0.0,
-               double cells_per_lump = 2.0);
+               double cells_per_lump = 0.0);
 
 // The nearest terrain distance (m along the ray; -1: no surface) over
 // cells of 16 x 16 pixels of a frame, a border cell on every side,
@@ -58,7 +66,8 @@ struct TerrainNearest {
 struct DustDrawStats {
   size_t drawn = 0;                     // clusters with tau(0) > epsilon
   size_t skipped = 0;                   // clusters too faint to matter or behind the eye
-  std::array<size_t, kDustLevels> per_level{};  // clusters drawn at each level (0: full resolution)
+  std::array<size_t, kDustLevels> per_level{};  // instances drawn at each level (0: full resolution)
+  size_t detail_increments = 0;         // clusters whose lumps are drawn again at finer cells (dust.frag)
   size_t unclipped = 0;                 // drawn without reading the terrain (wholly in front of it)
   unsigned long long fragments = 0;     // fragments that reached the target (when counted)
 };
@@ -129,7 +138,8 @@ class DustPass {
                                 bool count_fragments);
   // Points the instance attributes at instance `first` of the bound buffer.
   void point_attributes(size_t first) const;
-  static constexpr size_t kInstanceFloats = 24;
+  static constexpr size_t kInstanceFloats = 28;
+  static constexpr GLuint kInstanceAttributes = 7;
   // Coarse targets for a frame size (made on first use, remade on a change).
   void ensure_levels(int width, int height, int top);
 

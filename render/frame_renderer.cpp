@@ -20,9 +20,9 @@ FrameRenderer::FrameRenderer(const GlContext& context, const std::filesystem::pa
       height_(height),
       scene_(gl_, width, height, {ColorFormat::kRgba32f, ColorFormat::kR32f}, true),
       multisample_resolve_(gl_, shader_dir),
-      accumulation_(gl_, width, height, {ColorFormat::kRgba32f}, false),
+      accumulation_(gl_, width, height, {ColorFormat::kRgba32f, ColorFormat::kR32f}, false),
       discs_(gl_, width, height, {ColorFormat::kRgba32f, ColorFormat::kR32f}, false, &scene_),
-      disc_accumulation_(gl_, width, height, {ColorFormat::kRgba32f}, false),
+      disc_accumulation_(gl_, width, height, {ColorFormat::kRgba32f, ColorFormat::kR32f}, false),
       output_(gl_, width, height, {ColorFormat::kRgba8}, false),
       sky_(gl_, shader_dir),
       terrain_(terrain ? std::make_unique<TerrainPass>(gl_, shader_dir, *terrain) : nullptr),
@@ -209,15 +209,16 @@ Image FrameRenderer::render(const Camera& camera, const RenderSettings& settings
   }
   if (!front_drawn) {
     disc_accumulation_.bind();
-    gl_.ClearBufferfv(GL_COLOR, 0, zero);
+    clear_accumulation(gl_);
   }
 
   lap(times_.dust_over_discs, true);
 
   // Resolve to 8 bits and read back, flipping GL's bottom-up rows.
   output_.bind();
-  resolve_.draw(scene_.color_texture(0), accumulation_.color_texture(0), discs_.color_texture(0),
-                disc_accumulation_.color_texture(0), settings.lit, settings.lit && settings.dither);
+  resolve_.draw(scene_.color_texture(0), {accumulation_.color_texture(0), accumulation_.color_texture(1)},
+                discs_.color_texture(0), {disc_accumulation_.color_texture(0), disc_accumulation_.color_texture(1)},
+                settings.lit, settings.lit && settings.dither);
   Image image = image_from_gl_rows(width_, height_, output_.read_rgba8(0));
   lap(times_.resolve, false);  // the read-back waited for it
   return image;
@@ -256,8 +257,7 @@ DustDrawStats FrameRenderer::draw_dust(const Camera& camera, const RenderSetting
   if (!settings.exact_dust)
     return dust_.draw_multiresolution(camera, settings, clusters, distance_texture, target, false, light, region);
   target.bind();
-  const float zero[4] = {0, 0, 0, 0};
-  gl_.ClearBufferfv(GL_COLOR, 0, zero);
+  clear_accumulation(gl_);
   if (region) {
     gl_.Enable(GL_SCISSOR_TEST);
     gl_.Scissor((*region)[0], (*region)[1], (*region)[2] - (*region)[0], (*region)[3] - (*region)[1]);

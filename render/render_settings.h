@@ -53,16 +53,20 @@ struct RenderSettings {
   bool dither = true;  // lit frames: ordered dithering before the 8-bit write (resolve.frag); unlit never
   // Dust.
   DustDetail detail = DustDetail::kLit;
-  // The fast pass's cells across a cluster's largest lump: the lumps a
-  // coarse cell cannot hold are filtered away. The look converges on the
-  // exact pass's as it grows (tests/render/dust_detail_test.cpp: the
-  // in-cloud block deviation 2.1, 2.6, 3.4, 3.9 at 2, 4, 8, 16 against 4.0
-  // exact) at a cost: the demo's engulfed 1280 x 720 frame (t = 14 s)
-  // takes 1.2x, 2.1x and 5x the smooth one's at 2, 4 and 8 (docs/model.md,
-  // Rendering: detail, for the whole demo). 2 keeps the coarsest lumps at a
-  // quarter more time in the cloud; dust.exact draws them all.
-  // Not a scene key: a render setting for tests and hosts.
-  double detail_cells_per_lump = 2.0;
+  // The fast pass's tolerance on the dust's lumps, in 8-bit levels: each
+  // cluster is shaded at cells fine enough that its lumps lose at most this
+  // much of what they could move a pixel by (its weight in the colour, its
+  // optical depth, the display's contrast at its light: dust_pass.cpp;
+  // the octaves held: dust_detail.h). A numerical parameter: the look
+  // converges on the exact pass's as it falls (tests/render/
+  // dust_detail_test.cpp; docs/model.md, Rendering: detail, for the
+  // figures and the cost). Not a scene key: a render setting for tests and
+  // hosts.
+  double detail_tolerance_levels = 4.0;
+  // The finest cells the lumps are drawn at: level 2, 4 x 4 pixels (0 for
+  // every pixel). What finer cells would add is the distant clusters'
+  // small lumps, at four times the fragments a level (docs/model.md).
+  int detail_finest_level = 2;
   bool exact_dust = false;  // true: every cluster shaded at full resolution (the reference); false:
                             // each at the resolution its footprint needs (dust_pass.h)
   float epsilon = 1e-3f;  // optical depth below which a ray is not drawn; 1e-3 changes T by 0.1%,

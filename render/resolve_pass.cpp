@@ -9,17 +9,19 @@ ResolvePass::ResolvePass(const Gl& gl, const std::filesystem::path& shader_dir)
 
 ResolvePass::~ResolvePass() { gl_.DeleteVertexArrays(1, &vao_); }
 
-void ResolvePass::draw(GLuint scene_texture, GLuint accumulation_texture, GLuint discs, GLuint disc_accumulation,
+void ResolvePass::draw(GLuint scene_texture, DustTextures dust, GLuint discs, DustTextures disc_dust,
                        bool encode_srgb, bool dither) const {
   program_.use();
   program_.set("u_scene", 0);
   program_.set("u_accumulation", 1);
   program_.set("u_discs", 2);
   program_.set("u_disc_accumulation", 3);
+  program_.set("u_weight", 4);
+  program_.set("u_disc_weight", 5);
   program_.set("u_encode_srgb", encode_srgb ? 1 : 0);
   program_.set("u_dither", dither ? 1 : 0);
-  const GLuint textures[4] = {scene_texture, accumulation_texture, discs, disc_accumulation};
-  for (GLenum unit = 0; unit < 4; ++unit) {
+  const GLuint textures[6] = {scene_texture, dust.sums, discs, disc_dust.sums, dust.weights, disc_dust.weights};
+  for (GLenum unit = 0; unit < 6; ++unit) {
     gl_.ActiveTexture(GL_TEXTURE0 + unit);
     gl_.BindTexture(GL_TEXTURE_2D, textures[unit]);
   }
@@ -27,6 +29,11 @@ void ResolvePass::draw(GLuint scene_texture, GLuint accumulation_texture, GLuint
   gl_.Disable(GL_BLEND);
   gl_.BindVertexArray(vao_);
   gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+  // Units 4 and 5 belong to the airframes' shadow map and the dust's noise.
+  for (GLenum unit = 4; unit < 6; ++unit) {
+    gl_.ActiveTexture(GL_TEXTURE0 + unit);
+    gl_.BindTexture(GL_TEXTURE_2D, 0);
+  }
   gl_.ActiveTexture(GL_TEXTURE0);
 }
 

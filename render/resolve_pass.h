@@ -1,6 +1,7 @@
 #pragma once
 // Resolve: composites the accumulated dust over the scene,
-// out = L_dust (1 - T) + T scene with T = exp(-sum tau).
+// out = L_dust (1 - T) + T scene with T = exp(-sum tau) and L_dust the
+// weighted mean sum(w tau L) / sum(w tau) (dust.frag).
 
 #include <filesystem>
 
@@ -8,16 +9,23 @@
 
 namespace brownout::render {
 
+// A dust target's two textures: the sums (w tau L, tau) and the colour's
+// weights, sum(w tau) (R).
+struct DustTextures {
+  GLuint sums = 0;
+  GLuint weights = 0;
+};
+
 class ResolvePass {
  public:
   ResolvePass(const Gl& gl, const std::filesystem::path& shader_dir);
   ~ResolvePass();
   // Draws into the bound 8-bit target; sRGB-encodes when `encode_srgb`.
   // `discs`: the rotor discs' layer (premultiplied RGBA, zero where none)
-  // and `disc_accumulation` the dust in front of them (resolve.frag).
+  // and `disc_dust` the dust in front of them (resolve.frag).
   // `dither`: ordered dithering before the 8-bit write (resolve.frag).
-  void draw(GLuint scene_texture, GLuint accumulation_texture, GLuint discs, GLuint disc_accumulation,
-            bool encode_srgb, bool dither) const;
+  void draw(GLuint scene_texture, DustTextures dust, GLuint discs, DustTextures disc_dust, bool encode_srgb,
+            bool dither) const;
 
  private:
   const Gl& gl_;

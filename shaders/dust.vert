@@ -14,6 +14,9 @@ layout(location = 3) in vec4 a_sky;           // the sky's weight, the cloud's e
                                               // to the ground there (render/cluster_lighting.h)
 layout(location = 4) in vec4 a_detail0;       // detail: first tile offset, amplitude (render/dust_detail.h)
 layout(location = 5) in vec4 a_detail1;       // detail: second tile offset, tile units per metre
+layout(location = 6) in vec4 a_weight;        // the weight of its light in the frame's colour (dust.frag);
+                                              // a detail increment's window: the optical depths where its
+                                              // lumps fade out and are whole; 1: a detail increment
 
 uniform mat4 u_view_projection;
 uniform vec3 u_eye;
@@ -47,6 +50,7 @@ flat out vec3 v_to_centre;       // c - eye (dust_detail.glsl)
 flat out vec4 v_detail0;         // a_detail0 (amplitude 0: no detail, as upload gives without it)
 flat out vec4 v_detail1;         // a_detail1
 flat out float v_shade;          // the lumps' self-shadowing weight
+flat out vec4 v_weight;          // a_weight
 flat out vec3 v_sun_direct;      // the single-scattered sun's share of v_radiance_tau.rgb (dust.frag)
 
 const float PI = 3.14159265358979;
@@ -107,6 +111,7 @@ void main() {
   v_to_centre = to_centre;
   v_detail0 = a_detail0;
   v_detail1 = a_detail1;
+  v_weight = a_weight;
   // A lump's excess optical depth toward the sun per unit of the noise's
   // gradient along it (in lumps): a n times the cloud's optical depth
   // across one lump, its extinction there times the lump's size
@@ -117,7 +122,9 @@ void main() {
   float lump_tau = a_detail1.w > 0.0 ? a_sky.y / (4.0 * a_detail1.w) : 0.0;
   v_shade = u_lit != 0 ? v_detail0.w * min(lump_tau, 1.0) : 0.0;
 
-  float b_max = sigma * sqrt(2.0 * log(tau0 / u_epsilon));
+  // A detail increment is drawn only where its lumps can show: out to
+  // where tau(b) falls to its window's low end (dust.frag).
+  float b_max = sigma * sqrt(2.0 * log(tau0 / (a_weight.w > 0.0 ? max(u_epsilon, a_weight.y) : u_epsilon)));
   int corner = strip_corner(gl_VertexID);
   float angle = (float(corner) + 0.5) * (PI / 4.0);
   vec2 unit = vec2(cos(angle), sin(angle)) * OCTAGON_CORNER;

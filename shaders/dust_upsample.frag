@@ -25,20 +25,23 @@
 // 6% slower with one).
 uniform sampler2D u_near;          // source level: sum (tau L, tau) to each cell's nearest terrain
 uniform sampler2D u_far;           // ... to its farthest
-uniform sampler2D u_plain;         // ... without the detail: tau to each, the sum of tau L's channels to each
+uniform sampler2D u_plain;         // ... without the detail: tau to each, the sum of w tau L's channels to each
+uniform sampler2D u_weight;        // ... the colour's weights, w tau, to each, with the detail and without
 uniform sampler2D u_range;         // source level: RG, each cell's nearest and farthest distance
 uniform sampler2D u_target_range;  // the frame's distances (R), or the coarse target's ranges (RG)
 uniform int u_coarse_target;       // 1: the target is a coarse level (three outputs, a border cell)
 uniform float u_target_cell;       // pixels per target cell side (1 for the frame)
 uniform float u_source_cell;       // pixels per source cell side
 uniform float u_depth_slack;       // relative distance by which a cell's range may miss
-layout(location = 0) out vec4 o_near;   // the frame's sum, or the target's to its nearest terrain
-layout(location = 1) out vec4 o_far;    // the target's to its farthest terrain
-layout(location = 2) out vec4 o_plain;  // the target's without the detail, as u_plain
+layout(location = 0) out vec4 o_near;    // the frame's sum, or the target's to its nearest terrain
+layout(location = 1) out vec4 o_far;     // the frame's weight (R), or the target's sum to its farthest terrain
+layout(location = 2) out vec4 o_plain;   // the target's without the detail, as u_plain
+layout(location = 3) out vec4 o_weight;  // the target's weights, as u_weight
 
 struct Sample {
-  vec4 sum;    // (tau L, tau) with the detail
-  vec2 plain;  // without it: tau, the sum of tau L's channels
+  vec4 sum;      // (w tau L, tau) with the detail
+  vec2 plain;    // without it: tau, the sum of w tau L's channels
+  vec2 weight;   // the colour's weight, w tau, with the detail and without
 };
 
 Sample sample_at(vec2 f, float d) {
@@ -46,8 +49,10 @@ Sample sample_at(vec2 f, float d) {
   vec2 t = f - vec2(base);
   vec4 sum = vec4(0.0);
   vec2 plain = vec2(0.0);
+  vec2 colour_weight = vec2(0.0);
   float weight = 0.0;
   vec2 with_detail = vec2(0.0), without = vec2(0.0);  // the factors' terms, over every neighbour with a surface
+  vec2 weight_terms = vec2(0.0);                      // ... and the colour weight's (with, without)
   for (int j = 0; j < 2; ++j)
     for (int i = 0; i < 2; ++i) {
       ivec2 c = base + ivec2(i, j);
@@ -57,11 +62,14 @@ Sample sample_at(vec2 f, float d) {
       float span = range.y - range.x;
       float a = span > 0.0 ? clamp((d - range.x) / span, 0.0, 1.0) : 0.0;
       vec4 here = mix(texelFetch(u_near, c, 0), texelFetch(u_far, c, 0), a);
+      vec4 wr = texelFetch(u_weight, c, 0);
+      vec2 weight_here = vec2(mix(wr.x, wr.y, a), mix(wr.z, wr.w, a));
 #ifdef DETAIL
       vec4 p = texelFetch(u_plain, c, 0);
       vec2 plain_here = vec2(mix(p.x, p.y, a), mix(p.z, p.w, a));
       with_detail += w * vec2(here.a, here.r + here.g + here.b);
       without += w * plain_here;
+      weight_terms += w * weight_here;
 #else
       vec2 plain_here = vec2(here.a, 0.0);
 #endif
@@ -69,12 +77,14 @@ Sample sample_at(vec2 f, float d) {
       if (d < range.x - slack || d > range.y + slack) continue;
       sum += w * here;
       plain += w * plain_here;
+      colour_weight += w * weight_here;
       weight += w;
     }
-  Sample s = Sample(vec4(0.0), vec2(0.0));
+  Sample s = Sample(vec4(0.0), vec2(0.0), vec2(0.0));
   if (!(weight > 0.0)) return s;
   s.sum = sum / weight;
   s.plain = plain / weight;
+  s.weight = colour_weight / weight;
 #ifdef DETAIL
   // Where no cluster's lumps reach, the tau terms are the same numbers:
   // nothing to replace. The factor on tau L keeps the colour of the sums
@@ -83,6 +93,9 @@ Sample sample_at(vec2 f, float d) {
   float strict_channels = strict_radiance.r + strict_radiance.g + strict_radiance.b;
   if (with_detail.x != without.x) {
     if (without.x > 0.0) s.sum.a = s.plain.x * (with_detail.x / without.x);
+    // The colour's weight, as tau: its colour then has the same factors'
+    // neighbours as tau L's.
+    if (weight_terms.y > 0.0) s.weight.x = s.weight.y * (weight_terms.x / weight_terms.y);
     if (without.y > 0.0 && strict_channels > 0.0)
       s.sum.rgb = strict_radiance * (s.plain.y * (with_detail.y / without.y) / strict_channels);
   }
@@ -104,9 +117,12 @@ void main() {
     o_near = n.sum;
     o_far = r.sum;
     o_plain = vec4(n.plain.x, r.plain.x, n.plain.y, r.plain.y);
+    o_weight = vec4(n.weight.x, r.weight.x, n.weight.y, r.weight.y);
   } else {
-    o_near = sample_at(f, texelFetch(u_target_range, p, 0).r).sum;
-    o_far = vec4(0.0);
+    Sample n = sample_at(f, texelFetch(u_target_range, p, 0).r);
+    o_near = n.sum;
+    o_far = vec4(n.weight.x, 0.0, 0.0, 0.0);
     o_plain = vec4(0.0);
+    o_weight = vec4(0.0);
   }
 }

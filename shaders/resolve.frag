@@ -1,6 +1,7 @@
 #version 330 core
 // Resolve (docs/model.md, Rendering, step 4): T = exp(-sum tau),
-// L_dust = sum(tau L) / sum(tau), R = L_dust (1 - T) + T scene.
+// L_dust = sum(w tau L) / sum(w tau), R = L_dust (1 - T) + T scene, w each
+// cluster's transmittance from the eye (dust.frag; 1 in unlit frames).
 // Rotor discs (opacity a, premultiplied colour a C at ray distance d): the
 // disc is seen through the dust in front of it (u_disc_accumulation, the
 // dust to d), and what lies behind it through it:
@@ -10,6 +11,8 @@ uniform sampler2D u_scene;
 uniform sampler2D u_accumulation;
 uniform sampler2D u_discs;
 uniform sampler2D u_disc_accumulation;
+uniform sampler2D u_weight;       // sum(w tau) (R)
+uniform sampler2D u_disc_weight;  // ... of the dust in front of the discs
 uniform int u_encode_srgb;
 uniform int u_dither;
 out vec4 o_color;
@@ -44,19 +47,19 @@ vec3 shoulder(vec3 c) {
   return mix(c, KNEE + (1.0 - KNEE) * (1.0 - exp(-over / (1.0 - KNEE))), step(KNEE, c));
 }
 
-vec3 dust_radiance(vec4 acc) { return acc.a > 0.0 ? acc.rgb / acc.a : vec3(0.0); }
+vec3 dust_radiance(vec4 acc, float weight) { return weight > 0.0 ? acc.rgb / weight : vec3(0.0); }
 
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec3 scene = texelFetch(u_scene, p, 0).rgb;
   vec4 acc = texelFetch(u_accumulation, p, 0);
   float T = exp(-acc.a);
-  vec3 c = dust_radiance(acc) * (1.0 - T) + T * scene;
+  vec3 c = dust_radiance(acc, texelFetch(u_weight, p, 0).r) * (1.0 - T) + T * scene;
   vec4 disc = texelFetch(u_discs, p, 0);
   if (disc.a > 0.0) {
     vec4 front = texelFetch(u_disc_accumulation, p, 0);
     float T_front = exp(-front.a);
-    c = (1.0 - disc.a) * c + disc.a * dust_radiance(front) * (1.0 - T_front) + T_front * disc.rgb;
+    c = (1.0 - disc.a) * c + disc.a * dust_radiance(front, texelFetch(u_disc_weight, p, 0).r) * (1.0 - T_front) + T_front * disc.rgb;
   }
   vec3 encoded = u_encode_srgb != 0 ? srgb_encode(shoulder(c)) : clamp(c, 0.0, 1.0);
   if (u_dither != 0) encoded = clamp(encoded + bayer4(p) / 255.0, 0.0, 1.0);

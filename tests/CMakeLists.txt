@@ -35,6 +35,7 @@ brownout_test(physics_tests
 brownout_test(render_tests
   render/camera_test.cpp
   render/cluster_lighting_test.cpp
+  render/dust_colour_test.cpp
   render/dust_detail_test.cpp
   render/dust_pass_test.cpp
   render/image_compare_test.cpp

@@ -109,6 +109,30 @@ TEST(DustDetail, ClustersCarriedTogetherShareTheirLumpsAndChurnWithAge) {
   EXPECT_EQ(detail_instance(c).first[3], 0.0f);
 }
 
+TEST(DustDetail, TheCellsALumpNeedsHoldAllButTheTolerance) {
+  // The share of the noise's rms the octaves too fine for the cells hold:
+  // all of it with none, none once the finest octave has its four cells.
+  EXPECT_DOUBLE_EQ(detail_lost_share(0.0), 1.0);
+  double previous = 1.0;
+  for (const double cells : {2.0, 4.0, 8.0, 16.0, 32.0}) {
+    const double lost = detail_lost_share(cells);
+    EXPECT_LE(lost, previous) << cells;
+    previous = lost;
+  }
+  EXPECT_LT(detail_lost_share(8.0), 0.8);
+  EXPECT_DOUBLE_EQ(detail_lost_share(kDetailCellsPerLattice * kDetailSecondScale * 4.0), 0.0);
+  // Lumps that cannot move a pixel by the tolerance need no cells of their
+  // own; the more they can, the more cells; the loss always within it.
+  EXPECT_EQ(detail_cells_per_lump(3.0, 4.0), 0.0);
+  previous = 0.0;
+  for (const double visible : {5.0, 8.0, 20.0, 100.0, 1e4}) {
+    const double cells = detail_cells_per_lump(visible, 4.0);
+    EXPECT_GE(cells, previous) << visible;
+    EXPECT_LE(visible * detail_lost_share(cells), 4.0 + 1e-9) << visible;
+    previous = cells;
+  }
+}
+
 // A dense cloud (visual range ~5 m: the clusters' extinction ~0.6 / m)
 // over flat ground: 240 clusters of sigma 3 m in a box 30 x 30 x 8 m,
 // carried by a shear so that their origins differ from their positions.
@@ -145,26 +169,44 @@ TEST(DustDetail, InsideTheCloudBlocksGainStructureConvergingOnTheExactPass) {
   const double smooth = median_block_deviation(v.renderer.render(v.camera, s, cloud));
   s.detail = DustDetail::kLit;
   const double exact = median_block_deviation(v.renderer.render(v.camera, s, cloud));
-  std::cout << "median 16-pixel block deviation: smooth " << smooth << ", exact pass " << exact << "\n";
-  // The look: the lumps in the reference (every cluster at every pixel).
+  s.exact_dust = false;
+  const double by_default = median_block_deviation(v.renderer.render(v.camera, s, cloud));
+  std::cout << "median 16-pixel block deviation: smooth " << smooth << ", exact pass " << exact << ", fast pass "
+            << by_default << " (" << v.renderer.last_dust_stats().detail_increments << " clusters' lumps finer)\n";
+  // The look: the lumps in the reference (every cluster at every pixel),
+  // and in the default pass.
   EXPECT_GE(exact, 4.0);
   EXPECT_LT(smooth, 1.0);
-  // The fast pass's cells per lump, a numerical parameter: the structure
-  // grows toward the exact pass's as the cells shrink, never past it
-  // (within 2%), each doubling adding less once the lumps' octaves are
-  // held (from 8 on), and at 16 within 5% of the reference. The default, 2,
-  // keeps 43% of it (docs/model.md says what more would cost).
-  s.exact_dust = false;
-  std::vector<double> fast;
-  for (const double cells : {2.0, 4.0, 8.0, 16.0}) {
-    s.detail_cells_per_lump = cells;
-    fast.push_back(median_block_deviation(v.renderer.render(v.camera, s, cloud)));
-    std::cout << "  fast pass at " << cells << " cells a lump: " << fast.back() << "\n";
-    EXPECT_GT(fast.back(), fast.size() > 1 ? fast[fast.size() - 2] : smooth) << cells;
-    EXPECT_LE(fast.back(), 1.02 * exact) << cells;
+  EXPECT_GE(by_default, 4.0);
+  // The fast pass's two numerical parameters (RenderSettings). The
+  // tolerance on the lumps, in levels, at every cell size down to a pixel:
+  // the structure grows toward the exact pass's as it falls, never past it
+  // (within 2%), and at 0 is the exact pass's within 3%.
+  const double default_tolerance = s.detail_tolerance_levels;
+  const int default_finest = s.detail_finest_level;
+  s.detail_finest_level = 0;
+  std::vector<double> by_tolerance;
+  const std::vector<double> tolerances = {1e9, 16.0, 4.0, 1.0, 0.0};
+  for (const double t : tolerances) {
+    s.detail_tolerance_levels = t;
+    by_tolerance.push_back(median_block_deviation(v.renderer.render(v.camera, s, cloud)));
+    std::cout << "  tolerance " << t << " levels, lumps down to a pixel: " << by_tolerance.back() << "\n";
+    EXPECT_LE(by_tolerance.back(), 1.02 * exact) << t;
+    if (by_tolerance.size() > 1) EXPECT_GT(by_tolerance.back(), 0.98 * by_tolerance[by_tolerance.size() - 2]) << t;
   }
-  EXPECT_LT(fast[3] - fast[2], fast[2] - fast[1]);
-  EXPECT_GE(fast[3], 0.95 * exact);
+  EXPECT_NEAR(by_tolerance.back(), exact, 0.03 * exact);
+  EXPECT_LT(by_tolerance.front(), 0.5 * exact);  // the cluster's own cells alone lose most of the lumps
+  // The default tolerance and finest cells: refining either changes the
+  // structure by less than 10%.
+  s.detail_tolerance_levels = default_tolerance;
+  const double fine_cells = median_block_deviation(v.renderer.render(v.camera, s, cloud));
+  s.detail_finest_level = default_finest;
+  s.detail_tolerance_levels = 0.0;
+  const double no_tolerance = median_block_deviation(v.renderer.render(v.camera, s, cloud));
+  std::cout << "  the default with lumps down to a pixel: " << fine_cells << "; with no tolerance: " << no_tolerance
+            << "\n";
+  EXPECT_NEAR(by_default, fine_cells, 0.10 * fine_cells);
+  EXPECT_NEAR(by_default, no_tolerance, 0.10 * no_tolerance);
 }
 
 // How much more a frame's colour changes across the rows where every
@@ -228,25 +270,29 @@ TEST(DustDetail, TheFastPassShowsNoRowsOfCellsBelowTheHorizon) {
 }
 
 TEST(DustDetail, KeepsTheFramesMeanTransmittance) {
-  // Unlit with the detail forced on (kAll), black dust over a white
-  // background and no terrain: a pixel is 255 T. From outside the cloud,
-  // 25 m off its near side: through its edges and its thin parts T spans
-  // 0 to 1.
+  // Unlit with the detail forced on (kAll), grey dust (0.5) over a white
+  // background and no terrain: a pixel is 0.5 + 0.5 T (unlit frames are
+  // written linear). From outside the cloud, 25 m off its near side:
+  // through its edges and its thin parts T spans 0 to 1. The fast pass
+  // draws the lumps of the clusters that can show them at finer cells
+  // (dust.frag: the increments), and those keep the mean too.
   DenseCloudView v;
   v.camera = testing::framed_camera({0, -15, 4}, {0, 25, 4}, 320, 180, 60.0);
   FrameRenderer sky(shared_context(), shader_dir(), 320, 180, nullptr);
   std::vector<Cluster> cloud = dense_cloud(5.0);
-  for (Cluster& c : cloud) c.color = Eigen::Vector3f::Zero();
+  for (Cluster& c : cloud) c.color = Eigen::Vector3f::Constant(0.5f);
   RenderSettings s = testing::unlit_settings();
   s.background = Eigen::Vector3f::Ones();
+  s.detail_finest_level = 0;  // the clusters here lie at 1/2: increments at full resolution
   for (const bool exact : {true, false}) {
     s.exact_dust = exact;
     double mean[2] = {0, 0};
     for (int on = 0; on < 2; ++on) {
       s.detail = on ? DustDetail::kAll : DustDetail::kOff;
       const Image im = sky.render(v.camera, s, cloud);
-      for (size_t i = 0; i < im.rgba.size(); i += 4) mean[on] += im.rgba[i] / 255.0;
+      for (size_t i = 0; i < im.rgba.size(); i += 4) mean[on] += 2.0 * im.rgba[i] / 255.0 - 1.0;
       mean[on] /= double(im.rgba.size() / 4);
+      if (!exact && on) EXPECT_GT(sky.last_dust_stats().detail_increments, 20u);
     }
     std::cout << (exact ? "exact" : "fast") << ": mean T " << mean[0] << " smooth, " << mean[1] << " with detail\n";
     EXPECT_GT(mean[0], 0.05);  // the frame sees through the cloud somewhere
@@ -261,26 +307,40 @@ TEST(DustDetail, KeepsTheFramesMeanTransmittance) {
 }
 
 TEST(DustDetail, ConsecutiveFramesChangeSmoothly) {
-  // 30 fps: the dust carried 0.2 m (6 m/s) and a thirtieth of a second
-  // older. The camera holds still, so the frame has no moving edges.
+  // The dust carried at 6 m/s and ageing, the camera still. The lumps
+  // 2 m from the eye move 0.2 m, a tenth of a radian, from one frame to
+  // the next at 30 fps: their edges move, and the exact pass's pixels
+  // change by tens of levels. What the fast pass must not do is jump on
+  // its own (a cluster changing cells, a lump's window switching): its
+  // changes must be no larger than the exact pass's, and shrink with the
+  // time step as motion does (a jump would stay).
   DenseCloudView v;
-  RenderSettings s;
-  int worst[2] = {0, 0};
-  for (int on = 0; on < 2; ++on) {
-    s.detail = on ? DustDetail::kLit : DustDetail::kOff;
+  auto worst_change = [&](const RenderSettings& s, double fps) {
+    int worst = 0;
     Image previous;
     for (int k = 0; k < 4; ++k) {
-      const double t = 5.0 + k / 30.0;
+      const double t = 5.0 + k / fps;
       const Image im = v.renderer.render(v.camera, s, dense_cloud(t, Eigen::Vector3d(6.0, 1.0, 0.5) * (t - 5.0)));
-      if (k > 0) worst[on] = std::max(worst[on], compare_images(previous, im, CompareTolerance{}).max_difference);
+      if (k > 0) worst = std::max(worst, compare_images(previous, im, CompareTolerance{}).max_difference);
       previous = im;
     }
-  }
-  std::cout << "largest change of a pixel from frame to frame: " << worst[0] << " smooth, " << worst[1]
-            << " with detail\n";
-  EXPECT_LE(worst[1], 24);
-  EXPECT_GT(worst[1], worst[0]);  // the lumps move: the detail is drawn
+    return worst;
+  };
+  RenderSettings s;
+  s.detail = DustDetail::kOff;
+  const int smooth = worst_change(s, 30.0);
+  s.detail = DustDetail::kLit;
+  const int fast = worst_change(s, 30.0), fast_240 = worst_change(s, 240.0);
+  s.exact_dust = true;
+  const int exact = worst_change(s, 30.0);
+  std::cout << "largest change of a pixel from frame to frame at 30 fps: " << smooth << " smooth, " << fast
+            << " with detail (" << fast_240 << " at 240 fps), " << exact << " through the exact pass\n";
+  EXPECT_LE(fast, exact + 2);
+  EXPECT_LE(fast_240, fast / 3);
+  EXPECT_GT(fast, smooth);  // the lumps move: the detail is drawn
 }
+
 
 }  // namespace
 }  // namespace brownout::render
+

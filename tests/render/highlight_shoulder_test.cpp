@@ -8,22 +8,16 @@
 #include <cmath>
 #include <cstdio>
 
+#include "render/display_transfer.h"
 #include "render_test_support.h"
 
 namespace brownout::render {
 namespace {
 
-// The 8-bit level of an sRGB-encoded linear value (resolve.frag's encoding).
-double srgb_level(double c) {
+// A clip's 8-bit level: sRGB of the radiance clamped to [0, 1].
+double clipped_level(double c) {
   c = std::clamp(c, 0.0, 1.0);
   return 255.0 * (c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
-}
-
-// The shoulder's model: identity to the knee, then an exponential with the
-// same slope there, tending to 1.
-double shoulder(double c) {
-  const double knee = 0.8;
-  return c <= knee ? c : knee + (1.0 - knee) * (1.0 - std::exp(-(c - knee) / (1.0 - knee)));
 }
 
 TEST(HighlightShoulder, BelowTheKneeNothingChangesAboveItBrightnessIsKeptBelowWhite) {
@@ -38,16 +32,28 @@ TEST(HighlightShoulder, BelowTheKneeNothingChangesAboveItBrightnessIsKeptBelowWh
     s.sky_zenith = s.sky_horizon = Eigen::Vector3f::Constant(float(c));
     const Image im = renderer.render(camera, s, {});
     const double level = im.rgba[(16 * 32 + 16) * 4];
-    std::printf("radiance %.2f: level %.0f (the model %.2f, a clip %.2f)\n", c, level, srgb_level(shoulder(c)),
-                srgb_level(c));
-    EXPECT_NEAR(level, srgb_level(shoulder(c)), 0.6) << c;
+    std::printf("radiance %.2f: level %.0f (the model %.2f, a clip %.2f)\n", c, level, display_level(c),
+                clipped_level(c));
+    EXPECT_NEAR(level, display_level(c), 0.6) << c;
     if (c < 0.8) {
-      EXPECT_NEAR(level, srgb_level(c), 0.6) << c;  // untouched
+      EXPECT_NEAR(level, clipped_level(c), 0.6) << c;  // untouched
     }
     EXPECT_GT(level, previous) << c;                             // brighter stays brighter
     EXPECT_LT(level, 255.0) << c;                                // no white up to 1.5 (a clip: 1)
     previous = level;
   }
+}
+
+TEST(HighlightShoulder, TheDisplaysContrastIsTheSlopeOfItsLevelOnALogScale) {
+  // display_contrast(L) = L d(level)/dL: a central difference in log L.
+  for (const double L : {0.001, 0.01, 0.1, 0.5, 0.79, 0.81, 1.3, 2.0}) {
+    const double h = 1e-4;
+    const double numeric = (display_level(L * std::exp(h)) - display_level(L * std::exp(-h))) / (2.0 * h);
+    EXPECT_NEAR(display_contrast(L), numeric, 1e-3 * numeric + 1e-6) << L;
+  }
+  EXPECT_EQ(display_contrast(0.0), 0.0);
+  // Bright dust under the shoulder shows a relative change less than dark.
+  EXPECT_LT(display_contrast(1.3), 0.3 * display_contrast(0.3));
 }
 
 }  // namespace

@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
     std::printf("  clear air, t = 3 s:     %8.1f ms a frame (%zu clusters drawn)\n", clear_ms[m], clear_clusters);
     std::printf("  inside cloud, t = 20 s: %8.1f ms fast, %8.1f ms exact (%zu clusters drawn)\n", fast_ms[m],
                 exact_ms[m], stats.drawn);
-    std::printf("  clusters per level at t = 20 s:");
+    std::printf("  instances per level at t = 20 s (%zu clusters' lumps again at finer cells):", stats.detail_increments);
     for (size_t l = 0; l < stats.per_level.size(); ++l) std::printf(" %zu", stats.per_level[l]);
     std::printf("\n  ratio inside / clear: %.2f fast, %.1f exact\n", fast_ms[m] / clear_ms[m],
                 exact_ms[m] / clear_ms[m]);

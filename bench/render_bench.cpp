@@ -73,8 +73,10 @@ struct Fixture {
         gl, kWidth, kHeight,
         std::vector<render::ColorFormat>{render::ColorFormat::kRgba32f, render::ColorFormat::kR32f},
         true);
+    // The frame's dust target: the sums and the colour's weights (dust.frag).
     accumulation = std::make_unique<render::Framebuffer>(
-        gl, kWidth, kHeight, std::vector<render::ColorFormat>{render::ColorFormat::kRgba32f}, false);
+        gl, kWidth, kHeight,
+        std::vector<render::ColorFormat>{render::ColorFormat::kRgba32f, render::ColorFormat::kR32f}, false);
     // The terrain's distances, once: the dust pass clips to them.
     render::SkyPass sky(gl, kShaders);
     render::TerrainPass terrain_pass(gl, kShaders, terrain);
@@ -92,8 +94,7 @@ struct Fixture {
     const render::TerrainNearest nearest =
         whole_frame ? pass.read_terrain_nearest(camera, scene->color_texture(1)) : render::TerrainNearest{};
     accumulation->bind();
-    const float zero[4] = {0, 0, 0, 0};
-    context->gl().ClearBufferfv(GL_COLOR, 0, zero);
+    render::clear_accumulation(context->gl());
     const render::DustDrawStats s =
         pass.draw(camera, settings, clusters, scene->color_texture(1), count, {}, whole_frame ? &nearest : nullptr);
     context->gl().Finish();

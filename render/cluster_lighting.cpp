@@ -267,12 +267,17 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
           if (depth < 1.0) walked -= step;
         }
         seen = c.position + walked * d;
-        // What hides it: the cloud between the eye and a sigma in front of
-        // its centre, where the near half of its particles lie. Continuous
-        // in the clusters' positions (the walk above is not), so the colour
+        // What hides it: the rest of the cloud between the eye and a sigma
+        // in front of its centre (its own particles on that stretch, a
+        // share Q(1) - Q(L / sigma) of its line's, are its own light's
+        // business: dust.frag takes its opacity on each ray). Continuous in
+        // the clusters' positions (the walk above is not), so the colour
         // does not jump between frames.
         const double front = std::min(c.sigma, distance);
-        eye_depth = grid.march(c.position + front * d, d, distance - front);
+        auto upper_tail = [](double x) { return 0.5 * std::erfc(x / std::sqrt(2.0)); };
+        const double own = physics::central_optical_depth(c) *
+                           (upper_tail(front / c.sigma) - upper_tail(distance / c.sigma));
+        eye_depth = std::max(0.0, grid.march(c.position + front * d, d, distance - front) - own);
       }
       const double tau_sun = grid.at(to_sun, seen);
       // The ground straight under the cluster, and the sun it sees through

@@ -66,10 +66,11 @@ struct ClusterLight {
   // (all clusters, from the grid): how deep the lumps of its detail are
   // (dust_detail.h), so how dark their far sides.
   float extinction = 0;
-  // The optical depth between the eye and a sigma in front of the
-  // cluster's centre, from the grid: how much of the cloud hides it. Its
-  // light's weight in the frame's colour is exp(-eye_depth) (dust.frag),
-  // and so is how far its lumps can show (dust_pass.cpp). 0 without a grid.
+  // The optical depth of the rest of the cloud between the eye and a
+  // sigma in front of the cluster's centre, from the grid: how much of it
+  // hides the cluster. Its light's weight in the frame's colour is
+  // exp(-eye_depth) (dust.frag), and so is how far its lumps can show
+  // (dust_pass.cpp). 0 without a grid.
   float eye_depth = 0;
 };
 

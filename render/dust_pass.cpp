@@ -246,7 +246,11 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
     // The share of its light that reaches the eye past the dust in front
     // of it (docs/model.md, Rendering: the colour's weights): 1 without a
     // lighting grid, and in unlit frames, which weigh every cluster alike.
-    const double weight = s.lit ? std::exp(-double(l.eye_depth)) : 1.0;
+    // Past an optical depth of 60 (e^-60 ~ 1e-26, where float still holds
+    // it times any tau drawn) no light shows; the floor keeps a ray that
+    // meets only such clusters from dividing by zero.
+    constexpr double kDeepest = 60.0;
+    const double weight = s.lit ? std::exp(-std::min(double(l.eye_depth), kDeepest)) : 1.0;
     // The lumps: a lump of amplitude a changes the cluster's optical depth,
     // and its light, by a share of at most a; the cluster's share of a
     // pixel's light is at most its weight times min(tau, 1) (an opaque
@@ -258,9 +262,11 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
     // (dust_detail.h).
     double visible = 0.0;
     if (d.first[3] > 0.0f) {
+      // Unlit frames (tests that force the detail on) are written linear.
       const Eigen::Vector3d radiance = cluster_radiance(c, l, s, camera.position);
-      const double contrast = std::max({display_contrast(radiance.x()), display_contrast(radiance.y()),
-                                        display_contrast(radiance.z())});
+      auto contrast_of = [&](double L) { return s.lit ? display_contrast(L) : 255.0 * std::max(L, 0.0); };
+      const double contrast =
+          std::max({contrast_of(radiance.x()), contrast_of(radiance.y()), contrast_of(radiance.z())});
       visible = double(d.first[3]) * weight * std::min(tau0, 1.0) * contrast;
     }
     const double tolerance = s.detail_tolerance_levels;

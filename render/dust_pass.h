@@ -1,8 +1,9 @@
 #pragma once
 // Dust: optical-depth accumulation through instanced billboards, order
-// independent (docs/model.md, Rendering). Adds (w tau L, tau) per pixel into
-// an RGBA32F target and w tau into an R32F one (w each cluster's
-// transmittance from the eye: the colour's weights), exactly at every
+// independent (docs/model.md, Rendering). Adds (w a L, tau) per pixel into
+// an RGBA32F target and w a into an R32F one (w each cluster's
+// transmittance from the eye, a its opacity on the ray: the colour's
+// weights, dust.frag), exactly at every
 // pixel, or each cluster at the resolution its footprint needs and
 // upsampled along the terrain distance, its lumps again at finer cells
 // where they can show (docs/model.md, Rendering).
@@ -38,9 +39,9 @@ inline constexpr double kSamplesPerSigma = 4.0;
 // Whether the settings draw the dust's sub-cluster detail.
 bool detail_enabled(const RenderSettings& settings);
 
-// Clears the bound dust target: its sums (tau L weighted, tau) and, where
-// it has them, the colour's weights (a second attachment, R32F: the sum of
-// w tau, dust.frag).
+// Clears the bound dust target: its sums (w a L, tau) and, where it has
+// them, the colour's weights (a second attachment, R32F: the sum of w a,
+// dust.frag).
 void clear_accumulation(const Gl& gl);
 
 // Samples per sigma for a cluster of central optical depth tau0.

@@ -109,7 +109,7 @@ class FrameRenderer {
   std::unique_ptr<Framebuffer> multisampled_;
   int multisampled_asked_ = 0;  // the samples it was made for (the GL may have given more)
   MultisampleResolve multisample_resolve_;
-  Framebuffer accumulation_;  // sum (tau L, tau), RGBA32F
+  Framebuffer accumulation_;  // sum (w a L, tau), RGBA32F, and sum w a, R32F (dust.frag)
   Framebuffer discs_;         // rotor discs: premultiplied RGBA32F, ray distance R32F; the scene's depth
   Framebuffer disc_accumulation_;  // the dust in front of the discs, as accumulation_
   Framebuffer output_;        // RGBA8

@@ -23,13 +23,13 @@
 // twice: with DETAIL for frames that draw it; without, u_plain is not read
 // (llvmpipe fetches textures behind a uniform branch: the frame's pass
 // 6% slower with one).
-uniform sampler2D u_near;          // source level: sum (tau L, tau) to each cell's nearest terrain
+uniform sampler2D u_near;          // source level: sum (w a L, tau) to each cell's nearest terrain (dust.frag)
 uniform sampler2D u_far;           // ... to its farthest
-uniform sampler2D u_plain;         // ... without the detail: tau to each, the sum of w tau L's channels to each
-uniform sampler2D u_weight;        // ... the colour's weights, w tau, to each, with the detail and without
+uniform sampler2D u_plain;         // ... without the detail: tau to each, the sum of w a L's channels to each
+uniform sampler2D u_weight;        // ... the colour's weights, w a, to each, with the detail and without
 uniform sampler2D u_range;         // source level: RG, each cell's nearest and farthest distance
 uniform sampler2D u_target_range;  // the frame's distances (R), or the coarse target's ranges (RG)
-uniform int u_coarse_target;       // 1: the target is a coarse level (three outputs, a border cell)
+uniform int u_coarse_target;       // 1: the target is a coarse level (four outputs, a border cell)
 uniform float u_target_cell;       // pixels per target cell side (1 for the frame)
 uniform float u_source_cell;       // pixels per source cell side
 uniform float u_depth_slack;       // relative distance by which a cell's range may miss
@@ -39,9 +39,9 @@ layout(location = 2) out vec4 o_plain;   // the target's without the detail, as 
 layout(location = 3) out vec4 o_weight;  // the target's weights, as u_weight
 
 struct Sample {
-  vec4 sum;      // (w tau L, tau) with the detail
-  vec2 plain;    // without it: tau, the sum of w tau L's channels
-  vec2 weight;   // the colour's weight, w tau, with the detail and without
+  vec4 sum;      // (w a L, tau) with the detail
+  vec2 plain;    // without it: tau, the sum of w a L's channels
+  vec2 weight;   // the colour's weight, w a, with the detail and without
 };
 
 Sample sample_at(vec2 f, float d) {

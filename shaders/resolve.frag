@@ -1,7 +1,7 @@
 #version 330 core
 // Resolve (docs/model.md, Rendering, step 4): T = exp(-sum tau),
-// L_dust = sum(w tau L) / sum(w tau), R = L_dust (1 - T) + T scene, w each
-// cluster's transmittance from the eye (dust.frag; 1 in unlit frames).
+// L_dust = sum(w a L) / sum(w a), R = L_dust (1 - T) + T scene, w a each
+// cluster's share of the ray's light (dust.frag; tau in unlit frames).
 // Rotor discs (opacity a, premultiplied colour a C at ray distance d): the
 // disc is seen through the dust in front of it (u_disc_accumulation, the
 // dust to d), and what lies behind it through it:
@@ -11,7 +11,7 @@ uniform sampler2D u_scene;
 uniform sampler2D u_accumulation;
 uniform sampler2D u_discs;
 uniform sampler2D u_disc_accumulation;
-uniform sampler2D u_weight;       // sum(w tau) (R)
+uniform sampler2D u_weight;       // sum(w a) (R)
 uniform sampler2D u_disc_weight;  // ... of the dust in front of the discs
 uniform int u_encode_srgb;
 uniform int u_dither;
@@ -47,7 +47,10 @@ vec3 shoulder(vec3 c) {
   return mix(c, KNEE + (1.0 - KNEE) * (1.0 - exp(-over / (1.0 - KNEE))), step(KNEE, c));
 }
 
-vec3 dust_radiance(vec4 acc, float weight) { return weight > 0.0 ? acc.rgb / weight : vec3(0.0); }
+// Every cluster's terms are non-negative; the lumps' increments, drawn
+// at other cells than the smooth part they add to (dust.frag), can take a
+// sum a rounding below zero where the lumps empty the dust.
+vec3 dust_radiance(vec4 acc, float weight) { return weight > 0.0 ? max(acc.rgb, 0.0) / weight : vec3(0.0); }
 
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);

@@ -69,18 +69,20 @@ TEST(DustColour, AnOpaqueClusterShowsTheRadianceTheCpuMirrorGives) {
 }
 
 TEST(DustColour, AThickCloudShowsItsNearSideAsTheRayIntegralDoes) {
-  // Four clusters on the view axis, 6 m apart, each opaque-ish (tau 2):
-  // the near two reddish, the far two bluish. Along the ray the light is
-  // sum_c L_c int k_c(s) exp(-tau(0, s)) ds (emission and absorption,
-  // T = e^-8 leaves the sky out), which the near clusters dominate; a mean
+  // Four clusters on the view axis, 6 m apart, opaque-ish (tau 3, 1, 2
+  // and 4): the near two reddish, the far two bluish. Along the ray the
+  // light is sum_c L_c int k_c(s) exp(-tau(0, s)) ds (emission and
+  // absorption, T = e^-10 leaves the sky out), which the near clusters
+  // dominate, each by its opacity and what lies in front of it; a mean
   // weighted by optical depth alone (every cluster alike, as before the
   // weights) gives the far ones the same say.
   AlongTheAxis v;
   RenderSettings s = colour_settings();
   std::vector<Cluster> cloud;
+  const double depths[4] = {3.0, 1.0, 2.0, 4.0};
   for (int k = 0; k < 4; ++k)
     cloud.push_back(testing::cluster_with_depth(
-        {0, 20.0 + 6.0 * k, 10}, 2.0, 2.0,
+        {0, 20.0 + 6.0 * k, 10}, 2.0, depths[k],
         k < 2 ? Eigen::Vector3f(0.8f, 0.35f, 0.2f) : Eigen::Vector3f(0.2f, 0.35f, 0.8f)));
   const std::vector<ClusterLight> light =
       light_clusters(cloud, s.sun_direction.cast<double>(), v.camera.position,
@@ -119,6 +121,17 @@ TEST(DustColour, AThickCloudShowsItsNearSideAsTheRayIntegralDoes) {
   }
   EXPECT_LE(worst, 2.0);
   EXPECT_GE(worst_unweighted, 4.0 * worst);  // the weights are what the test sees
+  // The weights come from the lighting grid: its cells, a numerical
+  // parameter, move the frame by less than a level past the default 32.
+  std::array<std::array<double, 3>, 3> by_cells{};
+  const int cells[3] = {16, 32, 64};
+  for (int k = 0; k < 3; ++k) {
+    s.lighting_cells = cells[k];
+    by_cells[size_t(k)] = v.centre(s, cloud);
+    std::printf("lighting grid of %d cells: levels %.1f %.1f %.1f\n", cells[k], by_cells[size_t(k)][0],
+                by_cells[size_t(k)][1], by_cells[size_t(k)][2]);
+  }
+  for (int c = 0; c < 3; ++c) EXPECT_LE(std::abs(by_cells[1][size_t(c)] - by_cells[2][size_t(c)]), 1.0) << c;
 }
 
 }  // namespace

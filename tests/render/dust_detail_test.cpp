@@ -129,6 +129,8 @@ TEST(DustDetail, TheCellsALumpNeedsHoldAllButTheTolerance) {
     const double cells = detail_cells_per_lump(visible, 4.0);
     EXPECT_GE(cells, previous) << visible;
     EXPECT_LE(visible * detail_lost_share(cells), 4.0 + 1e-9) << visible;
+    // ... and the fewest: just under them an octave more is lost, past it.
+    EXPECT_GT(visible * detail_lost_share(0.999 * cells), 4.0) << visible;
     previous = cells;
   }
 }
@@ -261,9 +263,10 @@ TEST(DustDetail, TheFastPassShowsNoRowsOfCellsBelowTheHorizon) {
   const double smooth = row_seam_excess(v.renderer.render(v.camera, s, cloud), ground);
   std::cout << "steps across cell rows less those within them, levels: exact " << exact << ", fast " << fast
             << ", fast without detail " << smooth << "\n";
-  // Measured: -0.00 exact, -0.02 smooth, 0.05 fast; 0.91 fast when the
-  // factors went with the sums, the bands there to be seen. A third of a
-  // level is below the output's own step.
+  // Measured: 0.06 exact, 0.00 smooth, 0.04 fast (with the colour's
+  // weights and the lumps' increments); 0.91 fast when the factors went
+  // with the sums, the bands there to be seen. A third of a level is
+  // below the output's own step.
   EXPECT_LT(exact, 0.33);
   EXPECT_LT(fast, 0.33);
   EXPECT_LT(smooth, 0.33);

@@ -274,9 +274,8 @@ std::vector<ClusterLight> light_clusters(std::span<const physics::Cluster> clust
         // the clusters' positions (the walk above is not), so the colour
         // does not jump between frames.
         const double front = std::min(c.sigma, distance);
-        auto upper_tail = [](double x) { return 0.5 * std::erfc(x / std::sqrt(2.0)); };
-        const double own = physics::central_optical_depth(c) *
-                           (upper_tail(front / c.sigma) - upper_tail(distance / c.sigma));
+        const double own = physics::central_optical_depth(c) * (physics::normal_cdf(-front / c.sigma) -
+                                                                physics::normal_cdf(-distance / c.sigma));
         eye_depth = std::max(0.0, grid.march(c.position + front * d, d, distance - front) - own);
       }
       const double tau_sun = grid.at(to_sun, seen);

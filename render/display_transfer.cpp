@@ -11,11 +11,6 @@ namespace {
 constexpr double kSrgbLinearBelow = 0.0031308;
 constexpr double kSrgbGamma = 2.4;
 
-double srgb(double c) {
-  c = std::clamp(c, 0.0, 1.0);
-  return c <= kSrgbLinearBelow ? 12.92 * c : 1.055 * std::pow(c, 1.0 / kSrgbGamma) - 0.055;
-}
-
 double srgb_slope(double c) {
   if (c >= 1.0) return 0.0;
   return c <= kSrgbLinearBelow ? 12.92 : 1.055 / kSrgbGamma * std::pow(c, 1.0 / kSrgbGamma - 1.0);
@@ -23,13 +18,18 @@ double srgb_slope(double c) {
 
 }  // namespace
 
+double srgb_encode(double c) {
+  c = std::clamp(c, 0.0, 1.0);
+  return c <= kSrgbLinearBelow ? 12.92 * c : 1.055 * std::pow(c, 1.0 / kSrgbGamma) - 0.055;
+}
+
 double shoulder(double radiance) {
   if (radiance <= kShoulderKnee) return radiance;
   return kShoulderKnee + (1.0 - kShoulderKnee) *
                              (1.0 - std::exp(-(radiance - kShoulderKnee) / (1.0 - kShoulderKnee)));
 }
 
-double display_level(double radiance) { return 255.0 * srgb(shoulder(radiance)); }
+double display_level(double radiance) { return 255.0 * srgb_encode(shoulder(radiance)); }
 
 double display_contrast(double radiance) {
   if (!(radiance > 0.0)) return 0.0;

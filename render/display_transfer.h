@@ -9,6 +9,9 @@ namespace brownout::render {
 // resolve.frag's KNEE: radiance below it is written as it is.
 inline constexpr double kShoulderKnee = 0.8;
 
+// sRGB's encoding (IEC 61966-2-1) of a linear value clamped to [0, 1].
+double srgb_encode(double linear);
+
 // The shoulder: identity to the knee, then an exponential with the same
 // slope there, tending to 1.
 double shoulder(double radiance);

@@ -261,7 +261,7 @@ DustDrawStats DustPass::upload(const Camera& camera, const RenderSettings& s,
     // largest lump then hold all but `detail_tolerance_levels` of that
     // (dust_detail.h).
     double visible = 0.0;
-    if (d.first[3] > 0.0f) {
+    if (levels && d.first[3] > 0.0f) {  // the exact pass draws every lump at every pixel
       // Unlit frames (tests that force the detail on) are written linear.
       const Eigen::Vector3d radiance = cluster_radiance(c, l, s, camera.position);
       auto contrast_of = [&](double L) { return s.lit ? display_contrast(L) : 255.0 * std::max(L, 0.0); };

@@ -15,10 +15,7 @@ namespace brownout::render {
 namespace {
 
 // A clip's 8-bit level: sRGB of the radiance clamped to [0, 1].
-double clipped_level(double c) {
-  c = std::clamp(c, 0.0, 1.0);
-  return 255.0 * (c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
-}
+double clipped_level(double c) { return 255.0 * srgb_encode(c); }
 
 TEST(HighlightShoulder, BelowTheKneeNothingChangesAboveItBrightnessIsKeptBelowWhite) {
   // A sky of one radiance and nothing else: each frame is that radiance.
